@@ -11,6 +11,7 @@ project('dropref', ['c', 'cpp'],
   ])
 
 cc = meson.get_compiler('c')
+fs = import('fs')
 
 # The oracle's results must not depend on the compiler's mood: no contraction
 # of a*b+c into fma, no fast-math anywhere.

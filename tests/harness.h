@@ -18,7 +18,7 @@ static int th_failures;
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
-static int th_check(int ok, const char *fmt, ...)
+static inline int th_check(int ok, const char *fmt, ...)
 {
     th_checks++;
     if (!ok) {
@@ -35,7 +35,7 @@ static int th_check(int ok, const char *fmt, ...)
 
 /* Prints a measured quantity against its threshold and checks it:
  * "name: measured 1.2e-15 (limit 1e-13) ok". */
-static int th_measure_le(const char *name, double measured, double limit)
+static inline int th_measure_le(const char *name, double measured, double limit)
 {
     int ok = measured <= limit; /* NaN fails */
     printf("%-56s measured %.6g (limit %.3g) %s\n", name, measured, limit,
@@ -47,7 +47,7 @@ static int th_measure_le(const char *name, double measured, double limit)
 }
 
 /* Prints the summary line and returns the process exit status. */
-static int th_finish(const char *test_name)
+static inline int th_finish(const char *test_name)
 {
     printf("%s: %d checks, %d failed\n", test_name, th_checks, th_failures);
     return th_failures ? EXIT_FAILURE : EXIT_SUCCESS;
@@ -55,7 +55,7 @@ static int th_finish(const char *test_name)
 
 /* A small counter-based generator (splitmix64): one seed per iteration, so a
  * failing case can be replayed alone. */
-static unsigned long long th_mix64(unsigned long long x)
+static inline unsigned long long th_mix64(unsigned long long x)
 {
     x += 0x9E3779B97F4A7C15ull;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -67,14 +67,14 @@ typedef struct th_rng {
     unsigned long long state;
 } th_rng;
 
-static th_rng th_rng_seeded(unsigned long long seed)
+static inline th_rng th_rng_seeded(unsigned long long seed)
 {
     th_rng r = {th_mix64(seed)};
     return r;
 }
 
 /* Uniform in [0, 1). */
-static double th_uniform(th_rng *r)
+static inline double th_uniform(th_rng *r)
 {
     r->state = th_mix64(r->state);
     return (double)(r->state >> 11) * 0x1.0p-53;

@@ -41,7 +41,11 @@ void dr_error_prefix(dr_error *err, const char *fmt, ...)
     vsnprintf(prefix, sizeof prefix, fmt, ap);
     va_end(ap);
     char joined[DR_ERROR_MESSAGE_SIZE];
-    snprintf(joined, sizeof joined, "%s: %s", prefix, err->message);
+    /* A message longer than the buffer is cut, never overflowed. */
+    int n = snprintf(joined, sizeof joined, "%.*s: %s", (int)(sizeof joined / 2), prefix,
+                     err->message);
+    if (n < 0)
+        return;
     memcpy(err->message, joined, sizeof joined);
 }
 

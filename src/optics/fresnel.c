@@ -3,7 +3,6 @@
 #include <math.h>
 
 #include "dropref/dr_optics.h"
-#include "vec3.h"
 
 dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
 {
@@ -11,16 +10,20 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
     double n1 = side == DR_FROM_INSIDE ? n : 1.0;
     double n2 = side == DR_FROM_INSIDE ? 1.0 : n;
     dr_fresnel f;
-    double sin_i = sqrt_one_minus_sq(cos_i);
-    double sin_t = n1 / n2 * sin_i;
-    if (sin_t >= 1.0) {
+    /* cos² θt = 1 − r² sin² θi = (1 − r)(1 + r) + r² cos² θi, r = n1/n2:
+     * the first form is exact near normal incidence, the second keeps
+     * grazing incidence accurate as n → 1. */
+    double r = n1 / n2;
+    double cos2_t = cos_i * cos_i > 0.5 ? 1.0 - r * r * (1.0 - cos_i) * (1.0 + cos_i)
+                                        : (1.0 - r) * (1.0 + r) + r * r * cos_i * cos_i;
+    if (cos2_t <= 0.0) {
         f.rs = f.rp = f.r = 1.0;
         f.t = 0.0;
         f.cos_t = 0.0;
         f.tir = 1;
         return f;
     }
-    double cos_t = sqrt_one_minus_sq(sin_t);
+    double cos_t = sqrt(cos2_t);
     double a = n1 * cos_i, b = n2 * cos_t; /* s terms */
     double c = n2 * cos_i, d = n1 * cos_t; /* p terms */
     double rs = (a - b) / (a + b);

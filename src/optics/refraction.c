@@ -38,6 +38,6 @@ dr_view_chord dr_view_refract(double n, dr_vec3 dir, dr_vec3 normal)
      * entry angle and TIR is impossible. E = n T − (n cos θt − cos θi) n_b. */
     double cos_in = v3_dot(c.inside_dir, c.exit_normal);
     double cos_out = sqrt_one_minus_sq(n * sqrt_one_minus_sq(cos_in));
-    c.exit_dir = v3_combine(c.inside_dir, n, c.exit_normal, -(n * cos_in - cos_out));
+    c.exit_dir = v3_normalize(v3_combine(c.inside_dir, n, c.exit_normal, -(n * cos_in - cos_out)));
     return c;
 }

@@ -1,7 +1,6 @@
 # Tests of the optics core, each against a reference that shares no code with
 # src/optics (brute force, __float128, dense sampling).
 quadmath = cc.find_library('quadmath', required : true)
-fs = import('fs')
 foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry']
   src = 'test_' + name + '.c'
   if fs.exists(src)

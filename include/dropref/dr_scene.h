@@ -1,0 +1,201 @@
+/* dr_scene.h — a scene: camera, liquid, light, environment, opaque objects,
+ * droplets and render settings, read from a "dropref-scene/1" JSON file
+ * (docs/scene.md) or built in (dr_scene_demo).
+ *
+ * Everything in dr_scene_data has been validated at load time: finite, in
+ * domain, paths resolved and checked to exist. The renderer reads the struct
+ * directly; it lives as long as the dr_scene.
+ */
+#ifndef DROPREF_DR_SCENE_H
+#define DROPREF_DR_SCENE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dropref/dr_camera.h"
+#include "dropref/dr_error.h"
+#include "dropref/dr_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The format string a scene file must carry in its "format" key. */
+#define DR_SCENE_FORMAT "dropref-scene/1"
+
+/* Which terms of the model are drawn (all on by default). */
+typedef enum dr_effect {
+    DR_EFFECT_FRONT_DIFFUSE = 1u << 0,
+    DR_EFFECT_FRONT_SPECULAR = 1u << 1,
+    DR_EFFECT_BACK_DIFFUSE = 1u << 2,
+    DR_EFFECT_BACK_SPECULAR = 1u << 3,
+    DR_EFFECT_LIGHT_REFRACTION = 1u << 4,
+    DR_EFFECT_FRESNEL = 1u << 5,
+    DR_EFFECT_ABSORPTION = 1u << 6,
+    DR_EFFECT_ENV_REFLECTION = 1u << 7,
+    DR_EFFECT_ENV_REFRACTION = 1u << 8,
+    DR_EFFECT_ALL = (1u << 9) - 1u
+} dr_effect;
+
+/* The liquid all droplets are made of. */
+typedef struct dr_liquid {
+    double n;               /* relative refractive index, >= 1 */
+    dr_rgb absorption;      /* Beer coefficient chi per world unit, >= 0 */
+    dr_rgb diffuse;         /* Lambert colour, each in [0, 1] */
+    double roughness;       /* Beckmann RMS slope m of Cook-Torrance, > 0 */
+    double specular_weight; /* scale of the Cook-Torrance term, >= 0 */
+} dr_liquid;
+
+/* One directional light. */
+typedef struct dr_light {
+    dr_vec3 direction; /* propagation direction (from the light), unit length */
+    dr_rgb intensity;  /* irradiance on a surface facing the light, >= 0 */
+} dr_light;
+
+typedef enum dr_environment_type {
+    DR_ENVIRONMENT_CONSTANT = 0,
+    DR_ENVIRONMENT_CUBEMAP = 1,
+    DR_ENVIRONMENT_LATLONG = 2,
+    DR_ENVIRONMENT_SKY = 3
+} dr_environment_type;
+
+/* Cube faces in GL order (GL_TEXTURE_CUBE_MAP_POSITIVE_X + index). */
+typedef enum dr_cube_face {
+    DR_CUBE_PX = 0,
+    DR_CUBE_NX,
+    DR_CUBE_PY,
+    DR_CUBE_NY,
+    DR_CUBE_PZ,
+    DR_CUBE_NZ,
+    DR_CUBE_FACE_COUNT
+} dr_cube_face;
+
+/* A procedural sky, world +y up (see dr_sky_radiance for the exact formula). */
+typedef struct dr_sky {
+    dr_rgb zenith;         /* radiance straight up */
+    dr_rgb horizon;        /* radiance at the horizon, from above */
+    dr_rgb ground;         /* radiance of every direction below the horizon */
+    int has_sun;           /* 0: no sun disc */
+    dr_vec3 sun_direction; /* unit vector TOWARD the sun */
+    double sun_angular_radius_degrees; /* (0, 90) */
+    dr_rgb sun_radiance;   /* added inside the disc, >= 0 */
+} dr_sky;
+
+typedef struct dr_environment {
+    dr_environment_type type;
+    dr_rgb color;                          /* CONSTANT: radiance, >= 0 */
+    const char *faces[DR_CUBE_FACE_COUNT]; /* CUBEMAP: resolved image paths */
+    const char *path;                      /* LATLONG: resolved image path */
+    dr_sky sky;                            /* SKY */
+} dr_environment;
+
+/* Radiance of the SKY environment seen along unit direction dir:
+ *   y = dir.y;  y >= 0: horizon + (zenith - horizon) * sqrt(y);  y < 0: ground;
+ *   plus sun_radiance where angle(dir, sun_direction) <= sun angular radius. */
+dr_rgb dr_sky_radiance(const dr_sky *sky, dr_vec3 dir);
+
+typedef enum dr_object_kind {
+    DR_OBJECT_GROUND = 0, /* a large finite quad, normal +y */
+    DR_OBJECT_BOX = 1,
+    DR_OBJECT_TYRE = 2,   /* a torus */
+    DR_OBJECT_MESH = 3    /* imported from a file */
+} dr_object_kind;
+
+/* An opaque Lambert object, already triangulated in world space. */
+typedef struct dr_object {
+    dr_object_kind kind;
+    dr_mesh mesh; /* mesh.albedo is the object's albedo */
+} dr_object;
+
+/* Named dr_scene_* to stay apart from the tracer's dr_silhouette (dr_trace.h),
+ * which carries the pole vector as well. */
+typedef enum dr_scene_silhouette {
+    DR_SCENE_SILHOUETTE_EXACT = 0,     /* the true tangent-cone silhouette */
+    DR_SCENE_SILHOUETTE_HEMISPHERE = 1 /* the paper's tessellated hemisphere */
+} dr_scene_silhouette;
+
+typedef enum dr_scene_pole {
+    DR_SCENE_POLE_EYE = 0,      /* hemisphere pole toward the eye */
+    DR_SCENE_POLE_VIEW_AXIS = 1 /* hemisphere pole along -view axis */
+} dr_scene_pole;
+
+typedef struct dr_render_settings {
+    uint32_t spp;       /* samples per pixel, >= 1 (default 4) */
+    uint64_t seed;      /* sampling seed (default 0) */
+    uint32_t layers;    /* depth-peeling layers K, >= 1 (default 4) */
+    double lod_dp;      /* allowed silhouette error in pixels, > 0 (default 0.5) */
+    dr_scene_silhouette silhouette;           /* default EXACT */
+    dr_scene_pole hemisphere_pole; /* default EYE */
+} dr_render_settings;
+
+typedef struct dr_scene_data {
+    const char *name;     /* the file path, name_for_messages or "demo" */
+    const char *base_dir; /* where relative paths were resolved from */
+    dr_camera camera;
+    dr_liquid liquid;
+    dr_light light;
+    dr_environment environment;
+    size_t object_count;
+    const dr_object *objects;
+    size_t droplet_count; /* >= 1 */
+    const dr_droplet *droplets;
+    dr_vec3 droplet_bounds_min; /* axis-aligned box of all spheres */
+    dr_vec3 droplet_bounds_max;
+    double droplet_radius_max;
+    uint32_t effects; /* dr_effect bits */
+    dr_render_settings render;
+    /* FNV-1a 64 of the scene text bytes, then of every droplet and every
+     * mesh (doubles / floats / indices as little-endian bytes). */
+    uint64_t hash;
+    char hash_hex[17]; /* the same, 16 lower-case hex digits */
+} dr_scene_data;
+
+typedef struct dr_scene dr_scene;
+
+/* Limits; zero fields mean the defaults below. */
+typedef struct dr_scene_load_desc {
+    size_t max_droplets;      /* default DR_SCENE_DEFAULT_MAX_DROPLETS */
+    size_t max_memory_bytes;  /* droplets + meshes; default DR_SCENE_DEFAULT_MAX_MEMORY */
+    uint64_t max_pixel_layers; /* width * height * layers; default DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS */
+} dr_scene_load_desc;
+
+#define DR_SCENE_DEFAULT_MAX_DROPLETS ((size_t)100000000)
+#define DR_SCENE_DEFAULT_MAX_MEMORY ((size_t)4 << 30)
+#define DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS ((uint64_t)1 << 31)
+
+/* Reads a scene file. Relative paths inside are resolved against the
+ * directory of path. desc may be NULL. */
+dr_status dr_scene_load(const char *path, const dr_scene_load_desc *desc,
+                        dr_scene **out, dr_error *err);
+
+/* Reads a scene from a NUL-terminated JSON text. name_for_messages prefixes
+ * error messages (NULL: "<string>"); base_dir resolves relative paths (NULL:
+ * the current directory). desc may be NULL. */
+dr_status dr_scene_from_string(const char *json, const char *name_for_messages,
+                               const char *base_dir, const dr_scene_load_desc *desc,
+                               dr_scene **out, dr_error *err);
+
+/* The built-in scene: a tyre rolling on a wet ground plane throwing a splash
+ * under a procedural sky. Zero fields mean the defaults. */
+typedef struct dr_scene_demo_desc {
+    uint32_t width;       /* default 1280 */
+    uint32_t height;      /* default 720 */
+    size_t droplet_count; /* default 200000 */
+    uint64_t seed;        /* splash seed, default 1 */
+} dr_scene_demo_desc;
+
+dr_status dr_scene_demo(const dr_scene_demo_desc *desc, dr_scene **out, dr_error *err);
+
+/* The JSON text a demo scene is built from (NUL-terminated, malloc'ed; free
+ * it with free()). The same text in a file loads to the same scene. */
+dr_status dr_scene_demo_json(const dr_scene_demo_desc *desc, char **out_json,
+                             dr_error *err);
+
+void dr_scene_destroy(dr_scene *scene);
+
+const dr_scene_data *dr_scene_get(const dr_scene *scene);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

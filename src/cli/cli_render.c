@@ -1,0 +1,239 @@
+/* cli_render.c — `dropref render SCENE.json -o OUT.exr [...]` and
+ * `dropref render --demo -o OUT.exr [...]`: load, render, write, summarise. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "cli_args.h"
+#include "dropref/dr_render.h"
+#include "dropref/dr_scene.h"
+
+#define COUNT(array) (sizeof(array) / sizeof((array)[0]))
+
+static const cli_option render_options[] = {
+    {"--output", CLI_OPTION_VALUE, "OUT.exr", "the EXR to write (also -o); required"},
+    {"--demo", CLI_OPTION_FLAG, NULL, "render the built-in demo scene instead of SCENE.json"},
+    {"--spp", CLI_OPTION_VALUE, "N", "samples per pixel (default: the scene's)"},
+    {"--threads", CLI_OPTION_VALUE, "N", "worker threads (default: every core); the image\n"
+                                          "bits do not depend on it"},
+    {"--seed", CLI_OPTION_VALUE, "S", "sampling seed, an unsigned 64-bit integer\n"
+                                      "(default: the scene's)"},
+    {"--silhouette", CLI_OPTION_VALUE, "exact|hemisphere",
+     "droplet outline: the sphere, or the GL path's front\n"
+     "hemisphere (default: the scene's)"},
+    {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
+    {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
+    {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
+    {"--droplets", CLI_OPTION_VALUE, "N", "demo only: droplet count (default 200000)"},
+    {"--width", CLI_OPTION_VALUE, "W", "demo only: image width (default 1280)"},
+    {"--height", CLI_OPTION_VALUE, "H", "demo only: image height (default 720)"},
+};
+
+void cli_render_print_overview(FILE *out)
+{
+    fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
+          "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
+          "             dropref render --demo -o OUT.exr [...]\n",
+          out);
+}
+
+static void print_render_help(FILE *out)
+{
+    fputs("Usage: dropref render SCENE.json -o OUT.exr [options]\n"
+          "       dropref render --demo -o OUT.exr [options]\n"
+          "\n"
+          "Renders a dropref-scene/1 file (docs/scene.md) with the model of\n"
+          "docs/model.md in double precision and writes a layered OpenEXR:\n"
+          "beauty R,G,B,A; variance.* (spp > 1); one layer per term\n"
+          "(front_diffuse, front_specular, back_diffuse, back_specular,\n"
+          "env_reflection, env_refraction, background); depth.Z; normal.*;\n"
+          "id.id; layers.count. Files are written to a temporary name and\n"
+          "renamed, so an interrupted run leaves no half image. A progress bar\n"
+          "shows on a terminal; a summary is printed at the end.\n"
+          "\nOptions:\n",
+          out);
+    cli_args_print_help(out, render_options, COUNT(render_options));
+}
+
+static int usage_error(const char *message)
+{
+    fprintf(stderr, "dropref render: %s (see 'dropref render --help')\n", message);
+    return CLI_EXIT_USAGE;
+}
+
+static void progress_bar(void *user, double fraction)
+{
+    (void)user;
+    int width = 40, filled = (int)(fraction * width + 0.5);
+    fprintf(stderr, "\r[");
+    for (int i = 0; i < width; i++)
+        fputc(i < filled ? '#' : '.', stderr);
+    fprintf(stderr, "] %5.1f%%", 100.0 * fraction);
+    if (fraction >= 1.0)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+static int parse_u64(const char *text, uint64_t *out)
+{
+    if (!text || !*text || text[0] == '-' || text[0] == '+' || text[0] == ' ')
+        return 0;
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(text, &end, 10);
+    if (errno || *end)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+static void print_summary(const dr_render_result *r, const char *out_path)
+{
+    dr_render_stats st;
+    dr_render_result_stats(r, &st);
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    printf("wrote %s: %dx%d, %u spp, %d threads\n", out_path, dr_render_result_width(r),
+           dr_render_result_height(r), st.spp, st.threads);
+    printf("  droplets %zu, triangles %zu, BVH build %.3f s, Embree memory %.1f MiB\n",
+           st.droplets, st.triangles, st.build_seconds, (double)st.embree_bytes / (1 << 20));
+    printf("  render %.3f s, %.3g rays/s, image %.1f MiB, peak memory %.1f MiB\n", st.seconds,
+           st.seconds > 0 ? (double)st.rays / st.seconds : 0.0,
+           (double)st.image_bytes / (1 << 20), (double)ru.ru_maxrss / 1024.0);
+}
+
+/* Turns "-o X" into "--output X" so the option table can stay uniform. */
+static void rewrite_short_output(int argc, char **argv)
+{
+    static char long_name[] = "--output";
+    for (int i = 0; i < argc; i++)
+        if (strcmp(argv[i], "-o") == 0)
+            argv[i] = long_name;
+}
+
+static dr_status load_scene(const cli_args *args, const char *scene_path, dr_scene **scene,
+                            dr_error *err)
+{
+    if (!cli_args_given(args, "--demo"))
+        return dr_scene_load(scene_path, NULL, scene, err);
+    dr_scene_demo_desc demo = {0};
+    int value;
+    if (cli_args_given(args, "--droplets")) {
+        if (cli_args_int(args, "--droplets", 1, 100000000, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        demo.droplet_count = (size_t)value;
+    }
+    if (cli_args_given(args, "--width")) {
+        if (cli_args_int(args, "--width", 1, 65536, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        demo.width = (uint32_t)value;
+    }
+    if (cli_args_given(args, "--height")) {
+        if (cli_args_int(args, "--height", 1, 65536, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        demo.height = (uint32_t)value;
+    }
+    return dr_scene_demo(&demo, scene, err);
+}
+
+/* Reads the options that shape the render; returns DR_ERR_INVALID with a
+ * message naming the option. */
+static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr_error *err)
+{
+    int value;
+    if (cli_args_given(args, "--spp")) {
+        if (cli_args_int(args, "--spp", 1, 1 << 20, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        desc->spp = (uint32_t)value;
+    }
+    if (cli_args_given(args, "--threads")) {
+        if (cli_args_int(args, "--threads", 1, 256, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        desc->threads = value;
+    }
+    if (cli_args_given(args, "--seed")) {
+        const char *text = cli_args_text(args, "--seed");
+        if (!parse_u64(text, &desc->seed))
+            return dr_error_set(err, DR_ERR_INVALID,
+                                "--seed: expected an unsigned 64-bit integer, got '%s'", text);
+        desc->override_seed = 1;
+    }
+    static const char *const silhouettes[] = {"exact", "hemisphere"};
+    if (cli_args_given(args, "--silhouette")) {
+        if (cli_args_choice(args, "--silhouette", silhouettes, 2, 0, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        desc->silhouette = value == 0 ? DR_RENDER_SILHOUETTE_EXACT : DR_RENDER_SILHOUETTE_HEMISPHERE;
+    }
+    return DR_OK;
+}
+
+int cli_render_run(int argc, char **argv)
+{
+    if (cli_args_wants_help(argc - 1, argv + 1)) {
+        print_render_help(stdout);
+        return CLI_EXIT_OK;
+    }
+    /* The scene path is the one word that is not an option or its value. */
+    const char *scene_path = NULL;
+    int first = 1;
+    if (argc > 1 && strncmp(argv[1], "-", 1) != 0) {
+        scene_path = argv[1];
+        first = 2;
+    }
+    rewrite_short_output(argc - first, argv + first);
+    dr_error err;
+    dr_error_clear(&err);
+    cli_args args;
+    if (cli_args_parse(&args, render_options, COUNT(render_options), argc - first, argv + first,
+                       &err) != DR_OK)
+        return usage_error(err.message);
+    int demo = cli_args_given(&args, "--demo");
+    if (demo && scene_path)
+        return usage_error("give either SCENE.json or --demo, not both");
+    if (!demo && !scene_path)
+        return usage_error("missing SCENE.json (or --demo)");
+    if (!demo && (cli_args_given(&args, "--droplets") || cli_args_given(&args, "--width") ||
+                  cli_args_given(&args, "--height")))
+        return usage_error("--droplets, --width and --height apply to --demo only");
+    const char *out_path = cli_args_text(&args, "--output");
+    if (!out_path)
+        return usage_error("missing -o OUT.exr");
+    const char *preview = cli_args_text(&args, "--preview");
+    double exposure = 0.0;
+    if (cli_args_given(&args, "--exposure") &&
+        cli_args_real(&args, "--exposure", CLI_ANY_REAL, &exposure, &err) != DR_OK)
+        return usage_error(err.message);
+
+    dr_render_desc desc = {0};
+    if (read_render_desc(&args, &desc, &err) != DR_OK)
+        return usage_error(err.message);
+
+    dr_scene *scene = NULL;
+    dr_status st = load_scene(&args, scene_path, &scene, &err);
+    if (st != DR_OK) {
+        if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
+            return usage_error(err.message);
+        fprintf(stderr, "dropref render: %s\n", err.message);
+        return CLI_EXIT_FAILURE;
+    }
+    desc.scene = scene;
+    if (isatty(STDERR_FILENO))
+        desc.progress = progress_bar;
+    dr_render_result *result = NULL;
+    st = dr_render(&desc, &result, &err);
+    if (st == DR_OK)
+        st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
+    if (st == DR_OK && preview)
+        st = dr_render_write_preview(result, preview, exposure, &err);
+    if (st == DR_OK)
+        print_summary(result, out_path);
+    else
+        fprintf(stderr, "dropref render: %s\n", err.message);
+    dr_render_result_destroy(result);
+    dr_scene_destroy(scene);
+    return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+}

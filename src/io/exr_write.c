@@ -1,0 +1,295 @@
+/* exr_write.c — dr_exr_write(): a single-part scanline EXR through the
+ * OpenEXR Core C API, written to a temporary file and renamed on success. */
+#include "dropref/dr_atomic_file.h"
+#include "dropref/dr_image.h"
+#include "exr_common.h"
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* EXR names are at most 31 bytes unless the "long names" flag is set, which
+ * allows 255; we set it only when a name needs it, so ordinary files stay
+ * readable by the oldest readers. */
+enum { SHORT_NAME_MAX = 31, LONG_NAME_MAX = 255 };
+
+static const char *const required_attributes[] = {
+    "channels",         "compression",        "dataWindow",
+    "displayWindow",    "lineOrder",          "pixelAspectRatio",
+    "screenWindowCenter", "screenWindowWidth",
+};
+
+static int compare_channel_names(const void *a, const void *b)
+{
+    const dr_exr_channel *const *ca = a;
+    const dr_exr_channel *const *cb = b;
+    return strcmp((*ca)->name, (*cb)->name);
+}
+
+static dr_status check_name(const char *path, const char *kind, size_t index,
+                            const char *name, int *needs_long_names,
+                            dr_error *err)
+{
+    if (!name || !name[0])
+        return dr_error_set(err, DR_ERR_INVALID, "%s: %s %zu has an empty name",
+                            path, kind, index);
+    size_t n = strlen(name);
+    if (n > LONG_NAME_MAX)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: %s %zu name \"%.40s...\" is %zu bytes "
+                            "(EXR allows at most %d)",
+                            path, kind, index, name, n, LONG_NAME_MAX);
+    if (n > SHORT_NAME_MAX)
+        *needs_long_names = 1;
+    return DR_OK;
+}
+
+/* All header attribute names: not empty, not reserved, not repeated. */
+static dr_status check_attributes(const char *path, const dr_exr_desc *d,
+                                  int *needs_long_names, dr_error *err)
+{
+    size_t total = d->string_count + d->double_count + d->int_count;
+    for (size_t i = 0; i < total; i++) {
+        const char *name = i < d->string_count
+                               ? d->strings[i].name
+                               : i < d->string_count + d->double_count
+                                     ? d->doubles[i - d->string_count].name
+                                     : d->ints[i - d->string_count -
+                                               d->double_count].name;
+        if (i < d->string_count && !d->strings[i].value)
+            return dr_error_set(err, DR_ERR_INVALID,
+                                "%s: string attribute \"%s\" has a NULL value",
+                                path, name ? name : "");
+        dr_status s = check_name(path, "attribute", i, name, needs_long_names,
+                                 err);
+        if (s != DR_OK)
+            return s;
+        for (size_t r = 0; r < sizeof required_attributes /
+                                   sizeof required_attributes[0]; r++)
+            if (strcmp(name, required_attributes[r]) == 0)
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "%s: attribute \"%s\" is a required EXR "
+                                    "header attribute the writer sets itself",
+                                    path, name);
+        /* Attribute counts are small (metadata): quadratic is fine. */
+        for (size_t j = 0; j < i; j++) {
+            const char *other =
+                j < d->string_count
+                    ? d->strings[j].name
+                    : j < d->string_count + d->double_count
+                          ? d->doubles[j - d->string_count].name
+                          : d->ints[j - d->string_count - d->double_count].name;
+            if (strcmp(name, other) == 0)
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "%s: attribute \"%s\" is given twice",
+                                    path, name);
+        }
+    }
+    return DR_OK;
+}
+
+static dr_status check_desc(const char *path, const dr_exr_desc *d,
+                            int *needs_long_names, dr_error *err)
+{
+    if (d->width <= 0 || d->height <= 0)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: image size %dx%d (both must be > 0)", path,
+                            d->width, d->height);
+    /* The encoder takes the line stride in bytes as int32; the pixel count
+     * must fit size_t for the caller's arrays to exist at all. */
+    if ((uint64_t)d->width * sizeof(float) > INT32_MAX ||
+        (uint64_t)d->width * (uint64_t)d->height > SIZE_MAX / sizeof(float))
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: image size %dx%d is too large", path, d->width,
+                            d->height);
+    if (d->half != 0 && d->half != 1)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: half = %d (0 = float, 1 = half)", path,
+                            d->half);
+    if (d->compression != DR_EXR_COMPRESSION_ZIP &&
+        d->compression != DR_EXR_COMPRESSION_NONE)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: unknown compression %d", path,
+                            (int)d->compression);
+    if (d->channel_count == 0 || !d->channels)
+        return dr_error_set(err, DR_ERR_INVALID, "%s: no channels to write",
+                            path);
+    if (d->channel_count > INT16_MAX)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: %zu channels (at most %d)", path,
+                            d->channel_count, INT16_MAX);
+    if ((d->string_count && !d->strings) || (d->double_count && !d->doubles) ||
+        (d->int_count && !d->ints))
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: an attribute count is set but its array is "
+                            "NULL", path);
+    for (size_t i = 0; i < d->channel_count; i++) {
+        dr_status s = check_name(path, "channel", i, d->channels[i].name,
+                                 needs_long_names, err);
+        if (s != DR_OK)
+            return s;
+        if (!d->channels[i].data)
+            return dr_error_set(err, DR_ERR_INVALID,
+                                "%s: channel \"%s\" has no data", path,
+                                d->channels[i].name);
+    }
+    return check_attributes(path, d, needs_long_names, err);
+}
+
+/* Header: required attributes, sorted channels, metadata. */
+static exr_result_t define_header(exr_context_t ctxt, const dr_exr_desc *d,
+                                  const dr_exr_channel *const *sorted,
+                                  int needs_long_names)
+{
+    int part = 0;
+    exr_result_t rv = EXR_ERR_SUCCESS;
+    if (needs_long_names)
+        rv = exr_set_longname_support(ctxt, 1);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_add_part(ctxt, NULL, EXR_STORAGE_SCANLINE, &part);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_initialize_required_attr_simple(
+            ctxt, part, d->width, d->height,
+            d->compression == DR_EXR_COMPRESSION_NONE ? EXR_COMPRESSION_NONE
+                                                      : EXR_COMPRESSION_ZIP);
+    for (size_t i = 0; rv == EXR_ERR_SUCCESS && i < d->channel_count; i++)
+        rv = exr_add_channel(ctxt, part, sorted[i]->name,
+                             d->half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT,
+                             EXR_PERCEPTUALLY_LINEAR, 1, 1);
+    for (size_t i = 0; rv == EXR_ERR_SUCCESS && i < d->string_count; i++)
+        rv = exr_attr_set_string(ctxt, part, d->strings[i].name,
+                                 d->strings[i].value);
+    for (size_t i = 0; rv == EXR_ERR_SUCCESS && i < d->double_count; i++)
+        rv = exr_attr_set_double(ctxt, part, d->doubles[i].name,
+                                 d->doubles[i].value);
+    for (size_t i = 0; rv == EXR_ERR_SUCCESS && i < d->int_count; i++)
+        rv = exr_attr_set_int(ctxt, part, d->ints[i].name,
+                              (int32_t)d->ints[i].value);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_write_header(ctxt);
+    return rv;
+}
+
+static const dr_exr_channel *find_channel(const dr_exr_channel *const *sorted,
+                                          size_t count, const char *name)
+{
+    dr_exr_channel key = {name, NULL};
+    const dr_exr_channel *key_ptr = &key;
+    const dr_exr_channel *const *hit =
+        bsearch(&key_ptr, sorted, count, sizeof *sorted, compare_channel_names);
+    return hit ? *hit : NULL;
+}
+
+/* Pixel data, one chunk (1 or 16 scanlines) at a time. The encoder converts
+ * our float input to the stored type (half: round to nearest even). */
+static exr_result_t write_pixels(exr_context_t ctxt, const dr_exr_desc *d,
+                                 const dr_exr_channel *const *sorted)
+{
+    int32_t lines = 0;
+    exr_result_t rv = exr_get_scanlines_per_chunk(ctxt, 0, &lines);
+    if (rv != EXR_ERR_SUCCESS)
+        return rv;
+    if (lines <= 0)
+        return EXR_ERR_INVALID_ARGUMENT;
+    exr_encode_pipeline_t encoder;
+    memset(&encoder, 0, sizeof encoder);
+    int initialized = 0;
+    for (int y = 0; rv == EXR_ERR_SUCCESS && y < d->height; y += lines) {
+        exr_chunk_info_t chunk;
+        rv = exr_write_scanline_chunk_info(ctxt, 0, y, &chunk);
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        rv = initialized ? exr_encoding_update(ctxt, 0, &chunk, &encoder)
+                         : exr_encoding_initialize(ctxt, 0, &chunk, &encoder);
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        initialized = 1;
+        for (int16_t c = 0; c < encoder.channel_count; c++) {
+            exr_coding_channel_info_t *info = &encoder.channels[c];
+            const dr_exr_channel *src =
+                find_channel(sorted, d->channel_count, info->channel_name);
+            if (!src) {
+                rv = EXR_ERR_INVALID_ARGUMENT; /* cannot happen: we named them */
+                break;
+            }
+            info->encode_from_ptr =
+                (const uint8_t *)(src->data + (size_t)chunk.start_y *
+                                                  (size_t)d->width);
+            info->user_pixel_stride = (int32_t)sizeof(float);
+            info->user_line_stride = (int32_t)sizeof(float) * d->width;
+            info->user_bytes_per_element = (int16_t)sizeof(float);
+            info->user_data_type = EXR_PIXEL_FLOAT;
+        }
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_encoding_choose_default_routines(ctxt, 0, &encoder);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_encoding_run(ctxt, 0, &encoder);
+    }
+    if (initialized)
+        exr_encoding_destroy(ctxt, &encoder);
+    return rv;
+}
+
+dr_status dr_exr_write(const char *path, const dr_exr_desc *desc,
+                       dr_error *err)
+{
+    if (!path || !path[0])
+        return dr_error_set(err, DR_ERR_INVALID, "dr_exr_write: empty path");
+    if (!desc)
+        return dr_error_set(err, DR_ERR_INVALID, "%s: no image description",
+                            path);
+    int needs_long_names = 0;
+    dr_status status = check_desc(path, desc, &needs_long_names, err);
+    if (status != DR_OK)
+        return status;
+
+    const dr_exr_channel **sorted = malloc(desc->channel_count * sizeof *sorted);
+    if (!sorted)
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    for (size_t i = 0; i < desc->channel_count; i++)
+        sorted[i] = &desc->channels[i];
+    qsort(sorted, desc->channel_count, sizeof *sorted, compare_channel_names);
+    for (size_t i = 1; i < desc->channel_count; i++)
+        if (strcmp(sorted[i - 1]->name, sorted[i]->name) == 0) {
+            dr_error_set(err, DR_ERR_INVALID,
+                         "%s: channel \"%s\" is given twice", path,
+                         sorted[i]->name);
+            free(sorted);
+            return DR_ERR_INVALID;
+        }
+
+    dr_atomic_file file;
+    status = dr_atomic_begin(path, &file, err);
+    if (status != DR_OK) {
+        free(sorted);
+        return status;
+    }
+    dr_exr_stream stream = {file.fd, ""};
+    exr_context_initializer_t init = dr_exr_stream_initializer(&stream, 1);
+    exr_context_t ctxt = NULL;
+    exr_result_t rv = exr_start_write(&ctxt, file.temp_path,
+                                      EXR_WRITE_FILE_DIRECTLY, &init);
+    const char *step = "starting the OpenEXR writer";
+    if (rv == EXR_ERR_SUCCESS) {
+        step = "writing the EXR header";
+        rv = define_header(ctxt, desc, sorted, needs_long_names);
+    }
+    if (rv == EXR_ERR_SUCCESS) {
+        step = "writing EXR pixels";
+        rv = write_pixels(ctxt, desc, sorted);
+    }
+    if (ctxt) {
+        /* exr_finish writes the chunk offset table: part of a good write. */
+        exr_result_t finish = exr_finish(&ctxt);
+        if (rv == EXR_ERR_SUCCESS && finish != EXR_ERR_SUCCESS) {
+            step = "finishing the EXR file";
+            rv = finish;
+        }
+    }
+    free(sorted);
+    if (rv != EXR_ERR_SUCCESS) {
+        dr_atomic_abort(&file);
+        return dr_exr_fail(err, DR_ERR_BACKEND, &stream, rv, path, step);
+    }
+    return dr_atomic_commit(&file, err);
+}

@@ -1,0 +1,243 @@
+// oiio_bridge.cpp — the only C++ in dropref: PNG previews and reading any
+// image format through OpenImageIO, behind the C interface of dr_image.h.
+// Built as a module that oiio_loader.c opens on first use (oiio_module.h).
+// No exception escapes: every entry point catches them and returns a status.
+#include "dropref/dr_atomic_file.h"
+#include "dropref/dr_image.h"
+#include "oiio_module.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The sRGB transfer functions (IEC 61966-2-1), on doubles.
+double srgb_encode(double v)
+{
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+double srgb_decode(double v)
+{
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+// Inverse of the ITU-R BT.709 camera transfer function (OpenImageIO labels
+// PNM and some video formats "Rec709").
+double rec709_decode(double v)
+{
+    return v < 0.081 ? v / 4.5 : std::pow((v + 0.099) / 1.099, 1.0 / 0.45);
+}
+
+std::string lower(std::string s)
+{
+    for (char &c : s)
+        c = (char)std::tolower((unsigned char)c);
+    return s;
+}
+
+// OpenImageIO keeps a per-thread error string besides the per-object one.
+std::string oiio_message(const std::string &object_error)
+{
+    std::string global = OIIO::geterror();
+    if (!object_error.empty())
+        return object_error;
+    return global.empty() ? std::string("unknown OpenImageIO error") : global;
+}
+
+unsigned char tone_map_8bit(float x, double scale)
+{
+    double v = (double)x * scale;
+    if (!(v > 0.0)) // also NaN
+        return 0;
+    if (v >= 1.0)
+        return 255;
+    return (unsigned char)std::lround(255.0 * srgb_encode(v));
+}
+
+dr_status write_png(const char *path, int width, int height, const float *rgb,
+                    double exposure, dr_error *err)
+{
+    const double scale = std::exp2(exposure);
+    const size_t pixels = (size_t)width * (size_t)height;
+    std::vector<unsigned char> bytes(pixels * 3);
+    for (size_t i = 0; i < pixels * 3; i++)
+        bytes[i] = tone_map_8bit(rgb[i], scale);
+
+    dr_atomic_file file;
+    dr_status status = dr_atomic_begin(path, &file, err);
+    if (status != DR_OK)
+        return status;
+    // "png" by name, not by extension: the temp name ends in ".tmp-XXXXXX".
+    auto out = OIIO::ImageOutput::create("png");
+    if (!out) {
+        dr_atomic_abort(&file);
+        return dr_error_set(err, DR_ERR_BACKEND,
+                            "%s: OpenImageIO has no PNG writer: %s", path,
+                            oiio_message("").c_str());
+    }
+    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    bool ok = out->open(file.temp_path, spec) &&
+              out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    ok = out->close() && ok;
+    if (!ok) {
+        std::string message = oiio_message(out->geterror());
+        dr_atomic_abort(&file);
+        return dr_error_set(err, DR_ERR_IO, "%s: writing the PNG failed: %s",
+                            path, message.c_str());
+    }
+    return dr_atomic_commit(&file, err);
+}
+
+enum class transfer { linear, srgb, rec709, gamma, unsupported };
+
+// The rule documented at dr_image_read_linear() in dr_image.h.
+transfer choose_transfer(const OIIO::ImageSpec &spec, double *gamma)
+{
+    std::string name = lower(spec.get_string_attribute("oiio:ColorSpace"));
+    *gamma = (double)spec.get_float_attribute("oiio:Gamma", 0.0f);
+    if (name.empty()) {
+        bool integer = spec.format.basetype != OIIO::TypeDesc::HALF &&
+                       spec.format.basetype != OIIO::TypeDesc::FLOAT &&
+                       spec.format.basetype != OIIO::TypeDesc::DOUBLE;
+        return integer ? transfer::srgb : transfer::linear;
+    }
+    if (name == "srgb")
+        return transfer::srgb;
+    if (name == "rec709")
+        return transfer::rec709;
+    if (name == "linear" || name == "scene_linear" ||
+        name.compare(0, 4, "lin_") == 0)
+        return transfer::linear;
+    if (name.compare(0, 14, "gammacorrected") == 0) {
+        if (!(*gamma > 0.0))
+            *gamma = std::atof(name.c_str() + 14);
+        return *gamma > 0.0 ? transfer::gamma : transfer::unsupported;
+    }
+    return transfer::unsupported;
+}
+
+dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
+{
+    // Ask for the stored colour values, not alpha-premultiplied ones: we
+    // drop alpha, so premultiplying would darken every translucent texel.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
+    if (!in)
+        return dr_error_set(err, DR_ERR_IO, "%s: cannot read the image: %s",
+                            path, oiio_message("").c_str());
+    const OIIO::ImageSpec &spec = in->spec();
+    const int channels = spec.nchannels;
+    if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 ||
+        channels <= 0)
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: unusable image layout %dx%dx%d with %d "
+                            "channels", path, spec.width, spec.height,
+                            spec.depth, channels);
+    double gamma = 0.0;
+    transfer tf = choose_transfer(spec, &gamma);
+    if (tf == transfer::unsupported)
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: colour space \"%s\" is not one dropref can "
+                            "linearise (sRGB, Rec709, linear, GammaCorrected)", path,
+                            spec.get_string_attribute("oiio:ColorSpace")
+                                .c_str());
+    const size_t pixels = (size_t)spec.width * (size_t)spec.height;
+    if (pixels > SIZE_MAX / sizeof(float) / (size_t)channels)
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: image too large", path);
+    std::vector<float> all(pixels * (size_t)channels);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data()))
+        return dr_error_set(err, DR_ERR_PARSE, "%s: reading pixels failed: %s",
+                            path, oiio_message(in->geterror()).c_str());
+    in->close();
+
+    float *rgb = (float *)std::malloc(pixels * 3 * sizeof(float));
+    if (!rgb)
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    for (size_t p = 0; p < pixels; p++) {
+        const float *src = &all[p * (size_t)channels];
+        for (int c = 0; c < 3; c++) {
+            double v = (double)src[channels >= 3 ? c : 0];
+            if (tf == transfer::srgb)
+                v = srgb_decode(v);
+            else if (tf == transfer::rec709)
+                v = rec709_decode(v);
+            else if (tf == transfer::gamma)
+                v = v > 0.0 ? std::pow(v, gamma) : v;
+            rgb[p * 3 + (size_t)c] = (float)v;
+        }
+    }
+    out->width = spec.width;
+    out->height = spec.height;
+    out->rgb = rgb;
+    return DR_OK;
+}
+
+} // namespace
+
+extern "C" DR_OIIO_EXPORT dr_status dr_oiio_png_write_preview(const char *path, int width,
+                                          int height, const float *rgb,
+                                          double exposure, dr_error *err)
+{
+    if (!path || !path[0])
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "dr_png_write_preview: empty path");
+    if (width <= 0 || height <= 0 || !rgb)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: preview %dx%d%s (size must be > 0, pixels "
+                            "given)", path, width, height,
+                            rgb ? "" : " without pixels");
+    if ((uint64_t)width * (uint64_t)height > SIZE_MAX / 3 / sizeof(float))
+        return dr_error_set(err, DR_ERR_INVALID, "%s: preview %dx%d too large",
+                            path, width, height);
+    if (!std::isfinite(exposure))
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "%s: exposure %g is not finite", path, exposure);
+    try {
+        return write_png(path, width, height, rgb, exposure, err);
+    } catch (const std::bad_alloc &) {
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    } catch (const std::exception &e) {
+        return dr_error_set(err, DR_ERR_BACKEND, "%s: OpenImageIO: %s", path,
+                            e.what());
+    } catch (...) {
+        return dr_error_set(err, DR_ERR_BACKEND,
+                            "%s: OpenImageIO threw an unknown exception", path);
+    }
+}
+
+extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
+                                          dr_float_image *out, dr_error *err)
+{
+    if (!out)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "dr_image_read_linear: out is NULL");
+    out->width = 0;
+    out->height = 0;
+    out->rgb = nullptr;
+    if (!path || !path[0])
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "dr_image_read_linear: empty path");
+    try {
+        return read_linear(path, out, err);
+    } catch (const std::bad_alloc &) {
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    } catch (const std::exception &e) {
+        return dr_error_set(err, DR_ERR_BACKEND, "%s: OpenImageIO: %s", path,
+                            e.what());
+    } catch (...) {
+        return dr_error_set(err, DR_ERR_BACKEND,
+                            "%s: OpenImageIO threw an unknown exception", path);
+    }
+}

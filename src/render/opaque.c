@@ -1,0 +1,23 @@
+/* opaque.c — docs/model.md §9 "opaque shading". */
+#include "opaque.h"
+
+#include "rgb.h"
+
+static const double pi = 3.14159265358979323846264338327950;
+
+dr_rgb opaque_shade(const dr_light *light, const render_env *env, dr_rgb albedo,
+                    dr_vec3 normal, dr_vec3 view_dir)
+{
+    double facing = normal.x * view_dir.x + normal.y * view_dir.y + normal.z * view_dir.z;
+    if (facing > 0.0) { /* the tracer's normal follows the winding: face the eye */
+        normal.x = -normal.x;
+        normal.y = -normal.y;
+        normal.z = -normal.z;
+    }
+    double lambert = -(light->direction.x * normal.x + light->direction.y * normal.y +
+                       light->direction.z * normal.z);
+    if (lambert < 0.0)
+        lambert = 0.0;
+    dr_rgb irradiance = rgb_add(rgb_scale(light->intensity, lambert / pi), render_env_eval(env, normal));
+    return rgb_mul(albedo, irradiance);
+}

@@ -1,0 +1,13 @@
+/* opaque.h — opaque surfaces and the background (docs/model.md §9). */
+#ifndef DROPREF_RENDER_OPAQUE_H
+#define DROPREF_RENDER_OPAQUE_H
+
+#include "dropref/dr_scene.h"
+#include "environment.h"
+
+/* Lambert lit by the directional light plus env(N) as ambient:
+ * ρ (E max(0, −(L, N))/π + env(N)), N turned to face the viewer. */
+dr_rgb opaque_shade(const dr_light *light, const render_env *env, dr_rgb albedo,
+                    dr_vec3 normal, dr_vec3 view_dir);
+
+#endif

@@ -1,0 +1,124 @@
+/* result.c — dr_render_result: channels, metadata, EXR and PNG output. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "dropref/dr_image.h"
+#include "result.h"
+
+static char *copy_string(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *c = malloc(n);
+    if (c)
+        memcpy(c, s, n);
+    return c;
+}
+
+float *result_add_channel(dr_render_result *r, const char *name)
+{
+    if (r->channel_count == RESULT_MAX_CHANNELS)
+        return NULL; /* defensive: the renderer adds a fixed set */
+    size_t pixels = (size_t)r->width * (size_t)r->height;
+    float *data = calloc(pixels, sizeof *data);
+    char *copy = copy_string(name);
+    if (!data || !copy) {
+        free(data);
+        free(copy);
+        return NULL;
+    }
+    r->names[r->channel_count] = copy;
+    r->data[r->channel_count] = data;
+    r->channel_count++;
+    r->stats.image_bytes += pixels * sizeof *data;
+    return data;
+}
+
+int result_add_attr(dr_render_result *r, const char *name, const char *value)
+{
+    if (r->attr_count == RESULT_MAX_ATTRS)
+        return 0;
+    char *n = copy_string(name), *v = copy_string(value);
+    if (!n || !v) {
+        free(n);
+        free(v);
+        return 0;
+    }
+    r->attr_names[r->attr_count] = n;
+    r->attr_values[r->attr_count] = v;
+    r->attr_count++;
+    return 1;
+}
+
+void dr_render_result_destroy(dr_render_result *r)
+{
+    if (!r)
+        return;
+    for (size_t i = 0; i < r->channel_count; i++) {
+        free(r->names[i]);
+        free(r->data[i]);
+    }
+    for (size_t i = 0; i < r->attr_count; i++) {
+        free(r->attr_names[i]);
+        free(r->attr_values[i]);
+    }
+    free(r);
+}
+
+int dr_render_result_width(const dr_render_result *r) { return r->width; }
+int dr_render_result_height(const dr_render_result *r) { return r->height; }
+size_t dr_render_result_channel_count(const dr_render_result *r) { return r->channel_count; }
+
+const char *dr_render_result_channel_name(const dr_render_result *r, size_t index)
+{
+    return index < r->channel_count ? r->names[index] : NULL;
+}
+
+const float *dr_render_result_channel(const dr_render_result *r, const char *name)
+{
+    for (size_t i = 0; i < r->channel_count; i++)
+        if (strcmp(r->names[i], name) == 0)
+            return r->data[i];
+    return NULL;
+}
+
+void dr_render_result_stats(const dr_render_result *r, dr_render_stats *stats) { *stats = r->stats; }
+
+dr_status dr_render_write_exr(const dr_render_result *r, const char *path, int half, dr_error *err)
+{
+    dr_exr_channel channels[RESULT_MAX_CHANNELS];
+    dr_exr_string_attr attrs[RESULT_MAX_ATTRS];
+    for (size_t i = 0; i < r->channel_count; i++) {
+        channels[i].name = r->names[i];
+        channels[i].data = r->data[i];
+    }
+    for (size_t i = 0; i < r->attr_count; i++) {
+        attrs[i].name = r->attr_names[i];
+        attrs[i].value = r->attr_values[i];
+    }
+    dr_exr_desc desc = {0};
+    desc.width = r->width;
+    desc.height = r->height;
+    desc.half = half;
+    desc.channels = channels;
+    desc.channel_count = r->channel_count;
+    desc.strings = attrs;
+    desc.string_count = r->attr_count;
+    return dr_exr_write(path, &desc, err);
+}
+
+dr_status dr_render_write_preview(const dr_render_result *r, const char *path, double exposure,
+                                  dr_error *err)
+{
+    const float *c[3] = {dr_render_result_channel(r, "R"), dr_render_result_channel(r, "G"),
+                         dr_render_result_channel(r, "B")};
+    size_t pixels = (size_t)r->width * (size_t)r->height;
+    float *rgb = malloc(pixels * 3 * sizeof *rgb);
+    if (!rgb)
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the preview", path);
+    for (size_t p = 0; p < pixels; p++)
+        for (int k = 0; k < 3; k++)
+            rgb[3 * p + k] = c[k][p];
+    dr_status st = dr_png_write_preview(path, r->width, r->height, rgb, exposure, err);
+    free(rgb);
+    return st;
+}

@@ -1,0 +1,26 @@
+/* result.h — the channels a render produces (internal layout of
+ * dr_render_result). */
+#ifndef DROPREF_RENDER_RESULT_H
+#define DROPREF_RENDER_RESULT_H
+
+#include "dropref/dr_render.h"
+
+enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
+
+struct dr_render_result {
+    int width, height;
+    size_t channel_count;
+    char *names[RESULT_MAX_CHANNELS];
+    float *data[RESULT_MAX_CHANNELS];
+    size_t attr_count;
+    char *attr_names[RESULT_MAX_ATTRS];
+    char *attr_values[RESULT_MAX_ATTRS];
+    dr_render_stats stats;
+};
+
+/* Adds a zeroed channel; returns its data or NULL on allocation failure. */
+float *result_add_channel(dr_render_result *r, const char *name);
+/* Adds a string attribute (copied); returns 0 on allocation failure. */
+int result_add_attr(dr_render_result *r, const char *name, const char *value);
+
+#endif

@@ -1,0 +1,120 @@
+/* droplets.c — the "droplets" section: an inline array, a file (CSV or
+ * float32 records) or the splash generator. Every source checks the count
+ * against the limits before it allocates. */
+#include "scene_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int sc_droplet_valid(const dr_droplet *d)
+{
+    return isfinite(d->center.x) && isfinite(d->center.y) && isfinite(d->center.z) &&
+           isfinite(d->radius) && d->radius > 0.0;
+}
+
+static dr_status reserve_droplets(sc_ctx *ctx, const sc_path *path, size_t n)
+{
+    if (n == 0)
+        return sc_fail(ctx, DR_ERR_INVALID, path, "must hold at least one droplet");
+    if (n > ctx->max_droplets)
+        return sc_fail(ctx, DR_ERR_NOMEM, path,
+                       "%zu droplets exceed the limit of %zu (dr_scene_load_desc.max_droplets)",
+                       n, ctx->max_droplets);
+    return sc_reserve(ctx, path, n, sizeof(dr_droplet), "droplets");
+}
+
+static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                              dr_droplet **out, size_t *count)
+{
+    size_t n = json_array_size(v);
+    dr_status s = reserve_droplets(ctx, path, n);
+    if (s)
+        return s;
+    dr_droplet *d = malloc(n * sizeof *d);
+    if (!d)
+        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
+    for (size_t i = 0; i < n; i++) {
+        const json_t *e = json_array_get(v, i);
+        sc_path pi = sc_path_index(path, i);
+        if (!json_is_array(e) || json_array_size(e) != 4) {
+            free(d);
+            return sc_fail(ctx, DR_ERR_INVALID, &pi, "must be an array [x, y, z, r]");
+        }
+        double t[4];
+        for (size_t k = 0; k < 4; k++) {
+            sc_path pk = sc_path_index(&pi, k);
+            if ((s = sc_number(ctx, json_array_get(e, k), &pk, &t[k]))) {
+                free(d);
+                return s;
+            }
+        }
+        if (!(t[3] > 0.0)) {
+            sc_path pr = sc_path_index(&pi, 3);
+            s = sc_check_gt(ctx, &pr, t[3], 0.0);
+            free(d);
+            return s;
+        }
+        d[i].center.x = t[0];
+        d[i].center.y = t[1];
+        d[i].center.z = t[2];
+        d[i].radius = t[3];
+    }
+    *out = d;
+    *count = n;
+    return DR_OK;
+}
+
+dr_status sc_reserve_droplets(sc_ctx *ctx, const sc_path *path, size_t n)
+{
+    return reserve_droplets(ctx, path, n);
+}
+
+static dr_status parse_file(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                            dr_droplet **out, size_t *count)
+{
+    static const char *const keys[] = {"file", "format", NULL};
+    static const char *const formats[] = {"csv", "f32", NULL};
+    dr_status s = sc_check_keys(ctx, v, path, keys);
+    const char *rel = NULL;
+    int format = -1;
+    if (s || (s = sc_string_member(ctx, v, path, "file", 1, &rel)) ||
+        (s = sc_enum_member(ctx, v, path, "format", 0, formats, &format)))
+        return s;
+    sc_path pf = sc_path_key(path, "file");
+    if (format < 0) {
+        const char *dot = strrchr(rel, '.');
+        if (dot && strcmp(dot, ".csv") == 0)
+            format = 0;
+        else
+            return sc_fail(ctx, DR_ERR_INVALID, &pf,
+                           "cannot tell the format of \"%s\": name it .csv or set "
+                           "\"format\": \"csv\" or \"f32\"",
+                           rel);
+    }
+    char *full = NULL;
+    if ((s = sc_resolve_file(ctx, &pf, rel, &full)))
+        return s;
+    s = format == 0 ? sc_droplets_csv(ctx, &pf, full, out, count)
+                    : sc_droplets_f32(ctx, &pf, full, out, count);
+    free(full);
+    return s;
+}
+
+dr_status sc_parse_droplets(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                            dr_droplet **out, size_t *count)
+{
+    *out = NULL;
+    *count = 0;
+    if (json_is_array(v))
+        return parse_inline(ctx, v, path, out, count);
+    if (json_is_object(v)) {
+        if (json_object_get(v, "file"))
+            return parse_file(ctx, v, path, out, count);
+        if (json_object_get(v, "generator"))
+            return sc_droplets_splash(ctx, v, path, out, count);
+    }
+    return sc_fail(ctx, DR_ERR_INVALID, path,
+                   "must be an array of [x, y, z, r], {\"file\": ...} or {\"generator\": "
+                   "\"splash\", ...}");
+}

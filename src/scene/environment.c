@@ -1,0 +1,163 @@
+/* environment.c — the "environment" section (image paths are resolved and
+ * checked here; the images themselves are read by the io layer) and the
+ * procedural sky's radiance. */
+#include "scene_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const face_keys[DR_CUBE_FACE_COUNT] = {"px", "nx", "py", "ny", "pz", "nz"};
+
+void sc_environment_free(dr_environment *env)
+{
+    for (int i = 0; i < DR_CUBE_FACE_COUNT; i++) {
+        free((void *)(uintptr_t)env->faces[i]);
+        env->faces[i] = NULL;
+    }
+    free((void *)(uintptr_t)env->path);
+    env->path = NULL;
+}
+
+static dr_status parse_sun(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_sky *sky)
+{
+    static const char *const keys[] = {"direction", "angular_radius_degrees", "radiance",
+                                       NULL};
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    sky->has_sun = 1;
+    sky->sun_angular_radius_degrees = 0.265; /* the real sun */
+    if ((s = sc_vec3_member(ctx, v, path, "direction", 1, &sky->sun_direction, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "angular_radius_degrees", 0,
+                              &sky->sun_angular_radius_degrees, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "radiance", 1, &sky->sun_radiance, NULL)))
+        return s;
+    sc_path pd = sc_path_key(path, "direction"),
+            pa = sc_path_key(path, "angular_radius_degrees"),
+            pr = sc_path_key(path, "radiance");
+    if ((s = sc_normalize(ctx, &pd, &sky->sun_direction)) ||
+        (s = sc_check_range_open(ctx, &pa, sky->sun_angular_radius_degrees, 0.0, 90.0)) ||
+        (s = sc_check_rgb_ge0(ctx, &pr, sky->sun_radiance)))
+        return s;
+    return DR_OK;
+}
+
+static dr_status parse_sky(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_sky *sky)
+{
+    dr_status s;
+    if ((s = sc_rgb_member(ctx, v, path, "zenith", 1, &sky->zenith, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "horizon", 1, &sky->horizon, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "ground", 1, &sky->ground, NULL)))
+        return s;
+    sc_path pz = sc_path_key(path, "zenith"), ph = sc_path_key(path, "horizon"),
+            pg = sc_path_key(path, "ground");
+    if ((s = sc_check_rgb_ge0(ctx, &pz, sky->zenith)) ||
+        (s = sc_check_rgb_ge0(ctx, &ph, sky->horizon)) ||
+        (s = sc_check_rgb_ge0(ctx, &pg, sky->ground)))
+        return s;
+    const json_t *sun = json_object_get(v, "sun");
+    if (sun) {
+        sc_path ps = sc_path_key(path, "sun");
+        return parse_sun(ctx, sun, &ps, sky);
+    }
+    return DR_OK;
+}
+
+static dr_status parse_faces(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                             dr_environment *env)
+{
+    const json_t *faces;
+    dr_status s = sc_member(ctx, v, path, "faces", 1, &faces);
+    if (s)
+        return s;
+    sc_path pf = sc_path_key(path, "faces");
+    static const char *const keys[] = {"px", "nx", "py", "ny", "pz", "nz", NULL};
+    if ((s = sc_expect_object(ctx, faces, &pf)) || (s = sc_check_keys(ctx, faces, &pf, keys)))
+        return s;
+    for (int i = 0; i < DR_CUBE_FACE_COUNT; i++) {
+        const char *rel = NULL;
+        if ((s = sc_string_member(ctx, faces, &pf, face_keys[i], 1, &rel)))
+            return s;
+        sc_path pi = sc_path_key(&pf, face_keys[i]);
+        char *full = NULL;
+        if ((s = sc_resolve_file(ctx, &pi, rel, &full)))
+            return s;
+        env->faces[i] = full;
+    }
+    return DR_OK;
+}
+
+dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                               dr_environment *out)
+{
+    static const char *const types[] = {"constant", "cubemap", "latlong", "sky", NULL};
+    static const char *const keys_constant[] = {"type", "color", NULL};
+    static const char *const keys_cubemap[] = {"type", "faces", NULL};
+    static const char *const keys_latlong[] = {"type", "path", NULL};
+    static const char *const keys_sky[] = {"type", "zenith", "horizon", "ground", "sun", NULL};
+    static const char *const *const keys_of[] = {keys_constant, keys_cubemap, keys_latlong,
+                                                 keys_sky};
+    memset(out, 0, sizeof *out);
+    dr_status s = sc_expect_object(ctx, v, path);
+    int type = 0;
+    if (!s)
+        s = sc_enum_member(ctx, v, path, "type", 1, types, &type);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys_of[type]);
+    if (s)
+        return s;
+    out->type = (dr_environment_type)type;
+    switch (out->type) {
+    case DR_ENVIRONMENT_CONSTANT: {
+        if ((s = sc_rgb_member(ctx, v, path, "color", 1, &out->color, NULL)))
+            return s;
+        sc_path pc = sc_path_key(path, "color");
+        return sc_check_rgb_ge0(ctx, &pc, out->color);
+    }
+    case DR_ENVIRONMENT_CUBEMAP:
+        s = parse_faces(ctx, v, path, out);
+        break;
+    case DR_ENVIRONMENT_LATLONG: {
+        const char *rel = NULL;
+        if ((s = sc_string_member(ctx, v, path, "path", 1, &rel)))
+            return s;
+        sc_path pp = sc_path_key(path, "path");
+        char *full = NULL;
+        s = sc_resolve_file(ctx, &pp, rel, &full);
+        out->path = full;
+        break;
+    }
+    case DR_ENVIRONMENT_SKY:
+        return parse_sky(ctx, v, path, &out->sky);
+    }
+    if (s)
+        sc_environment_free(out);
+    return s;
+}
+
+dr_rgb dr_sky_radiance(const dr_sky *sky, dr_vec3 dir)
+{
+    dr_rgb c;
+    if (dir.y >= 0.0) {
+        double t = sqrt(dir.y > 1.0 ? 1.0 : dir.y);
+        c.r = sky->horizon.r + (sky->zenith.r - sky->horizon.r) * t;
+        c.g = sky->horizon.g + (sky->zenith.g - sky->horizon.g) * t;
+        c.b = sky->horizon.b + (sky->zenith.b - sky->horizon.b) * t;
+    } else {
+        c = sky->ground;
+    }
+    if (sky->has_sun) {
+        const double pi = 3.14159265358979323846;
+        double cos_sun = dir.x * sky->sun_direction.x + dir.y * sky->sun_direction.y +
+                         dir.z * sky->sun_direction.z;
+        if (cos_sun >= cos(sky->sun_angular_radius_degrees * pi / 180.0)) {
+            c.r += sky->sun_radiance.r;
+            c.g += sky->sun_radiance.g;
+            c.b += sky->sun_radiance.b;
+        }
+    }
+    return c;
+}

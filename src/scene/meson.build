@@ -1,0 +1,23 @@
+# The scene layer: JSON scene files (jansson), droplet sources, built-in and
+# imported meshes (assimp), the camera's exact GL matrices.
+jansson_dep = dependency('jansson')
+assimp_dep = dependency('assimp')
+scene_lib = static_library('dropref_scene',
+  'camera.c',
+  'json_read.c',
+  'parse_settings.c',
+  'environment.c',
+  'objects.c',
+  'mesh_gen.c',
+  'mesh_import.c',
+  'droplets.c',
+  'droplet_files.c',
+  'splash.c',
+  'hash.c',
+  'scene.c',
+  'demo.c',
+  include_directories : inc,
+  dependencies : [jansson_dep, assimp_dep, libm],
+  link_with : base_lib)
+scene_dep = declare_dependency(link_with : [scene_lib, base_lib],
+  include_directories : inc, dependencies : [jansson_dep, assimp_dep, libm])

@@ -1,0 +1,206 @@
+/* parse_settings.c — the small sections of a scene: camera, liquid, light,
+ * effects and render settings. Defaults are those of docs/scene.md. */
+#include "scene_internal.h"
+
+#include <string.h>
+
+dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                          uint32_t layers, dr_camera *out)
+{
+    static const char *const keys[] = {"type", "position", "look_at", "up", "fov_y_degrees",
+                                       "ortho_height", "near", "far", "width", "height",
+                                       NULL};
+    static const char *const types[] = {"perspective", "orthographic", NULL};
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    dr_camera c;
+    memset(&c, 0, sizeof c);
+    c.up.y = 1.0;
+    c.near_plane = 0.01;
+    c.far_plane = 1000.0;
+    int type = 0;
+    long long w = 0, h = 0;
+    if ((s = sc_enum_member(ctx, v, path, "type", 1, types, &type)) ||
+        (s = sc_vec3_member(ctx, v, path, "position", 1, &c.position, NULL)) ||
+        (s = sc_vec3_member(ctx, v, path, "look_at", 1, &c.look_at, NULL)) ||
+        (s = sc_vec3_member(ctx, v, path, "up", 0, &c.up, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "near", 0, &c.near_plane, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "far", 0, &c.far_plane, NULL)) ||
+        (s = sc_int_member(ctx, v, path, "width", 1, 1, 65536, &w, NULL)) ||
+        (s = sc_int_member(ctx, v, path, "height", 1, 1, 65536, &h, NULL)))
+        return s;
+    c.type = type == 0 ? DR_CAMERA_PERSPECTIVE : DR_CAMERA_ORTHOGRAPHIC;
+    c.width = (uint32_t)w;
+    c.height = (uint32_t)h;
+
+    /* Only the key of the chosen projection is allowed: a stray one would be
+     * silently ignored otherwise. */
+    const char *own = type == 0 ? "fov_y_degrees" : "ortho_height";
+    const char *other = type == 0 ? "ortho_height" : "fov_y_degrees";
+    if (json_object_get(v, other)) {
+        sc_path p = sc_path_key(path, other);
+        return sc_fail(ctx, DR_ERR_INVALID, &p, "not allowed for a %s camera", types[type]);
+    }
+    double value = 0.0;
+    if ((s = sc_number_member(ctx, v, path, own, 1, &value, NULL)))
+        return s;
+    sc_path pown = sc_path_key(path, own);
+    if (type == 0) {
+        if ((s = sc_check_range_open(ctx, &pown, value, 0.0, 180.0)))
+            return s;
+        c.fov_y_degrees = value;
+    } else {
+        if ((s = sc_check_gt(ctx, &pown, value, 0.0)))
+            return s;
+        c.ortho_height = value;
+    }
+    sc_path pn = sc_path_key(path, "near"), pf = sc_path_key(path, "far");
+    if ((s = sc_check_gt(ctx, &pn, c.near_plane, 0.0)) ||
+        (s = sc_check_gt(ctx, &pf, c.far_plane, c.near_plane)))
+        return s;
+
+    uint64_t fragments = (uint64_t)c.width * (uint64_t)c.height * (uint64_t)layers;
+    if (fragments > ctx->max_pixel_layers)
+        return sc_fail(ctx, DR_ERR_NOMEM, path,
+                       "width * height * render.layers = %u * %u * %u = %llu exceeds the "
+                       "limit of %llu (dr_scene_load_desc.max_pixel_layers)",
+                       c.width, c.height, layers, (unsigned long long)fragments,
+                       (unsigned long long)ctx->max_pixel_layers);
+
+    dr_error cam_err;
+    if (dr_camera_validate(&c, &cam_err) != DR_OK) {
+        const char *why = cam_err.message;
+        if (strncmp(why, "camera: ", 8) == 0) /* the path already says so */
+            why += 8;
+        return sc_fail(ctx, DR_ERR_INVALID, path, "%s", why);
+    }
+    *out = c;
+    return DR_OK;
+}
+
+dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_liquid *out)
+{
+    static const char *const keys[] = {"n", "absorption", "diffuse", "roughness",
+                                       "specular_weight", NULL};
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    dr_liquid l;
+    memset(&l, 0, sizeof l);
+    l.roughness = 0.1;
+    l.specular_weight = 1.0;
+    if ((s = sc_number_member(ctx, v, path, "n", 1, &l.n, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "absorption", 0, &l.absorption, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "diffuse", 0, &l.diffuse, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "roughness", 0, &l.roughness, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "specular_weight", 0, &l.specular_weight, NULL)))
+        return s;
+    sc_path pn = sc_path_key(path, "n"), pa = sc_path_key(path, "absorption"),
+            pd = sc_path_key(path, "diffuse"), pr = sc_path_key(path, "roughness"),
+            ps = sc_path_key(path, "specular_weight");
+    if ((s = sc_check_ge(ctx, &pn, l.n, 1.0)) ||
+        (s = sc_check_rgb_ge0(ctx, &pa, l.absorption)) ||
+        (s = sc_check_rgb_unit(ctx, &pd, l.diffuse)) ||
+        (s = sc_check_gt(ctx, &pr, l.roughness, 0.0)) ||
+        (s = sc_check_ge(ctx, &ps, l.specular_weight, 0.0)))
+        return s;
+    *out = l;
+    return DR_OK;
+}
+
+dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_light *out)
+{
+    static const char *const keys[] = {"direction", "intensity", NULL};
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    dr_light l;
+    memset(&l, 0, sizeof l);
+    if ((s = sc_vec3_member(ctx, v, path, "direction", 1, &l.direction, NULL)) ||
+        (s = sc_rgb_member(ctx, v, path, "intensity", 1, &l.intensity, NULL)))
+        return s;
+    sc_path pd = sc_path_key(path, "direction"), pi = sc_path_key(path, "intensity");
+    if ((s = sc_normalize(ctx, &pd, &l.direction)) ||
+        (s = sc_check_rgb_ge0(ctx, &pi, l.intensity)))
+        return s;
+    *out = l;
+    return DR_OK;
+}
+
+dr_status sc_parse_effects(sc_ctx *ctx, const json_t *v, const sc_path *path, uint32_t *out)
+{
+    /* Same order as the dr_effect bits. */
+    static const char *const keys[] = {"front_diffuse", "front_specular", "back_diffuse",
+                                       "back_specular", "light_refraction", "fresnel",
+                                       "absorption", "env_reflection", "env_refraction",
+                                       NULL};
+    uint32_t mask = DR_EFFECT_ALL;
+    if (!v) {
+        *out = mask;
+        return DR_OK;
+    }
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    for (uint32_t i = 0; keys[i]; i++) {
+        int on = 1;
+        if ((s = sc_bool_member(ctx, v, path, keys[i], &on)))
+            return s;
+        if (!on)
+            mask &= ~(1u << i);
+    }
+    *out = mask;
+    return DR_OK;
+}
+
+dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                          dr_render_settings *out)
+{
+    static const char *const keys[] = {"spp", "seed", "layers", "lod_dp", "silhouette",
+                                       "hemisphere_pole", NULL};
+    static const char *const silhouettes[] = {"exact", "hemisphere", NULL};
+    static const char *const poles[] = {"eye", "view_axis", NULL};
+    dr_render_settings r;
+    memset(&r, 0, sizeof r);
+    r.spp = 4;
+    r.layers = 4;
+    r.lod_dp = 0.5;
+    r.silhouette = DR_SCENE_SILHOUETTE_EXACT;
+    r.hemisphere_pole = DR_SCENE_POLE_EYE;
+    if (!v) {
+        *out = r;
+        return DR_OK;
+    }
+    dr_status s = sc_expect_object(ctx, v, path);
+    if (!s)
+        s = sc_check_keys(ctx, v, path, keys);
+    if (s)
+        return s;
+    long long spp = r.spp, layers = r.layers;
+    int sil = 0, pole = 0;
+    if ((s = sc_int_member(ctx, v, path, "spp", 0, 1, 1 << 20, &spp, NULL)) ||
+        (s = sc_u64_member(ctx, v, path, "seed", &r.seed)) ||
+        (s = sc_int_member(ctx, v, path, "layers", 0, 1, 256, &layers, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "lod_dp", 0, &r.lod_dp, NULL)) ||
+        (s = sc_enum_member(ctx, v, path, "silhouette", 0, silhouettes, &sil)) ||
+        (s = sc_enum_member(ctx, v, path, "hemisphere_pole", 0, poles, &pole)))
+        return s;
+    sc_path pl = sc_path_key(path, "lod_dp");
+    if ((s = sc_check_gt(ctx, &pl, r.lod_dp, 0.0)))
+        return s;
+    r.spp = (uint32_t)spp;
+    r.layers = (uint32_t)layers;
+    r.silhouette = sil ? DR_SCENE_SILHOUETTE_HEMISPHERE : DR_SCENE_SILHOUETTE_EXACT;
+    r.hemisphere_pole = pole ? DR_SCENE_POLE_VIEW_AXIS : DR_SCENE_POLE_EYE;
+    *out = r;
+    return DR_OK;
+}

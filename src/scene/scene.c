@@ -1,0 +1,249 @@
+/* scene.c — dr_scene_load / dr_scene_from_string: parse the JSON text with
+ * jansson (duplicate keys rejected), check the format version, build every
+ * section, then fill dr_scene_data and the hash. */
+#include "scene_internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+struct dr_scene {
+    dr_scene_data data;
+    char *name;
+    char *base_dir;
+    dr_object *objects;
+    dr_droplet *droplets;
+};
+
+static char *dup_string(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}
+
+void dr_scene_destroy(dr_scene *scene)
+{
+    if (!scene)
+        return;
+    sc_environment_free(&scene->data.environment);
+    sc_objects_free(scene->objects, scene->data.object_count);
+    free(scene->droplets);
+    free(scene->name);
+    free(scene->base_dir);
+    free(scene);
+}
+
+const dr_scene_data *dr_scene_get(const dr_scene *scene)
+{
+    return scene ? &scene->data : NULL;
+}
+
+static dr_status check_format(sc_ctx *ctx, const json_t *root, const sc_path *root_path)
+{
+    const char *format = NULL;
+    dr_status s = sc_string_member(ctx, root, root_path, "format", 1, &format);
+    if (s)
+        return s;
+    if (strcmp(format, DR_SCENE_FORMAT) == 0)
+        return DR_OK;
+    sc_path p = sc_path_key(root_path, "format");
+    int other_version = strncmp(format, "dropref-scene/", 14) == 0;
+    return sc_fail(ctx, other_version ? DR_ERR_UNSUPPORTED : DR_ERR_INVALID, &p,
+                   "unsupported format \"%s\" (this reader knows \"%s\")", format,
+                   DR_SCENE_FORMAT);
+}
+
+static uint64_t hash_scene(const char *text, size_t len, const dr_scene *sc)
+{
+    uint64_t h = sc_fnv1a(SC_FNV1A_OFFSET, text, len);
+    for (size_t i = 0; i < sc->data.droplet_count; i++) {
+        const dr_droplet *d = &sc->droplets[i];
+        h = sc_fnv1a_double(h, d->center.x);
+        h = sc_fnv1a_double(h, d->center.y);
+        h = sc_fnv1a_double(h, d->center.z);
+        h = sc_fnv1a_double(h, d->radius);
+    }
+    for (size_t k = 0; k < sc->data.object_count; k++) {
+        const dr_mesh *m = &sc->objects[k].mesh;
+        for (size_t i = 0; i < 3 * m->vertex_count; i++)
+            h = sc_fnv1a_float(h, m->positions[i]);
+        for (size_t i = 0; i < 3 * m->triangle_count; i++)
+            h = sc_fnv1a_u32(h, m->indices[i]);
+    }
+    return h;
+}
+
+static void droplet_bounds(dr_scene_data *d)
+{
+    dr_vec3 lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY};
+    double rmax = 0.0;
+    for (size_t i = 0; i < d->droplet_count; i++) {
+        const dr_droplet *p = &d->droplets[i];
+        double r = p->radius;
+        lo.x = fmin(lo.x, p->center.x - r);
+        lo.y = fmin(lo.y, p->center.y - r);
+        lo.z = fmin(lo.z, p->center.z - r);
+        hi.x = fmax(hi.x, p->center.x + r);
+        hi.y = fmax(hi.y, p->center.y + r);
+        hi.z = fmax(hi.z, p->center.z + r);
+        rmax = fmax(rmax, r);
+    }
+    d->droplet_bounds_min = lo;
+    d->droplet_bounds_max = hi;
+    d->droplet_radius_max = rmax;
+}
+
+static dr_status build_sections(sc_ctx *ctx, const json_t *root, dr_scene *sc)
+{
+    static const char *const keys[] = {"format", "camera", "liquid", "light", "environment",
+                                       "objects", "droplets", "effects", "render", NULL};
+    sc_path root_path = sc_path_root();
+    dr_status s;
+    if ((s = sc_expect_object(ctx, root, &root_path)) ||
+        (s = check_format(ctx, root, &root_path)) ||
+        (s = sc_check_keys(ctx, root, &root_path, keys)))
+        return s;
+    dr_scene_data *d = &sc->data;
+    const json_t *camera, *liquid, *light, *env, *droplets;
+    if ((s = sc_member(ctx, root, &root_path, "camera", 1, &camera)) ||
+        (s = sc_member(ctx, root, &root_path, "liquid", 1, &liquid)) ||
+        (s = sc_member(ctx, root, &root_path, "light", 1, &light)) ||
+        (s = sc_member(ctx, root, &root_path, "environment", 1, &env)) ||
+        (s = sc_member(ctx, root, &root_path, "droplets", 1, &droplets)))
+        return s;
+    sc_path pr = sc_path_key(&root_path, "render"), pc = sc_path_key(&root_path, "camera"),
+            pl = sc_path_key(&root_path, "liquid"), plt = sc_path_key(&root_path, "light"),
+            pe = sc_path_key(&root_path, "environment"),
+            po = sc_path_key(&root_path, "objects"),
+            pd = sc_path_key(&root_path, "droplets"),
+            pf = sc_path_key(&root_path, "effects");
+    /* render first: the camera's size check needs the layer count. */
+    if ((s = sc_parse_render(ctx, json_object_get(root, "render"), &pr, &d->render)) ||
+        (s = sc_parse_camera(ctx, camera, &pc, d->render.layers, &d->camera)) ||
+        (s = sc_parse_liquid(ctx, liquid, &pl, &d->liquid)) ||
+        (s = sc_parse_light(ctx, light, &plt, &d->light)) ||
+        (s = sc_parse_effects(ctx, json_object_get(root, "effects"), &pf, &d->effects)) ||
+        (s = sc_parse_environment(ctx, env, &pe, &d->environment)))
+        return s;
+    size_t object_count = 0;
+    if ((s = sc_parse_objects(ctx, json_object_get(root, "objects"), &po, &sc->objects,
+                              &object_count)))
+        return s;
+    d->object_count = object_count;
+    d->objects = sc->objects;
+    size_t droplet_count = 0;
+    if ((s = sc_parse_droplets(ctx, droplets, &pd, &sc->droplets, &droplet_count)))
+        return s;
+    d->droplet_count = droplet_count;
+    d->droplets = sc->droplets;
+    return DR_OK;
+}
+
+static dr_status build(const char *text, size_t len, const char *name, const char *base_dir,
+                       const dr_scene_load_desc *desc, dr_scene **out, dr_error *err)
+{
+    sc_ctx ctx;
+    memset(&ctx, 0, sizeof ctx);
+    ctx.file = name;
+    ctx.base_dir = base_dir;
+    ctx.err = err;
+    ctx.max_droplets = desc && desc->max_droplets ? desc->max_droplets
+                                                   : DR_SCENE_DEFAULT_MAX_DROPLETS;
+    ctx.max_memory_bytes = desc && desc->max_memory_bytes ? desc->max_memory_bytes
+                                                           : DR_SCENE_DEFAULT_MAX_MEMORY;
+    ctx.max_pixel_layers = desc && desc->max_pixel_layers ? desc->max_pixel_layers
+                                                           : DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS;
+
+    json_error_t jerr;
+    json_t *root = json_loadb(text, len, JSON_REJECT_DUPLICATES, &jerr);
+    if (!root)
+        return dr_error_set(err, DR_ERR_PARSE, "%s:%d:%d: %s", name, jerr.line, jerr.column,
+                            jerr.text);
+    dr_scene *sc = calloc(1, sizeof *sc);
+    dr_status s = DR_OK;
+    if (!sc || !(sc->name = dup_string(name)) || !(sc->base_dir = dup_string(base_dir)))
+        s = dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", name);
+    if (!s)
+        s = build_sections(&ctx, root, sc);
+    json_decref(root);
+    if (s) {
+        dr_scene_destroy(sc);
+        return s;
+    }
+    sc->data.name = sc->name;
+    sc->data.base_dir = sc->base_dir;
+    droplet_bounds(&sc->data);
+    sc->data.hash = hash_scene(text, len, sc);
+    snprintf(sc->data.hash_hex, sizeof sc->data.hash_hex, "%016llx",
+             (unsigned long long)sc->data.hash);
+    *out = sc;
+    dr_error_clear(err);
+    return DR_OK;
+}
+
+dr_status dr_scene_from_string(const char *json, const char *name_for_messages,
+                               const char *base_dir, const dr_scene_load_desc *desc,
+                               dr_scene **out, dr_error *err)
+{
+    if (!out)
+        return dr_error_set(err, DR_ERR_INVALID, "dr_scene_from_string: out is NULL");
+    *out = NULL;
+    if (!json)
+        return dr_error_set(err, DR_ERR_INVALID, "dr_scene_from_string: json is NULL");
+    return build(json, strlen(json), name_for_messages ? name_for_messages : "<string>",
+                 base_dir ? base_dir : ".", desc, out, err);
+}
+
+dr_status dr_scene_load(const char *path, const dr_scene_load_desc *desc, dr_scene **out,
+                        dr_error *err)
+{
+    if (!out)
+        return dr_error_set(err, DR_ERR_INVALID, "dr_scene_load: out is NULL");
+    *out = NULL;
+    if (!path)
+        return dr_error_set(err, DR_ERR_INVALID, "dr_scene_load: path is NULL");
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return dr_error_set(err, DR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fclose(f);
+        return dr_error_set(err, DR_ERR_IO, "%s: not a regular file", path);
+    }
+    size_t len = (size_t)st.st_size;
+    char *text = malloc(len + 1);
+    if (!text) {
+        fclose(f);
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory for %zu bytes", path, len);
+    }
+    size_t got = fread(text, 1, len, f);
+    fclose(f);
+    if (got != len) {
+        free(text);
+        return dr_error_set(err, DR_ERR_IO, "%s: short read (%zu of %zu bytes)", path, got, len);
+    }
+    text[len] = '\0';
+    /* Relative paths inside the scene are relative to its directory. */
+    char *dir = dup_string(path);
+    if (!dir) {
+        free(text);
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    }
+    char *slash = strrchr(dir, '/');
+    if (slash == dir)
+        dir[1] = '\0';
+    else if (slash)
+        *slash = '\0';
+    else
+        snprintf(dir, strlen(dir) + 1, ".");
+    dr_status s = build(text, len, path, dir, desc, out, err);
+    free(dir);
+    free(text);
+    return s;
+}

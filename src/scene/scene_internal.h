@@ -1,0 +1,155 @@
+/* scene_internal.h — what the files of src/scene share (not installed). */
+#ifndef DROPREF_SCENE_INTERNAL_H
+#define DROPREF_SCENE_INTERNAL_H
+
+#include <jansson.h>
+
+#include "dropref/dr_scene.h"
+
+/* Everything one load needs to report errors and enforce limits. */
+typedef struct sc_ctx {
+    const char *file;     /* the scene's name in messages */
+    const char *base_dir; /* relative paths are resolved against it */
+    dr_error *err;
+    size_t max_droplets;
+    size_t max_memory_bytes;
+    uint64_t max_pixel_layers;
+    size_t memory_used; /* droplets + meshes allocated so far */
+} sc_ctx;
+
+/* A JSON path such as "$.objects[2].albedo", built as the parser descends. */
+enum { SC_PATH_SIZE = 256 };
+typedef struct sc_path {
+    char text[SC_PATH_SIZE];
+} sc_path;
+
+sc_path sc_path_key(const sc_path *parent, const char *key);
+sc_path sc_path_index(const sc_path *parent, size_t index);
+sc_path sc_path_root(void);
+
+/* "FILE: PATH: message". Returns status. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+dr_status sc_fail(sc_ctx *ctx, dr_status status, const sc_path *path, const char *fmt, ...);
+
+/* Shortest decimal text of v that reads back to v (for "got ..." in messages). */
+void sc_format_double(double v, char buf[32]);
+
+/* --- typed access to JSON values; every error names the path --------------- */
+
+/* Every key of obj must be in the NULL-terminated list allowed. */
+dr_status sc_check_keys(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                        const char *const *allowed);
+dr_status sc_expect_object(sc_ctx *ctx, const json_t *value, const sc_path *path);
+
+/* Looks key up in obj. Missing and required: error. Missing and optional:
+ * *out = NULL, DR_OK. */
+dr_status sc_member(sc_ctx *ctx, const json_t *obj, const sc_path *path, const char *key,
+                    int required, const json_t **out);
+
+dr_status sc_number(sc_ctx *ctx, const json_t *value, const sc_path *path, double *out);
+/* An optional or required number member; if missing and optional, *out keeps
+ * its value (the caller's default). *present tells which (may be NULL). */
+dr_status sc_number_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                           const char *key, int required, double *out, int *present);
+dr_status sc_vec3_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                         const char *key, int required, dr_vec3 *out, int *present);
+dr_status sc_rgb_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                        const char *key, int required, dr_rgb *out, int *present);
+/* An integer in [lo, hi] (JSON integer; 3.0 is not accepted). */
+dr_status sc_int_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                        const char *key, int required, long long lo, long long hi,
+                        long long *out, int *present);
+dr_status sc_bool_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                         const char *key, int *out);
+dr_status sc_string_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                           const char *key, int required, const char **out);
+/* A 64-bit unsigned seed: a JSON integer >= 0 or a string "0x..."/decimal. */
+dr_status sc_u64_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                        const char *key, uint64_t *out);
+/* One of the NULL-terminated names; *out = its index. */
+dr_status sc_enum_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
+                         const char *key, int required, const char *const *names,
+                         int *out);
+
+/* Domain checks on a number already read from path; messages like
+ * "must be > 0 (got -1)". */
+dr_status sc_check_gt(sc_ctx *ctx, const sc_path *path, double v, double bound);
+dr_status sc_check_ge(sc_ctx *ctx, const sc_path *path, double v, double bound);
+dr_status sc_check_range_open(sc_ctx *ctx, const sc_path *path, double v, double lo,
+                              double hi);
+dr_status sc_check_rgb_ge0(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+dr_status sc_check_rgb_unit(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+/* Normalises v in place; zero length is an error. */
+dr_status sc_normalize(sc_ctx *ctx, const sc_path *path, dr_vec3 *v);
+
+/* --- memory budget --------------------------------------------------------- */
+
+/* Reserves bytes against ctx->max_memory_bytes or fails naming path and what. */
+dr_status sc_reserve(sc_ctx *ctx, const sc_path *path, size_t count, size_t elem_size,
+                     const char *what);
+
+/* --- paths ----------------------------------------------------------------- */
+
+/* Resolves rel against ctx->base_dir (absolute paths stay) and checks that a
+ * readable regular file is there. *out is malloc'ed. */
+dr_status sc_resolve_file(sc_ctx *ctx, const sc_path *path, const char *rel, char **out);
+
+/* --- the parts of a scene -------------------------------------------------- */
+
+dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                          uint32_t layers, dr_camera *out);
+dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_liquid *out);
+dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_light *out);
+dr_status sc_parse_effects(sc_ctx *ctx, const json_t *v, const sc_path *path, uint32_t *out);
+dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                          dr_render_settings *out);
+
+/* Paths inside *out are malloc'ed; free with sc_environment_free. */
+dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                               dr_environment *out);
+void sc_environment_free(dr_environment *env);
+
+/* *out is a malloc'ed array of *count objects; free with sc_objects_free. */
+dr_status sc_parse_objects(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                           dr_object **out, size_t *count);
+void sc_objects_free(dr_object *objects, size_t count);
+void sc_mesh_free(dr_mesh *mesh);
+
+/* Mesh builders (world space, outward counter-clockwise triangles). */
+dr_status sc_mesh_ground(sc_ctx *ctx, const sc_path *path, double height, double cx,
+                         double cz, double extent, dr_mesh *out);
+dr_status sc_mesh_box(sc_ctx *ctx, const sc_path *path, dr_vec3 lo, dr_vec3 hi,
+                      dr_mesh *out);
+dr_status sc_mesh_torus(sc_ctx *ctx, const sc_path *path, dr_vec3 center, dr_vec3 axis,
+                        double major_radius, double minor_radius, uint32_t major_segments,
+                        uint32_t minor_segments, dr_mesh *out);
+/* Imports OBJ/PLY/STL through assimp, then scales and translates. */
+dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_vec3 scale,
+                         dr_vec3 translate, dr_mesh *out);
+
+/* *out is a malloc'ed array of *count droplets. */
+dr_status sc_parse_droplets(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                            dr_droplet **out, size_t *count);
+dr_status sc_droplets_csv(sc_ctx *ctx, const sc_path *path, const char *file,
+                          dr_droplet **out, size_t *count);
+dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
+                          dr_droplet **out, size_t *count);
+dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
+                             dr_droplet **out, size_t *count);
+/* Checks n against max_droplets and the memory budget (n = 0 is an error)
+ * and reserves it; call before allocating n droplets. */
+dr_status sc_reserve_droplets(sc_ctx *ctx, const sc_path *path, size_t n);
+/* A droplet is finite with radius > 0. */
+int sc_droplet_valid(const dr_droplet *d);
+
+/* --- hashing --------------------------------------------------------------- */
+
+#define SC_FNV1A_OFFSET UINT64_C(0xcbf29ce484222325)
+uint64_t sc_fnv1a(uint64_t h, const void *bytes, size_t n);
+uint64_t sc_fnv1a_double(uint64_t h, double v);
+uint64_t sc_fnv1a_float(uint64_t h, float v);
+uint64_t sc_fnv1a_u32(uint64_t h, uint32_t v);
+
+#endif

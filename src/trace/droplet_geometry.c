@@ -1,0 +1,100 @@
+/* droplet_geometry.c — the droplets as one Embree user geometry.
+ *
+ * Embree silently drops a user primitive whose bounds are invalid (NaN,
+ * inverted): a droplet would vanish from every image without a word. So
+ * every droplet is checked here, before Embree sees it, and a bad one fails
+ * the whole tracer with its index.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "droplet_query.h"
+#include "tracer_internal.h"
+
+/* Beyond these the float boxes or the double squares of the solve would
+ * overflow or underflow. */
+static const double max_coordinate = 1e30;
+static const double min_radius = 1e-150;
+
+static dr_status check_droplet(const dr_droplet *d, size_t index, dr_error *err)
+{
+    if (!isfinite(d->center.x) || !isfinite(d->center.y) || !isfinite(d->center.z))
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplet %zu: centre (%g, %g, %g) is not finite",
+                            index, d->center.x, d->center.y, d->center.z);
+    if (!isfinite(d->radius) || !(d->radius > 0.0))
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplet %zu: radius %g is not a finite positive number",
+                            index, d->radius);
+    if (d->radius < min_radius)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplet %zu: radius %g is below %g (its square "
+                            "underflows double precision)",
+                            index, d->radius, min_radius);
+    double extent = fmax(fabs(d->center.x), fmax(fabs(d->center.y), fabs(d->center.z)));
+    if (extent + d->radius > max_coordinate)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplet %zu: |centre| + radius = %g exceeds %g "
+                            "(Embree's float boxes)",
+                            index, extent + d->radius, max_coordinate);
+    return DR_OK;
+}
+
+dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
+                                dr_error *err)
+{
+    dr_droplet_set *set = &tracer->droplets;
+    size_t count = desc->droplet_count;
+    if (count == 0) {
+        set->frame.empty = 1;
+        return DR_OK;
+    }
+    if (desc->droplets == NULL)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplets: NULL with droplet_count %zu", count);
+    if (count >= (size_t)RTC_INVALID_GEOMETRY_ID)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "droplet_count %zu exceeds Embree's primitive count "
+                            "limit %u", count, RTC_INVALID_GEOMETRY_ID - 1u);
+    dr_box box = dr_box_empty();
+    for (size_t i = 0; i < count; i++) {
+        const dr_droplet *d = &desc->droplets[i];
+        dr_status status = check_droplet(d, i, err);
+        if (status != DR_OK)
+            return status;
+        dr_vec3 lo = {d->center.x - d->radius, d->center.y - d->radius,
+                      d->center.z - d->radius};
+        dr_vec3 hi = {d->center.x + d->radius, d->center.y + d->radius,
+                      d->center.z + d->radius};
+        dr_box_add(&box, lo, hi);
+    }
+    set->items = malloc(count * sizeof *set->items);
+    if (set->items == NULL)
+        return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate %zu copies",
+                            count);
+    memcpy(set->items, desc->droplets, count * sizeof *set->items);
+    set->count = count;
+    set->frame = dr_frame_from_box(box);
+
+    RTCGeometry geometry = rtcNewGeometry(tracer->device, RTC_GEOMETRY_TYPE_USER);
+    if (geometry == NULL)
+        return dr_trace_check_embree(tracer, "droplets: rtcNewGeometry", err);
+    rtcSetGeometryUserPrimitiveCount(geometry, (unsigned)count);
+    rtcSetGeometryUserData(geometry, set);
+    rtcSetGeometryBoundsFunction(geometry, dr_droplet_bounds, set);
+    rtcSetGeometryIntersectFunction(geometry, dr_droplet_intersect);
+    rtcSetGeometryOccludedFunction(geometry, dr_droplet_occluded);
+    rtcSetGeometryBuildQuality(geometry, dr_trace_build_quality(desc->build_quality));
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(tracer->droplet_scene, geometry, 0);
+    rtcReleaseGeometry(geometry);
+    return dr_trace_check_embree(tracer, "droplets: user geometry", err);
+}
+
+void dr_trace_free_droplets(dr_droplet_set *set)
+{
+    free(set->items);
+    set->items = NULL;
+    set->count = 0;
+}

@@ -1,0 +1,225 @@
+/* droplet_query.c — droplet queries: the user geometry's callbacks and the
+ * depth-peeling K-buffer.
+ *
+ * Embree's float ray only drives the BVH traversal. The exact double ray,
+ * the silhouette rule and the K-buffer travel in a dr_droplet_query whose
+ * first member is the RTCIntersectContext handed to rtcIntersect1 /
+ * rtcOccluded1: Embree passes that pointer back to the callbacks, which cast
+ * it back. Everything lives on the caller's stack, so queries on one tracer
+ * may run concurrently.
+ *
+ * No filter function is registered, neither on the geometry nor in the
+ * context (rtcInitIntersectContext leaves context->filter NULL), so the
+ * callbacks have no rtcFilterIntersection / rtcFilterOcclusion to invoke.
+ */
+#include "droplet_query.h"
+
+#include <math.h>
+
+#include "frame.h"
+#include "sphere.h"
+#include "tracer_internal.h"
+
+typedef struct dr_droplet_query {
+    struct RTCIntersectContext base; /* must stay first (see above) */
+    dr_vec3 origin, dir;      /* the exact ray */
+    double tmin, tmax;
+    double shift;             /* world parameter where the float ray starts */
+    int hemisphere;           /* DR_SILHOUETTE_HEMISPHERE */
+    int pole_is_axis;         /* DR_POLE_AXIS */
+    dr_vec3 eye, axis;
+    int capacity;             /* K */
+    int count;                /* hits held, ≤ K */
+    dr_droplet_hit *hits;     /* the K-buffer: the caller's array, sorted */
+} dr_droplet_query;
+
+/* Embree's ray/hit packets are structures of arrays of N lanes (the layout
+ * rtcore_ray.h spells out for C++ only): ray fields first, 12 lanes-rows of
+ * 4 bytes, then the hit. */
+static float *lane_f(void *packet, unsigned row, unsigned n, unsigned i)
+{
+    return (float *)packet + row * n + i;
+}
+
+static unsigned *lane_u(void *packet, unsigned row, unsigned n, unsigned i)
+{
+    return (unsigned *)packet + row * n + i;
+}
+
+enum { ROW_TFAR = 8, ROW_NG_X = 12, ROW_NG_Y, ROW_NG_Z, ROW_U, ROW_V,
+       ROW_PRIM_ID, ROW_GEOM_ID, ROW_INST_ID };
+
+void dr_droplet_bounds(const struct RTCBoundsFunctionArguments *args)
+{
+    const dr_droplet_set *set = args->geometryUserPtr;
+    const dr_droplet *d = &set->items[args->primID];
+    dr_vec3 lo = {d->center.x - d->radius, d->center.y - d->radius,
+                  d->center.z - d->radius};
+    dr_vec3 hi = {d->center.x + d->radius, d->center.y + d->radius,
+                  d->center.z + d->radius};
+    *args->bounds_o = dr_frame_bounds(&set->frame, lo, hi);
+}
+
+/* The accepted front hit of droplet `index`, or 0. */
+static int front_hit(const dr_droplet_query *q, const dr_droplet *d,
+                     uint32_t index, dr_droplet_hit *hit)
+{
+    double t;
+    if (!dr_sphere_front_t(q->origin, q->dir, d->center, d->radius, &t))
+        return 0;
+    if (!(t >= q->tmin && t <= q->tmax))
+        return 0;
+    dr_sphere_project(q->origin, q->dir, t, d->center, d->radius, &hit->point,
+                      &hit->normal);
+    if (q->hemisphere) {
+        /* (P − c)·pole ≥ 0 with P − c = r·normal; the pole's length does not
+         * change the sign, so the eye pole needs no normalisation. */
+        dr_vec3 pole = q->axis;
+        if (!q->pole_is_axis) {
+            pole.x = q->eye.x - d->center.x;
+            pole.y = q->eye.y - d->center.y;
+            pole.z = q->eye.z - d->center.z;
+        }
+        double side = hit->normal.x * pole.x + hit->normal.y * pole.y +
+                      hit->normal.z * pole.z;
+        if (!(side >= 0.0))
+            return 0;
+    }
+    hit->t = t;
+    hit->droplet = index;
+    return 1;
+}
+
+static int hit_before(const dr_droplet_hit *a, const dr_droplet_hit *b)
+{
+    return a->t < b->t || (a->t == b->t && a->droplet < b->droplet);
+}
+
+/* Inserts into the sorted K-buffer; 0 when the hit is not among the K
+ * nearest or the droplet is already held (a primitive reached twice). */
+static int kbuffer_insert(dr_droplet_query *q, const dr_droplet_hit *hit)
+{
+    int full = q->count == q->capacity;
+    if (full && !hit_before(hit, &q->hits[q->capacity - 1]))
+        return 0;
+    for (int k = 0; k < q->count; k++)
+        if (q->hits[k].droplet == hit->droplet)
+            return 0;
+    int j = full ? q->capacity - 1 : q->count;
+    while (j > 0 && hit_before(hit, &q->hits[j - 1])) {
+        q->hits[j] = q->hits[j - 1];
+        j--;
+    }
+    q->hits[j] = *hit;
+    if (!full)
+        q->count++;
+    return 1;
+}
+
+void dr_droplet_intersect(const struct RTCIntersectFunctionNArguments *args)
+{
+    const dr_droplet_set *set = args->geometryUserPtr;
+    dr_droplet_query *q = (dr_droplet_query *)(void *)args->context;
+    const dr_droplet *d = &set->items[args->primID];
+    unsigned n = args->N;
+    void *packet = args->rayhit;
+    /* The tracer only issues rtcIntersect1, so every valid lane carries the
+     * one exact ray of the context; the K-buffer ignores a droplet it holds
+     * already, so a lane seen twice cannot add it twice. */
+    for (unsigned i = 0; i < n; i++) {
+        if (args->valid[i] == 0)
+            continue;
+        dr_droplet_hit hit;
+        if (!front_hit(q, d, args->primID, &hit) || !kbuffer_insert(q, &hit))
+            continue;
+        if (q->count < q->capacity)
+            continue;
+        /* K held: nothing beyond the K-th can enter, so shrink the float
+         * ray to it (rounded up: a droplet tied at the K-th distance with a
+         * smaller index must still be visited) and report the K-th as
+         * Embree's hit. */
+        const dr_droplet_hit *last = &q->hits[q->capacity - 1];
+        float far = dr_float_up(last->t - q->shift);
+        float *tfar = lane_f(packet, ROW_TFAR, n, i);
+        if (far < 0.0f)
+            far = 0.0f;
+        if (far < *tfar)
+            *tfar = far;
+        *lane_f(packet, ROW_NG_X, n, i) = (float)last->normal.x;
+        *lane_f(packet, ROW_NG_Y, n, i) = (float)last->normal.y;
+        *lane_f(packet, ROW_NG_Z, n, i) = (float)last->normal.z;
+        *lane_f(packet, ROW_U, n, i) = 0.0f;
+        *lane_f(packet, ROW_V, n, i) = 0.0f;
+        *lane_u(packet, ROW_PRIM_ID, n, i) = last->droplet;
+        *lane_u(packet, ROW_GEOM_ID, n, i) = args->geomID;
+        *lane_u(packet, ROW_INST_ID, n, i) = args->context->instID[0];
+    }
+}
+
+void dr_droplet_occluded(const struct RTCOccludedFunctionNArguments *args)
+{
+    const dr_droplet_set *set = args->geometryUserPtr;
+    const dr_droplet_query *q = (const dr_droplet_query *)(void *)args->context;
+    const dr_droplet *d = &set->items[args->primID];
+    unsigned n = args->N;
+    for (unsigned i = 0; i < n; i++) {
+        if (args->valid[i] == 0)
+            continue;
+        dr_droplet_hit hit;
+        if (front_hit(q, d, args->primID, &hit))
+            *lane_f(args->ray, ROW_TFAR, n, i) = -INFINITY; /* Embree's "occluded" */
+    }
+}
+
+/* Fills the query and Embree's float ray; 0 when the ray cannot hit. */
+static int query_begin(const dr_tracer *tracer, const dr_ray *ray,
+                       const dr_silhouette *sil, dr_droplet_query *q,
+                       struct RTCRay *float_ray)
+{
+    if (tracer->droplets.count == 0 ||
+        !dr_frame_ray(&tracer->droplets.frame, ray, float_ray, &q->shift))
+        return 0;
+    rtcInitIntersectContext(&q->base);
+    q->origin = ray->origin;
+    q->dir = ray->dir;
+    q->tmin = ray->tmin;
+    q->tmax = ray->tmax;
+    q->hemisphere = sil != NULL && sil->mode == DR_SILHOUETTE_HEMISPHERE;
+    q->pole_is_axis = sil != NULL && sil->pole == DR_POLE_AXIS;
+    if (sil != NULL) {
+        q->eye = sil->eye;
+        q->axis = sil->axis;
+    }
+    q->capacity = 0;
+    q->count = 0;
+    q->hits = NULL;
+    return 1;
+}
+
+int dr_tracer_droplet_layers(const dr_tracer *tracer, const dr_ray *ray,
+                             const dr_silhouette *sil, int max_layers,
+                             dr_droplet_hit *hits)
+{
+    dr_droplet_query q = {0};
+    struct RTCRayHit rayhit;
+    if (max_layers <= 0 || !query_begin(tracer, ray, sil, &q, &rayhit.ray))
+        return 0;
+    q.capacity = max_layers;
+    q.hits = hits;
+    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(tracer->droplet_scene, &q.base, &rayhit);
+    return q.count;
+}
+
+int dr_tracer_droplet_occluded(const dr_tracer *tracer, const dr_ray *ray,
+                               const dr_silhouette *sil)
+{
+    dr_droplet_query q = {0};
+    struct RTCRay float_ray;
+    if (!query_begin(tracer, ray, sil, &q, &float_ray))
+        return 0;
+    rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
+    return float_ray.tfar == -INFINITY;
+}

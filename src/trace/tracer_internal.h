@@ -1,0 +1,74 @@
+/* tracer_internal.h — the dr_tracer object, shared by the files of
+ * src/trace (never installed). */
+#ifndef DROPREF_TRACE_TRACER_INTERNAL_H
+#define DROPREF_TRACE_TRACER_INTERNAL_H
+
+#include <stdatomic.h>
+
+#include <embree3/rtcore.h>
+
+#include "dropref/dr_trace.h"
+#include "frame.h"
+
+/* What the droplet user geometry's callbacks read (its geometry user data). */
+typedef struct dr_droplet_set {
+    dr_droplet *items; /* a copy of desc->droplets */
+    size_t count;
+    dr_frame frame;
+} dr_droplet_set;
+
+/* A copy of one mesh's triangles, for the double-precision refinement. */
+typedef struct dr_mesh_copy {
+    float *positions;  /* 3 per vertex */
+    uint32_t *indices; /* 3 per triangle */
+    size_t triangle_count;
+} dr_mesh_copy;
+
+typedef struct dr_mesh_set {
+    dr_mesh_copy *items;
+    size_t count;
+    size_t triangle_count;
+    dr_frame frame;
+} dr_mesh_set;
+
+/* Embree's memory monitor and error callbacks write here; Embree may call
+ * them from its build threads, hence the atomics. */
+typedef struct dr_embree_log {
+    atomic_llong bytes;
+    atomic_llong peak_bytes;
+    atomic_flag error_claimed;
+    int error_code;
+    char error_message[256];
+} dr_embree_log;
+
+struct dr_tracer {
+    RTCDevice device;
+    RTCScene droplet_scene;
+    RTCScene mesh_scene;
+    dr_droplet_set droplets;
+    dr_mesh_set meshes;
+    dr_embree_log log;
+    double build_seconds;
+};
+
+/* Embree's build quality for a desc value (DEFAULT = MEDIUM). */
+enum RTCBuildQuality dr_trace_build_quality(dr_build_quality quality);
+
+/* Checks and copies the droplets, builds their frame and attaches the user
+ * geometry (geomID 0) to tracer->droplet_scene (not yet committed). */
+dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
+                                dr_error *err);
+void dr_trace_free_droplets(dr_droplet_set *set);
+
+/* Checks and copies the meshes and attaches one triangle geometry per mesh
+ * (geomID = mesh index) to tracer->mesh_scene (not yet committed). */
+dr_status dr_trace_add_meshes(dr_tracer *tracer, const dr_tracer_desc *desc,
+                              dr_error *err);
+void dr_trace_free_meshes(dr_mesh_set *set);
+
+/* DR_ERR_BACKEND naming `what` and Embree's message when the device has an
+ * error pending; DR_OK otherwise. */
+dr_status dr_trace_check_embree(dr_tracer *tracer, const char *what,
+                                dr_error *err);
+
+#endif

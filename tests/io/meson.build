@@ -1,0 +1,21 @@
+# tests of the io layer
+io_tests = [
+  'test_exr_roundtrip',
+  'test_exr_errors',
+  'test_png_linear',
+]
+foreach name : io_tests
+  exe = executable(name, name + '.c',
+    include_directories : [inc, test_inc],
+    dependencies : [io_dep])
+  test(name, exe, suite : 'io', timeout : 60)
+endforeach
+
+# Cross-check against OpenImageIO's own command-line tool when it is
+# installed (Debian: openimageio-tools); the test reports a skip otherwise.
+iinfo_prog = find_program('iinfo', required : false)
+exe = executable('test_exr_iinfo', 'test_exr_iinfo.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('test_exr_iinfo', exe, suite : 'io', timeout : 60,
+  args : iinfo_prog.found() ? [iinfo_prog.full_path()] : [])
