@@ -31,6 +31,7 @@ add_project_arguments(
     '-Wundef',
   ]),
   '-D_POSIX_C_SOURCE=200809L',
+  '-DDROPREF_VERSION="' + meson.project_version() + '"',
   language : 'c')
 add_project_arguments('-ffp-contract=off', language : 'cpp')
 

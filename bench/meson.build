@@ -2,3 +2,4 @@
 # has a README-style header comment in its main source saying how to run it.
 subdir('optics')
 subdir('trace')
+subdir('gl')

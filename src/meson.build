@@ -5,6 +5,7 @@
 #   io     — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
 #   trace  — Embree scene: droplets as double-precision user geometry
 #   render — the model integrator
+#   gl     — the GL path: EGL + libepoxy, the paper's pipeline (OpenGL 4)
 #   cli    — the dropref command
 subdir('base')
 subdir('optics')
@@ -12,4 +13,6 @@ subdir('scene')
 subdir('io')
 subdir('trace')
 subdir('render')
+subdir('compare')
+subdir('gl')
 subdir('cli')

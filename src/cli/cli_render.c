@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 
@@ -28,6 +29,13 @@ static const cli_option render_options[] = {
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
+    {"--backend", CLI_OPTION_VALUE, "model|gl",
+     "model: the double-precision oracle (default); gl: the\n"
+     "paper's OpenGL 4 pipeline, headless (docs/model.md §12)"},
+    {"--no-cull", CLI_OPTION_FLAG, NULL, "gl only: draw every droplet (no culling pass)"},
+    {"--no-cascade", CLI_OPTION_FLAG, NULL, "gl only: no cascade culling between layers"},
+    {"--exact-normal", CLI_OPTION_FLAG, NULL, "gl only: the normal from the view ray and the sphere\n"
+                                             "instead of the interpolated hemisphere offset"},
     {"--droplets", CLI_OPTION_VALUE, "N", "demo only: droplet count (default 200000)"},
     {"--width", CLI_OPTION_VALUE, "W", "demo only: image width (default 1280)"},
     {"--height", CLI_OPTION_VALUE, "H", "demo only: image height (default 720)"},
@@ -37,6 +45,7 @@ void cli_render_print_overview(FILE *out)
 {
     fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
           "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
+          "                 [--backend model|gl] [--no-cull] [--no-cascade] [--exact-normal]\n"
           "             dropref render --demo -o OUT.exr [...]\n",
           out);
 }
@@ -104,6 +113,23 @@ static void print_summary(const dr_render_result *r, const char *out_path)
     printf("  render %.3f s, %.3g rays/s, image %.1f MiB, peak memory %.1f MiB\n", st.seconds,
            st.seconds > 0 ? (double)st.rays / st.seconds : 0.0,
            (double)st.image_bytes / (1 << 20), (double)ru.ru_maxrss / 1024.0);
+}
+
+static void print_gl_summary(const dr_gl_stats *g)
+{
+    printf("  GL: %s, %s\n", g->renderer, g->version);
+    printf("  passes %u, layers %d (%d shaded), droplets %zu, kept after culling %zu", g->passes,
+           g->layers, g->shaded_layers, g->droplets, g->kept_after_cull);
+    for (int k = 1; k < g->layers; k++)
+        printf(k == 1 ? ", per layer %zu" : " %zu", g->kept_after_cascade[k]);
+    printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
+           g->level_min, g->level_max, g->level_cap, g->bound_broken);
+    printf("  ms: setup %.1f, opaque %.1f, cull %.1f, cascade %.1f, draw %.1f (", g->setup_ms,
+           g->opaque_ms, g->cull_ms, g->cascade_ms, g->draw_total_ms);
+    for (int k = 0; k < g->layers; k++)
+        printf("%s%.1f", k ? " " : "", g->draw_ms[k]);
+    printf("), readback %.1f, composite %.1f, total %.1f\n", g->readback_ms, g->composite_ms,
+           g->total_ms);
 }
 
 /* Turns "-o X" into "--output X" so the option table can stay uniform. */
@@ -211,6 +237,16 @@ int cli_render_run(int argc, char **argv)
     dr_render_desc desc = {0};
     if (read_render_desc(&args, &desc, &err) != DR_OK)
         return usage_error(err.message);
+    static const char *const backends[] = {"model", "gl"};
+    int use_gl = 0;
+    if (cli_args_given(&args, "--backend") &&
+        cli_args_choice(&args, "--backend", backends, 2, 0, &use_gl, &err) != DR_OK)
+        return usage_error(err.message);
+    if (!use_gl && (cli_args_given(&args, "--no-cull") || cli_args_given(&args, "--no-cascade") ||
+                    cli_args_given(&args, "--exact-normal")))
+        return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
+    if (use_gl && cli_args_given(&args, "--threads"))
+        return usage_error("--threads applies to --backend model only");
 
     dr_scene *scene = NULL;
     dr_status st = load_scene(&args, scene_path, &scene, &err);
@@ -224,13 +260,33 @@ int cli_render_run(int argc, char **argv)
     if (isatty(STDERR_FILENO))
         desc.progress = progress_bar;
     dr_render_result *result = NULL;
-    st = dr_render(&desc, &result, &err);
+    dr_gl_stats gl_stats;
+    if (use_gl) {
+        dr_gl_render_desc gd = {0};
+        gd.scene = scene;
+        gd.spp = desc.spp;
+        gd.override_seed = desc.override_seed;
+        gd.seed = desc.seed;
+        gd.silhouette = desc.silhouette;
+        gd.no_cull = cli_args_given(&args, "--no-cull");
+        gd.no_cascade = cli_args_given(&args, "--no-cascade");
+        gd.exact_normal = cli_args_given(&args, "--exact-normal");
+        gd.stats = &gl_stats;
+        st = dr_gl_render(&gd, &result, &err);
+    } else {
+        st = dr_render(&desc, &result, &err);
+    }
     if (st == DR_OK)
         st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
     if (st == DR_OK && preview)
         st = dr_render_write_preview(result, preview, exposure, &err);
-    if (st == DR_OK)
+    if (st == DR_OK && use_gl) {
+        printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
+               dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1);
+        print_gl_summary(&gl_stats);
+    } else if (st == DR_OK) {
         print_summary(result, out_path);
+    }
     else
         fprintf(stderr, "dropref render: %s\n", err.message);
     dr_render_result_destroy(result);

@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "cli_version.h"
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
 
@@ -17,6 +16,10 @@ static const cli_command commands[] = {
      cli_optics_run, cli_optics_print_overview},
     {"render", "render a scene (or the demo) to a layered OpenEXR",
      cli_render_run, cli_render_print_overview},
+    {"compare", "compare a layered EXR with a reference, per layer and mask",
+     cli_compare_run, cli_compare_print_overview},
+    {"validate", "render a suite with two backends and compare them",
+     cli_validate_run, cli_validate_print_overview},
 };
 
 void cli_print_conventions(FILE *out)

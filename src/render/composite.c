@@ -3,9 +3,9 @@
 #include <math.h>
 #include <string.h>
 
+#include "layer_composite.h"
 #include "opaque.h"
 #include "render_internal.h"
-#include "rgb.h"
 
 dr_ray render_primary_ray(const render_ctx *c, double px, double py)
 {
@@ -42,23 +42,23 @@ void composite_ray(const render_ctx *c, const dr_ray *ray, ray_radiance *out)
         k_max = RENDER_MAX_LAYERS; /* defensive: the scene layer bounds K */
     int count = dr_tracer_droplet_layers(c->tracer, &peel, &c->silhouette, k_max, hits);
 
-    dr_rgb weight = rgb_all(1.0);
+    layer_stack stack;
+    layer_stack_begin(&stack, refract_env);
     for (int i = 0; i < count; i++) {
         const dr_droplet *d = &s->droplets[hits[i].droplet];
         droplet_shading sh;
         droplet_model_shade(&c->model, d->radius, hits[i].normal, ray->dir, &sh);
-        for (int t = 0; t < TERM_BACKGROUND; t++)
-            out->term[t] = rgb_add(out->term[t], rgb_mul(weight, sh.term[t]));
-        weight = refract_env ? rgb_all(0.0) : rgb_mul(weight, sh.transmittance);
+        layer_stack_add(&stack, sh.term, sh.transmittance);
     }
     out->covered = count > 0;
-    if (weight.r == 0.0 && weight.g == 0.0 && weight.b == 0.0)
-        return; /* nothing behind is visible */
-    dr_rgb background;
-    if (hit_opaque)
-        background = opaque_shade(&s->light, &c->env, s->objects[opaque.mesh].mesh.albedo,
-                                  opaque.normal, ray->dir);
-    else
-        background = render_env_eval(&c->env, ray->dir);
-    out->term[TERM_BACKGROUND] = rgb_mul(weight, background);
+    if (!layer_stack_opaque(&stack)) {
+        dr_rgb background;
+        if (hit_opaque)
+            background = opaque_shade(&s->light, &c->env, s->objects[opaque.mesh].mesh.albedo,
+                                      opaque.normal, ray->dir);
+        else
+            background = render_env_eval(&c->env, ray->dir);
+        layer_stack_end(&stack, background);
+    }
+    memcpy(out->term, stack.term, sizeof out->term);
 }

@@ -5,12 +5,16 @@ render_lib = static_library('dropref_render',
   'sampler.c',
   'droplet_model.c',
   'opaque.c',
+  'layer_composite.c',
   'composite.c',
   'result.c',
   'render.c',
   include_directories : inc,
-  c_args : ['-DDROPREF_VERSION="' + meson.project_version() + '"'],
   dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
 render_dep = declare_dependency(link_with : render_lib,
   include_directories : inc,
   dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
+
+# The GL path (src/gl) fills a dr_render_result and composites its layers
+# through the same code (result.h, layer_composite.h, droplet_model.h).
+render_internal_inc = include_directories('.')

@@ -247,12 +247,9 @@ static void init_context(render_ctx *c, const dr_render_desc *desc, const dr_sce
     /* The pole (docs/model.md §3): toward the eye in perspective, toward the
      * viewer along the view axis in orthographic or on request. */
     dr_vec3 back = {-c->forward.x, -c->forward.y, -c->forward.z};
-    if (s->camera.type == DR_CAMERA_ORTHOGRAPHIC || s->render.hemisphere_pole == DR_SCENE_POLE_VIEW_AXIS) {
-        c->silhouette.pole = DR_POLE_AXIS;
-        c->silhouette.axis = back;
-    } else {
-        c->silhouette.pole = DR_POLE_EYE;
-    }
+    int axis = s->camera.type == DR_CAMERA_ORTHOGRAPHIC ||
+               s->render.hemisphere_pole == DR_SCENE_POLE_VIEW_AXIS;
+    c->silhouette.pole = axis ? DR_POLE_AXIS : DR_POLE_EYE;
     c->silhouette.eye = s->camera.position;
     c->silhouette.axis = back;
     c->model.liquid = &s->liquid;

@@ -1,0 +1,80 @@
+/* dr_gl.h — the GL path: the paper's droplet pipeline on OpenGL 4, headless.
+ *
+ * dr_gl_render draws a scene through EGL (Mesa's surfaceless platform, or an
+ * EGL device with the NVIDIA driver) the way method.md §2 describes —
+ * opaque pass, culling pass with transform feedback, tessellated front
+ * hemispheres shaded per docs/model.md §8, K depth-peeled layers with
+ * cascade culling — and returns a dr_render_result with exactly the oracle's
+ * channels (dr_render.h), composited on the CPU by the oracle's own
+ * compositing rule. docs/model.md §12 states what differs from the oracle
+ * (float precision, the tessellated silhouette, the culling artefact).
+ */
+#ifndef DROPREF_DR_GL_H
+#define DROPREF_DR_GL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dropref/dr_error.h"
+#include "dropref/dr_render.h"
+#include "dropref/dr_scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { DR_GL_MAX_LAYERS = 32 };
+
+/* Where the time of one render went, and what the culling kept. Times are
+ * wall milliseconds summed over the spp passes (glFinish after each pass). */
+typedef struct dr_gl_stats {
+    double opaque_ms;                   /* opaque pass (background + meshes) */
+    double cull_ms;                     /* first culling pass */
+    double cascade_ms;                  /* every cascade culling pass */
+    double draw_ms[DR_GL_MAX_LAYERS];   /* draw pass of each peeled layer */
+    double draw_total_ms;
+    double readback_ms;                 /* glReadPixels of every target */
+    double composite_ms;                /* the CPU composite (layer_stack_*) */
+    double setup_ms;                    /* context, programs, uploads */
+    double total_ms;                    /* the whole dr_gl_render call */
+    int layers;                         /* peels drawn per pass */
+    int shaded_layers;                  /* of which shaded (the rest count only) */
+    size_t droplets;                    /* in the scene */
+    size_t kept_after_cull;             /* after the first culling pass (centre pass) */
+    size_t kept_after_cascade[DR_GL_MAX_LAYERS]; /* [k]: drawn in layer k (centre pass) */
+    int level_min, level_max;           /* tessellation levels emitted (centre pass) */
+    size_t bound_broken;                /* kept droplets whose level hit the cap */
+    int level_cap;                      /* GL_MAX_TESS_GEN_LEVEL */
+    uint32_t passes;                    /* rendering passes (spp, + 1 for the aux layers) */
+    char renderer[128];                 /* GL_RENDERER */
+    char version[128];                  /* GL_VERSION */
+} dr_gl_stats;
+
+/* Zero fields mean "the scene's value" or the default named. */
+typedef struct dr_gl_render_desc {
+    const dr_scene *scene;     /* required; must outlive the call */
+    uint32_t spp;              /* 0: the scene's */
+    int override_seed;         /* nonzero: use `seed` below */
+    uint64_t seed;
+    /* The GL path draws tessellated hemispheres: SCENE and HEMISPHERE are
+     * accepted, EXACT fails with DR_ERR_UNSUPPORTED. */
+    dr_render_silhouette silhouette;
+    int no_cull;               /* nonzero: keep every droplet (no culling pass) */
+    int no_cascade;            /* nonzero: no cascade culling between layers */
+    int exact_normal;          /* nonzero: normal from the view ray ∩ sphere */
+    int debug;                 /* nonzero: a KHR_debug context */
+    dr_gl_stats *stats;        /* may be NULL; filled on success */
+    /* May be NULL; else droplet_count bytes, set to 1 for each droplet the
+     * first culling pass kept (pixel-centre pass), 0 for the others. */
+    unsigned char *kept_mask;
+} dr_gl_render_desc;
+
+/* Renders the scene. Fails with DR_ERR_UNSUPPORTED (message naming what is
+ * missing) when no suitable GL 4 context can be created, DR_ERR_BACKEND with
+ * the pass's name on a GL error, DR_ERR_INVALID on a bad desc. */
+dr_status dr_gl_render(const dr_gl_render_desc *desc, dr_render_result **out, dr_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

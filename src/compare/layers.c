@@ -1,0 +1,58 @@
+/* layers.c — the layers a comparison knows, and channel lookup. */
+#include <string.h>
+
+#include "compare_internal.h"
+
+/* docs/model.md §9, §11: beauty, the per-term layers, depth and normal. */
+const compare_layer_def compare_layer_defs[] = {
+    {"beauty", {"R", "G", "B"}, 3},
+    {"front_diffuse", {"front_diffuse.R", "front_diffuse.G", "front_diffuse.B"}, 3},
+    {"front_specular", {"front_specular.R", "front_specular.G", "front_specular.B"}, 3},
+    {"back_diffuse", {"back_diffuse.R", "back_diffuse.G", "back_diffuse.B"}, 3},
+    {"back_specular", {"back_specular.R", "back_specular.G", "back_specular.B"}, 3},
+    {"env_reflection", {"env_reflection.R", "env_reflection.G", "env_reflection.B"}, 3},
+    {"env_refraction", {"env_refraction.R", "env_refraction.G", "env_refraction.B"}, 3},
+    {"background", {"background.R", "background.G", "background.B"}, 3},
+    {"depth", {"depth.Z", NULL, NULL}, 1},
+    {"normal", {"normal.X", "normal.Y", "normal.Z"}, 3},
+};
+const size_t compare_layer_def_count =
+    sizeof compare_layer_defs / sizeof compare_layer_defs[0];
+
+const float *compare_channel(const dr_compare_image *image, const char *name)
+{
+    if (image->lookup)
+        return image->lookup(image->owner, name);
+    for (size_t i = 0; i < image->plane_count; i++)
+        if (image->planes[i].name && strcmp(image->planes[i].name, name) == 0)
+            return image->planes[i].data;
+    return NULL;
+}
+
+static const float *exr_lookup(const void *owner, const char *name)
+{
+    return dr_exr_image_channel((const dr_exr_image *)owner, name);
+}
+
+dr_compare_image dr_compare_image_exr(const dr_exr_image *image,
+                                      const char *label)
+{
+    dr_compare_image view = {0};
+    view.label = label;
+    view.width = dr_exr_image_width(image);
+    view.height = dr_exr_image_height(image);
+    view.lookup = exr_lookup;
+    view.owner = image;
+    return view;
+}
+
+const char *dr_compare_mask_name(dr_compare_mask mask)
+{
+    switch (mask) {
+    case DR_COMPARE_MASK_ALL: return "all";
+    case DR_COMPARE_MASK_BACKGROUND: return "background";
+    case DR_COMPARE_MASK_INTERIOR: return "interior";
+    case DR_COMPARE_MASK_SILHOUETTE: return "silhouette";
+    default: return "?";
+    }
+}

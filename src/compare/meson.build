@@ -1,0 +1,16 @@
+# The comparison of a layered image with a reference: metrics per layer and
+# mask, silhouette deviation, z-test, heatmap (libm + io only).
+compare_lib = static_library('dropref_compare',
+  'layers.c',
+  'masks.c',
+  'edt.c',
+  'silhouette.c',
+  'ztest.c',
+  'compare.c',
+  'heatmap_font.c',
+  'heatmap.c',
+  include_directories : inc,
+  dependencies : [io_dep, libm])
+compare_dep = declare_dependency(link_with : compare_lib,
+  include_directories : inc,
+  dependencies : [io_dep, libm])

@@ -1,0 +1,12 @@
+// background.frag — env(D) where the view ray meets nothing opaque
+// (docs/model.md §9); the view depth is the far plane there (§11).
+// @libraries: pipeline.glsl environment.glsl
+layout(location = 0) out vec4 o_color;  // radiance, view depth
+layout(location = 1) out vec4 o_normal; // world normal (0 here), unused
+void main()
+{
+    vec3 origin, dir;
+    pl_camera_ray(gl_FragCoord.xy, origin, dir);
+    o_color = vec4(env_radiance(dir), u_far);
+    o_normal = vec4(0.0);
+}

@@ -1,0 +1,42 @@
+// environment.glsl — env(d) of docs/model.md §10, one permutation per type
+// (PL_ENV: 0 constant, 1 cubemap, 2 lat-long, 3 sky). The textures are
+// uploaded top row first with GL_LINEAR filtering, clamp to edge (lat-long:
+// repeat in s) and no mipmaps; GL_TEXTURE_CUBE_MAP_SEAMLESS stays off, so GL
+// filters exactly as the oracle (bilinear inside one face).
+#ifndef PL_ENV
+#define PL_ENV 0
+#endif
+
+uniform vec3 u_env_color;        // constant
+uniform samplerCube u_env_cube;  // cubemap
+uniform sampler2D u_env_latlong; // lat-long
+uniform vec3 u_sky_zenith;       // sky (dr_sky_radiance)
+uniform vec3 u_sky_horizon;
+uniform vec3 u_sky_ground;
+uniform int u_sky_has_sun;
+uniform vec3 u_sky_sun_direction; // unit, toward the sun
+uniform float u_sky_sun_cos;      // cos of the sun's angular radius
+uniform vec3 u_sky_sun_radiance;
+
+vec3 env_radiance(vec3 d)
+{
+#if PL_ENV == 1
+    return textureLod(u_env_cube, d, 0.0).rgb;
+#elif PL_ENV == 2
+    float y = clamp(d.y, -1.0, 1.0);
+    float u = 0.5 + atan(d.x, -d.z) / DR_TWO_PI;
+    float v = acos(y) / DR_PI;
+    return textureLod(u_env_latlong, vec2(u, v), 0.0).rgb;
+#elif PL_ENV == 3
+    vec3 c;
+    if (d.y >= 0.0)
+        c = u_sky_horizon + (u_sky_zenith - u_sky_horizon) * sqrt(min(d.y, 1.0));
+    else
+        c = u_sky_ground;
+    if (u_sky_has_sun != 0 && dot(d, u_sky_sun_direction) >= u_sky_sun_cos)
+        c += u_sky_sun_radiance;
+    return c;
+#else
+    return u_env_color;
+#endif
+}
