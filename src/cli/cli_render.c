@@ -132,6 +132,16 @@ static void print_gl_summary(const dr_gl_stats *g)
            g->total_ms);
 }
 
+/* Whether `word` is a value option written without "=VALUE" (so the next
+ * word is its value). */
+static int takes_value(const char *word)
+{
+    for (size_t i = 0; i < COUNT(render_options); i++)
+        if (render_options[i].kind == CLI_OPTION_VALUE && strcmp(word, render_options[i].name) == 0)
+            return 1;
+    return 0;
+}
+
 /* Turns "-o X" into "--output X" so the option table can stay uniform. */
 static void rewrite_short_output(int argc, char **argv)
 {
@@ -203,19 +213,34 @@ int cli_render_run(int argc, char **argv)
         print_render_help(stdout);
         return CLI_EXIT_OK;
     }
-    /* The scene path is the one word that is not an option or its value. */
-    const char *scene_path = NULL;
-    int first = 1;
-    if (argc > 1 && strncmp(argv[1], "-", 1) != 0) {
-        scene_path = argv[1];
-        first = 2;
+    rewrite_short_output(argc - 1, argv + 1);
+    /* The scene path is the first word that is neither an option nor the
+     * value of one, wherever it stands; the rest goes to the option parser. */
+    char **rest = malloc((size_t)argc * sizeof *rest);
+    if (!rest) {
+        fputs("dropref render: out of memory\n", stderr);
+        return CLI_EXIT_FAILURE;
     }
-    rewrite_short_output(argc - first, argv + first);
+    const char *scene_path = NULL;
+    int rest_count = 0;
+    for (int i = 1; i < argc; i++) {
+        if (argv[i][0] == '-') {
+            rest[rest_count++] = argv[i];
+            if (takes_value(argv[i]) && i + 1 < argc)
+                rest[rest_count++] = argv[++i];
+        } else if (!scene_path) {
+            scene_path = argv[i];
+        } else {
+            rest[rest_count++] = argv[i]; /* the parser names it */
+        }
+    }
     dr_error err;
     dr_error_clear(&err);
     cli_args args;
-    if (cli_args_parse(&args, render_options, COUNT(render_options), argc - first, argv + first,
-                       &err) != DR_OK)
+    dr_status parsed = cli_args_parse(&args, render_options, COUNT(render_options), rest_count,
+                                      rest, &err);
+    free(rest);
+    if (parsed != DR_OK)
         return usage_error(err.message);
     int demo = cli_args_given(&args, "--demo");
     if (demo && scene_path)
