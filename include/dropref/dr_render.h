@@ -48,7 +48,7 @@ typedef struct dr_render_stats {
     uint64_t rays;         /* primary rays traced */
     size_t droplets;
     size_t triangles;
-    long long embree_bytes;
+    long long embree_peak_bytes; /* the most Embree held during the render */
     size_t image_bytes;    /* the float channels held by the result */
     int threads;
     uint32_t spp;

@@ -37,6 +37,14 @@ typedef enum dr_effect {
     DR_EFFECT_ALL = (1u << 9) - 1u
 } dr_effect;
 
+/* The scene key of effect bit `bit` ("front_diffuse" for bit 0, ...), NULL
+ * past the last. */
+const char *dr_effect_name(unsigned bit);
+
+/* The names of the effects that are on, comma-separated ("none" when none
+ * is), cut to fit `size` bytes. */
+void dr_effects_describe(uint32_t effects, char *buf, size_t size);
+
 /* The liquid all droplets are made of. */
 typedef struct dr_liquid {
     double n;               /* relative refractive index, >= 1 */

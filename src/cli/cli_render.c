@@ -108,8 +108,8 @@ static void print_summary(const dr_render_result *r, const char *out_path)
     getrusage(RUSAGE_SELF, &ru);
     printf("wrote %s: %dx%d, %u spp, %d threads\n", out_path, dr_render_result_width(r),
            dr_render_result_height(r), st.spp, st.threads);
-    printf("  droplets %zu, triangles %zu, BVH build %.3f s, Embree memory %.1f MiB\n",
-           st.droplets, st.triangles, st.build_seconds, (double)st.embree_bytes / (1 << 20));
+    printf("  droplets %zu, triangles %zu, BVH build %.3f s, Embree peak memory %.1f MiB\n",
+           st.droplets, st.triangles, st.build_seconds, (double)st.embree_peak_bytes / (1 << 20));
     printf("  render %.3f s, %.3g rays/s, image %.1f MiB, peak memory %.1f MiB\n", st.seconds,
            st.seconds > 0 ? (double)st.rays / st.seconds : 0.0,
            (double)st.image_bytes / (1 << 20), (double)ru.ru_maxrss / 1024.0);

@@ -20,60 +20,12 @@ static double now_ms(void)
     return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
 }
 
-typedef struct planes {
-    float *beauty[4], *variance[3], *term[TERM_COUNT][3];
-    float *depth, *normal[3], *id, *layer_count;
-} planes;
-
-static dr_status alloc_planes(dr_render_result *r, uint32_t spp, planes *pl)
-{
-    static const char *const rgba[4] = {"R", "G", "B", "A"};
-    static const char *const xyz[3] = {"X", "Y", "Z"};
-    char name[64];
-    memset(pl, 0, sizeof *pl);
-    for (int k = 0; k < 4; k++)
-        if (!(pl->beauty[k] = result_add_channel(r, rgba[k])))
-            return DR_ERR_NOMEM;
-    if (spp > 1)
-        for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "variance.%s", rgba[k]);
-            if (!(pl->variance[k] = result_add_channel(r, name)))
-                return DR_ERR_NOMEM;
-        }
-    for (int t = 0; t < TERM_COUNT; t++)
-        for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "%s.%s", render_term_names[t], rgba[k]);
-            if (!(pl->term[t][k] = result_add_channel(r, name)))
-                return DR_ERR_NOMEM;
-        }
-    if (!(pl->depth = result_add_channel(r, "depth.Z")))
-        return DR_ERR_NOMEM;
-    for (int k = 0; k < 3; k++) {
-        snprintf(name, sizeof name, "normal.%s", xyz[k]);
-        if (!(pl->normal[k] = result_add_channel(r, name)))
-            return DR_ERR_NOMEM;
-    }
-    if (!(pl->id = result_add_channel(r, "id.id")) ||
-        !(pl->layer_count = result_add_channel(r, "layers.count")))
-        return DR_ERR_NOMEM;
-    return DR_OK;
-}
-
-static const char *const effect_names[] = {
-    "front_diffuse", "front_specular", "back_diffuse", "back_specular", "light_refraction",
-    "fresnel", "absorption", "env_reflection", "env_refraction",
-};
-
 static int add_metadata(dr_render_result *r, const dr_scene_data *s, const render_sampler *smp,
                         int pole_axis, const dr_gl_render_desc *desc, const gl_context *ctx)
 {
     char buf[512];
-    size_t len = 0;
-    buf[0] = '\0';
-    for (unsigned b = 0; b < sizeof effect_names / sizeof effect_names[0]; b++)
-        if (s->effects & (1u << b))
-            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s", len ? "," : "", effect_names[b]);
-    int ok = result_add_attr(r, "dropref:effects", len ? buf : "none");
+    dr_effects_describe(s->effects, buf, sizeof buf);
+    int ok = result_add_attr(r, "dropref:effects", buf);
     ok = ok && result_add_attr(r, "dropref:scene_hash", s->hash_hex);
     snprintf(buf, sizeof buf, "%u", smp->spp);
     ok = ok && result_add_attr(r, "dropref:spp", buf);
@@ -147,7 +99,7 @@ static void composite_pass(const pl_pass_output *o, int width, int height, int s
 }
 
 /* depth.Z, normal, id, layers.count from the pixel-centre pass (§11). */
-static void aux_layers(const pl_pass_output *o, int width, int height, const planes *pl)
+static void aux_layers(const pl_pass_output *o, int width, int height, const result_planes *pl)
 {
     for (int gy = 0; gy < height; gy++) {
         int j = height - 1 - gy;
@@ -276,11 +228,11 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     }
     r->width = w;
     r->height = h;
-    planes pl;
+    result_planes pl;
     beauty_sum = calloc(pixels * 3, sizeof *beauty_sum);
     beauty_sq = sampler.spp > 1 ? calloc(pixels * 3, sizeof *beauty_sq) : NULL;
     covered = calloc(pixels, sizeof *covered);
-    if (alloc_planes(r, sampler.spp, &pl) != DR_OK || !beauty_sum || (sampler.spp > 1 && !beauty_sq) ||
+    if (result_add_planes(r, sampler.spp, &pl) != DR_OK || !beauty_sum || (sampler.spp > 1 && !beauty_sq) ||
         !covered || pl_pass_output_alloc(&po, w, h, frame.layers) != DR_OK ||
         !add_metadata(r, s, &sampler, perm.pole_axis, desc, ctx)) {
         st = dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %dx%d image with %d layers", s->name, w,

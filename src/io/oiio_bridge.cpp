@@ -64,6 +64,10 @@ unsigned char tone_map_8bit(float x, double scale)
     return (unsigned char)std::lround(255.0 * srgb_encode(v));
 }
 
+dr_status write_png_to(const char *path, int width, int height,
+                       const std::vector<unsigned char> &bytes,
+                       dr_atomic_file &file, dr_error *err);
+
 dr_status write_png(const char *path, int width, int height, const float *rgb,
                     double exposure, dr_error *err)
 {
@@ -77,6 +81,19 @@ dr_status write_png(const char *path, int width, int height, const float *rgb,
     dr_status status = dr_atomic_begin(path, &file, err);
     if (status != DR_OK)
         return status;
+    try {
+        return write_png_to(path, width, height, bytes, file, err);
+    } catch (...) {
+        dr_atomic_abort(&file); // no temp file may outlive a failure
+        throw;
+    }
+}
+
+// Writes the encoded bytes into the begun atomic file and commits it.
+dr_status write_png_to(const char *path, int width, int height,
+                       const std::vector<unsigned char> &bytes,
+                       dr_atomic_file &file, dr_error *err)
+{
     // "png" by name, not by extension: the temp name ends in ".tmp-XXXXXX".
     auto out = OIIO::ImageOutput::create("png");
     if (!out) {

@@ -17,10 +17,12 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
     double cos2_t = cos_i * cos_i > 0.5 ? 1.0 - r * r * (1.0 - cos_i) * (1.0 + cos_i)
                                         : (1.0 - r) * (1.0 + r) + r * r * cos_i * cos_i;
     if (cos2_t <= 0.0) {
+        /* Past the critical angle; from outside only at exact grazing
+         * incidence with n = 1, which reflects everything but is no TIR. */
         f.rs = f.rp = f.r = 1.0;
         f.t = 0.0;
         f.cos_t = 0.0;
-        f.tir = 1;
+        f.tir = side == DR_FROM_INSIDE;
         return f;
     }
     double cos_t = sqrt(cos2_t);
@@ -33,16 +35,11 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
     f.r = 0.5 * (f.rs + f.rp);
     /* T from the transmission amplitudes, t² · (n2 cos θt)/(n1 cos θi):
      * accurate where R → 1, and makes R + T = 1 a check rather than a
-     * definition. At cos_i = 0 both are 0/0: grazing light is reflected. */
-    if (a + b == 0.0 || c + d == 0.0) {
-        f.rs = f.rp = f.r = 1.0;
-        f.t = 0.0;
-    } else {
-        double prod = 4.0 * n1 * cos_i * n2 * cos_t;
-        double ts = prod / ((a + b) * (a + b));
-        double tp = prod / ((c + d) * (c + d));
-        f.t = 0.5 * (ts + tp);
-    }
+     * definition. cos θt > 0 here, so neither denominator is zero. */
+    double prod = 4.0 * n1 * cos_i * n2 * cos_t;
+    double ts = prod / ((a + b) * (a + b));
+    double tp = prod / ((c + d) * (c + d));
+    f.t = 0.5 * (ts + tp);
     f.cos_t = cos_t;
     f.tir = 0;
     return f;

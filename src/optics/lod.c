@@ -32,9 +32,9 @@ int dr_lod_bound_keeping_level(double alpha)
      * interleave monotonically: 2 atan(1/L) > atan(2/(L+1)) > 2 atan(1/(L+2))),
      * so start from the estimate and step to the smallest level that fits. */
     double estimate = 2.0 / tan(alpha);
-    int level = estimate > 1.0 ? (int)estimate : 1;
     if (estimate > (double)(1 << 29))
         return 1 << 30; /* far beyond any GL cap */
+    int level = estimate > 1.0 ? (int)estimate : 1;
     while (level > 1 && dr_lod_ring_max_sector(level - 1) <= alpha)
         level--;
     while (dr_lod_ring_max_sector(level) > alpha)

@@ -18,16 +18,9 @@
 
 enum { MAX_THREADS = 256 };
 
-typedef struct pixel_planes {
-    float *beauty[4];   /* R G B A */
-    float *variance[3]; /* NULL when spp = 1 */
-    float *term[TERM_COUNT][3];
-    float *depth, *normal[3], *id, *layer_count;
-} pixel_planes;
-
 typedef struct render_job {
     const render_ctx *ctx;
-    pixel_planes planes;
+    result_planes planes;
     atomic_uint next_row;
     atomic_uint rows_done;
     uint32_t width, height;
@@ -41,7 +34,7 @@ static double now_seconds(void)
 }
 
 /* Depth, normal, id and layer count from the pixel-centre ray (§11). */
-static void aux_pixel(const render_ctx *c, const dr_ray *ray, size_t p, const pixel_planes *pl)
+static void aux_pixel(const render_ctx *c, const dr_ray *ray, size_t p, const result_planes *pl)
 {
     const dr_camera *cam = &c->scene->camera;
     dr_opaque_hit opaque;
@@ -79,7 +72,7 @@ static void aux_pixel(const render_ctx *c, const dr_ray *ray, size_t p, const pi
     pl->layer_count[p] = (float)count;
 }
 
-static void render_pixel(const render_ctx *c, uint32_t i, uint32_t j, const pixel_planes *pl)
+static void render_pixel(const render_ctx *c, uint32_t i, uint32_t j, const result_planes *pl)
 {
     uint32_t width = c->scene->camera.width;
     size_t p = (size_t)j * width + i;
@@ -141,20 +134,11 @@ static void *render_worker(void *arg)
     return NULL;
 }
 
-static const char *effect_names[] = {
-    "front_diffuse", "front_specular", "back_diffuse", "back_specular", "light_refraction",
-    "fresnel", "absorption", "env_reflection", "env_refraction",
-};
-
 static dr_status add_metadata(dr_render_result *r, const dr_scene_data *s, const render_ctx *c)
 {
     char buf[512];
-    size_t len = 0;
-    buf[0] = '\0';
-    for (unsigned b = 0; b < sizeof effect_names / sizeof effect_names[0]; b++)
-        if (s->effects & (1u << b))
-            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s", len ? "," : "", effect_names[b]);
-    int ok = result_add_attr(r, "dropref:effects", len ? buf : "none");
+    dr_effects_describe(s->effects, buf, sizeof buf);
+    int ok = result_add_attr(r, "dropref:effects", buf);
     ok = ok && result_add_attr(r, "dropref:scene_hash", s->hash_hex);
     snprintf(buf, sizeof buf, "%u", c->sampler.spp);
     ok = ok && result_add_attr(r, "dropref:spp", buf);
@@ -170,40 +154,6 @@ static dr_status add_metadata(dr_render_result *r, const dr_scene_data *s, const
     ok = ok && result_add_attr(r, "dropref:layers", buf);
     ok = ok && result_add_attr(r, "dropref:scene", s->name);
     return ok ? DR_OK : DR_ERR_NOMEM;
-}
-
-static dr_status alloc_planes(dr_render_result *r, uint32_t spp, pixel_planes *pl)
-{
-    static const char *const rgba[4] = {"R", "G", "B", "A"};
-    static const char *const xyz[3] = {"X", "Y", "Z"};
-    char name[64];
-    memset(pl, 0, sizeof *pl);
-    for (int k = 0; k < 4; k++)
-        if (!(pl->beauty[k] = result_add_channel(r, rgba[k])))
-            return DR_ERR_NOMEM;
-    if (spp > 1)
-        for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "variance.%s", rgba[k]);
-            if (!(pl->variance[k] = result_add_channel(r, name)))
-                return DR_ERR_NOMEM;
-        }
-    for (int t = 0; t < TERM_COUNT; t++)
-        for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "%s.%s", render_term_names[t], rgba[k]);
-            if (!(pl->term[t][k] = result_add_channel(r, name)))
-                return DR_ERR_NOMEM;
-        }
-    if (!(pl->depth = result_add_channel(r, "depth.Z")))
-        return DR_ERR_NOMEM;
-    for (int k = 0; k < 3; k++) {
-        snprintf(name, sizeof name, "normal.%s", xyz[k]);
-        if (!(pl->normal[k] = result_add_channel(r, name)))
-            return DR_ERR_NOMEM;
-    }
-    if (!(pl->id = result_add_channel(r, "id.id")) ||
-        !(pl->layer_count = result_add_channel(r, "layers.count")))
-        return DR_ERR_NOMEM;
-    return DR_OK;
 }
 
 static int online_cores(void)
@@ -270,7 +220,8 @@ static dr_status run_threads(render_job *job, int threads, const dr_render_desc 
         if (pthread_create(&tid[started], NULL, render_worker, job) != 0)
             break;
     if (started == 0)
-        return dr_error_set(err, DR_ERR_BACKEND, "could not start a render thread");
+        return dr_error_set(err, DR_ERR_BACKEND, "%s: could not start a render thread",
+                            job->ctx->scene->name);
     /* Fewer threads than asked still give the same image, only slower. */
     while (desc->progress && atomic_load(&job->rows_done) < job->height) {
         desc->progress(desc->progress_user, (double)atomic_load(&job->rows_done) / job->height);
@@ -302,15 +253,15 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
         return dr_error_set(err, DR_ERR_NOMEM, "render: no memory");
     r->width = (int)s->camera.width;
     r->height = (int)s->camera.height;
-    pixel_planes planes;
-    dr_status st = alloc_planes(r, ctx.sampler.spp, &planes);
+    result_planes planes;
+    dr_status st = result_add_planes(r, ctx.sampler.spp, &planes);
     if (st != DR_OK) {
         dr_render_result_destroy(r);
         return dr_error_set(err, st, "%s: no memory for a %dx%d image", s->name, r->width, r->height);
     }
     if ((st = add_metadata(r, s, &ctx)) != DR_OK) {
         dr_render_result_destroy(r);
-        return dr_error_set(err, st, "render: no memory");
+        return dr_error_set(err, st, "%s: no memory for the image metadata", s->name);
     }
     if ((st = render_env_init(&ctx.env, &s->environment, err)) != DR_OK) {
         dr_render_result_destroy(r);
@@ -332,6 +283,8 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     job.width = s->camera.width;
     job.height = s->camera.height;
     int threads = desc->threads ? desc->threads : online_cores();
+    if (threads > MAX_THREADS)
+        threads = MAX_THREADS; /* more cores than that: the rest stay idle */
 
     double start = now_seconds();
     st = run_threads(&job, threads, desc, err);
@@ -344,7 +297,7 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     r->stats.rays = (uint64_t)job.width * job.height * (ctx.sampler.spp + 1u);
     r->stats.droplets = ts.droplet_count;
     r->stats.triangles = ts.triangle_count;
-    r->stats.embree_bytes = ts.embree_peak_bytes;
+    r->stats.embree_peak_bytes = ts.embree_peak_bytes;
     r->stats.threads = threads;
     r->stats.spp = ctx.sampler.spp;
     dr_tracer_destroy(tracer);

@@ -1,4 +1,5 @@
 /* result.c — dr_render_result: channels, metadata, EXR and PNG output. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -47,6 +48,40 @@ int result_add_attr(dr_render_result *r, const char *name, const char *value)
     r->attr_values[r->attr_count] = v;
     r->attr_count++;
     return 1;
+}
+
+dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
+{
+    static const char *const rgba[4] = {"R", "G", "B", "A"};
+    static const char *const xyz[3] = {"X", "Y", "Z"};
+    char name[64];
+    memset(pl, 0, sizeof *pl);
+    for (int k = 0; k < 4; k++)
+        if (!(pl->beauty[k] = result_add_channel(r, rgba[k])))
+            return DR_ERR_NOMEM;
+    if (spp > 1)
+        for (int k = 0; k < 3; k++) {
+            snprintf(name, sizeof name, "variance.%s", rgba[k]);
+            if (!(pl->variance[k] = result_add_channel(r, name)))
+                return DR_ERR_NOMEM;
+        }
+    for (int t = 0; t < TERM_COUNT; t++)
+        for (int k = 0; k < 3; k++) {
+            snprintf(name, sizeof name, "%s.%s", render_term_names[t], rgba[k]);
+            if (!(pl->term[t][k] = result_add_channel(r, name)))
+                return DR_ERR_NOMEM;
+        }
+    if (!(pl->depth = result_add_channel(r, "depth.Z")))
+        return DR_ERR_NOMEM;
+    for (int k = 0; k < 3; k++) {
+        snprintf(name, sizeof name, "normal.%s", xyz[k]);
+        if (!(pl->normal[k] = result_add_channel(r, name)))
+            return DR_ERR_NOMEM;
+    }
+    if (!(pl->id = result_add_channel(r, "id.id")) ||
+        !(pl->layer_count = result_add_channel(r, "layers.count")))
+        return DR_ERR_NOMEM;
+    return DR_OK;
 }
 
 void dr_render_result_destroy(dr_render_result *r)

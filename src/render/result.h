@@ -4,6 +4,7 @@
 #define DROPREF_RENDER_RESULT_H
 
 #include "dropref/dr_render.h"
+#include "droplet_model.h"
 
 enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
 
@@ -17,6 +18,17 @@ struct dr_render_result {
     char *attr_values[RESULT_MAX_ATTRS];
     dr_render_stats stats;
 };
+
+/* The channels of docs/model.md §9, §11, in their order (both backends). */
+typedef struct result_planes {
+    float *beauty[4];   /* R G B A */
+    float *variance[3]; /* NULL when spp = 1 */
+    float *term[TERM_COUNT][3];
+    float *depth, *normal[3], *id, *layer_count;
+} result_planes;
+
+/* Adds every channel a render produces, zeroed; DR_ERR_NOMEM on failure. */
+dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl);
 
 /* Adds a zeroed channel; returns its data or NULL on allocation failure. */
 float *result_add_channel(dr_render_result *r, const char *name);

@@ -272,7 +272,9 @@ dr_status sc_u64_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
         const char *text = json_string_value(v);
         char *end = NULL;
         errno = 0;
-        unsigned long long n = strtoull(text, &end, 0);
+        int hex = text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+        /* Decimal, or hexadecimal after "0x": never octal (docs/scene.md). */
+        unsigned long long n = strtoull(text, &end, hex ? 16 : 10);
         if (text[0] < '0' || text[0] > '9' || errno || !end || *end != '\0')
             return sc_fail(ctx, DR_ERR_INVALID, &p,
                            "must be an unsigned 64-bit integer (\"%s\" is not)", text);

@@ -134,13 +134,38 @@ dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_l
     return DR_OK;
 }
 
+/* The scene keys of the effects, in the order of the dr_effect bits. */
+static const char *const effect_keys[] = {"front_diffuse", "front_specular", "back_diffuse",
+                                          "back_specular", "light_refraction", "fresnel",
+                                          "absorption", "env_reflection", "env_refraction",
+                                          NULL};
+
+const char *dr_effect_name(unsigned bit)
+{
+    return bit < sizeof effect_keys / sizeof effect_keys[0] - 1 ? effect_keys[bit] : NULL;
+}
+
+void dr_effects_describe(uint32_t effects, char *buf, size_t size)
+{
+    size_t len = 0;
+    if (size == 0)
+        return;
+    buf[0] = '\0';
+    for (unsigned b = 0; effect_keys[b]; b++) {
+        if (!(effects & (1u << b)))
+            continue;
+        int n = snprintf(buf + len, size - len, "%s%s", len ? "," : "", effect_keys[b]);
+        if (n < 0 || (size_t)n >= size - len)
+            return; /* cut, never overflowed */
+        len += (size_t)n;
+    }
+    if (len == 0)
+        snprintf(buf, size, "none");
+}
+
 dr_status sc_parse_effects(sc_ctx *ctx, const json_t *v, const sc_path *path, uint32_t *out)
 {
-    /* Same order as the dr_effect bits. */
-    static const char *const keys[] = {"front_diffuse", "front_specular", "back_diffuse",
-                                       "back_specular", "light_refraction", "fresnel",
-                                       "absorption", "env_reflection", "env_refraction",
-                                       NULL};
+    const char *const *keys = effect_keys;
     uint32_t mask = DR_EFFECT_ALL;
     if (!v) {
         *out = mask;

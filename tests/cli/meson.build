@@ -5,3 +5,11 @@ test_cli_optics = executable('test_cli_optics', 'test_cli_optics.c',
 test('cli_optics', test_cli_optics,
   args : [dropref_exe, meson.project_version()],
   suite : 'cli', timeout : 60)
+
+test_cli_render = executable('test_cli_render', 'test_cli_render.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('cli_render', test_cli_render,
+  args : [dropref_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 60,
+  workdir : meson.current_build_dir())
