@@ -31,7 +31,7 @@ extern "C" {
 #endif
 
 /* ------------------------------------------------------------------------ */
-/* Level of detail — model.md §3 "LOD sector formula"                      */
+/* Level of detail — model.md §2 "LOD sector formula"                      */
 /* ------------------------------------------------------------------------ */
 
 typedef struct dr_lod_desc {
@@ -52,7 +52,7 @@ typedef struct dr_lod {
                             was clamped at −1; the droplet may be culled */
     int paper_level;     /* the paper's edge level ceil(N / 4), ≥ 1 */
     int edge_level;      /* the quad edge level whose outer ring keeps the
-                            error ≤ Δp (model.md §3 "bound-keeping level") */
+                            error ≤ Δp (model.md §2 "bound-keeping level") */
     int level;           /* edge_level clamped to the cap: what a TCS emits */
     int bound_holds;     /* edge_level ≤ cap (always 1 without a cap) */
 } dr_lod;
@@ -63,14 +63,14 @@ dr_status dr_lod_compute(const dr_lod_desc *desc, dr_lod *out, dr_error *err);
 
 /* The largest central angle between consecutive vertices of the outer ring of
  * a quad tessellated with `level` segments per edge and mapped to the circle
- * by the hemisphere parametrisation (model.md §3 "outer-ring sector"). */
+ * by the hemisphere parametrisation (model.md §2 "outer-ring sector"). */
 double dr_lod_ring_max_sector(int level);
 
 /* The smallest level ≥ 1 whose outer-ring sector is ≤ alpha. */
 int dr_lod_bound_keeping_level(double alpha);
 
 /* ------------------------------------------------------------------------ */
-/* Hemisphere parametrisation — model.md §4                                */
+/* Hemisphere parametrisation — model.md §3                                */
 /* ------------------------------------------------------------------------ */
 
 /* (u, v) ∈ [0,1]² → offset from the sphere centre in the hemisphere frame
@@ -82,11 +82,11 @@ dr_vec3 dr_hemisphere_offset(double u, double v, double radius);
 void dr_hemisphere_uv(dr_vec3 offset, double radius, double *u, double *v);
 
 /* The orthonormal frame of a hemisphere whose pole is the unit vector `pole`:
- * *tx, *ty, pole form a right-handed basis (model.md §4 "hemisphere frame"). */
+ * *tx, *ty, pole form a right-handed basis (model.md §3 "hemisphere frame"). */
 void dr_hemisphere_frame(dr_vec3 pole, dr_vec3 *tx, dr_vec3 *ty);
 
 /* ------------------------------------------------------------------------ */
-/* Refraction and the view chord — model.md §5.1                           */
+/* Refraction and the view chord — model.md §4                           */
 /* ------------------------------------------------------------------------ */
 
 /* Snell refraction of the unit direction `dir` at a surface with unit normal
@@ -106,11 +106,11 @@ typedef struct dr_view_chord {
 
 /* The view-ray chord through the unit sphere: `dir` the unit view direction,
  * `normal` the unit outer normal at the front hit (dot(dir, normal) ≤ 0). The
- * chord never totally reflects at the back point (model.md §5.1). */
+ * chord never totally reflects at the back point (model.md §4). */
 dr_view_chord dr_view_refract(double n, dr_vec3 dir, dr_vec3 normal);
 
 /* ------------------------------------------------------------------------ */
-/* Fresnel, unpolarised — model.md §5.4                                    */
+/* Fresnel, unpolarised — model.md §5                                    */
 /* ------------------------------------------------------------------------ */
 
 typedef enum dr_side {
@@ -131,12 +131,13 @@ typedef struct dr_fresnel {
 dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side);
 
 /* ------------------------------------------------------------------------ */
-/* Entry-point solve for refracted directional light — model.md §5.3       */
+/* Entry-point solve for refracted directional light — model.md §6       */
 /* ------------------------------------------------------------------------ */
 
 enum {
     DR_ENTRY_MAX_PATHS = 4, /* geometry allows 3; one spare keeps bounds simple */
-    DR_ENTRY_EXACT = -1     /* iterations: refine until the bracket collapses */
+    DR_ENTRY_EXACT = -1     /* iterations: Newton on the residual until a step is below
+                               2 ulp (at most 200 steps; model.md §6) */
 };
 
 typedef enum dr_lit {
@@ -152,7 +153,7 @@ typedef struct dr_entry_path {
     dr_vec3 entry_normal; /* outer normal a at the entry point */
     dr_vec3 chord_dir;    /* unit direction of the light inside, a → m */
     double length;        /* internal path length on the unit sphere, 2 cos β */
-    double transmission;  /* Fresnel T of the path (one crossing, model.md §5.4) */
+    double transmission;  /* Fresnel T of the path (one crossing, model.md §5) */
     int side;             /* +1: entry on m's side of L; −1: the opposite side */
     int iterations;       /* refinement steps spent */
     double residual;      /* sin(2β − φ) ∓ cos ξ at the returned t */
@@ -180,7 +181,7 @@ double dr_entry_deviation(double n, double phi);        /* ξ(φ) */
 double dr_entry_turning_t(double n);
 
 /* ------------------------------------------------------------------------ */
-/* Shading — model.md §5.2, §5.5, §5.6                                     */
+/* Shading — model.md §7                                     */
 /* ------------------------------------------------------------------------ */
 
 typedef enum dr_surface { DR_SURFACE_FRONT = 0, DR_SURFACE_BACK = 1 } dr_surface;
@@ -197,13 +198,13 @@ dr_factors dr_table1(dr_surface surface, dr_arrival arrival, double t_view,
                      double t_light);
 
 /* Lambert lobe: |(N, l)| / π, with l the unit direction toward where the
- * light comes from (model.md §5.2 "diffuse lobe"). */
+ * light comes from (model.md §7 "diffuse lobe"). */
 double dr_diffuse_lobe(dr_vec3 normal, dr_vec3 to_light);
 
 /* Cook–Torrance with the Fresnel term left out (Table 1's factor takes its
  * place): D · G / (4 (N, l)(N, v)) · (N, l), Beckmann D with RMS slope
  * `roughness`, the V-cavity G. N is flipped to the light's side and v is
- * mirrored onto that side when it lies on the other (model.md §5.2
+ * mirrored onto that side when it lies on the other (model.md §7
  * "specular lobe"). Returns 0 for a grazing or back-facing configuration. */
 double dr_specular_lobe(dr_vec3 normal, dr_vec3 to_light, dr_vec3 to_viewer,
                         double roughness);

@@ -114,7 +114,7 @@ typedef enum dr_silhouette_mode {
                                     counts when (P − centre)·pole ≥ 0 */
 } dr_silhouette_mode;
 
-/* Where the hemisphere's pole points (docs/model.md §4: the paper leaves
+/* Where the hemisphere's pole points (docs/model.md §3: the paper leaves
  * open whether it is the view axis or the centre-to-eye direction). */
 typedef enum dr_pole_mode {
     DR_POLE_EYE = 0, /* pole = unit vector from the centre to `eye` */

@@ -1,4 +1,4 @@
-/* entry.c — model.md §5.3: where does refracted directional light enter the
+/* entry.c — model.md §6: where does refracted directional light enter the
  * sphere to reach a given point? All paths, both signs of cos ξ.
  *
  * The unknown is t = sin β. Two forms of the same condition are used:
@@ -158,7 +158,7 @@ static dr_entry_path make_path(double n, dr_vec3 light, dr_vec3 x_axis, int side
     p.entry_normal = v3_combine(light, -cos_phi, x_axis, side * sin_phi);
     /* Inside direction: Snell at a with η = 1/n. */
     double cos_beta = sqrt_one_minus_sq(t);
-    p.chord_dir = v3_combine(light, 1.0 / n, p.entry_normal, cos_phi / n - cos_beta);
+    p.chord_dir = snell_direction(light, p.entry_normal, 1.0 / n, cos_phi, cos_beta);
     p.length = 2.0 * cos_beta;
     p.transmission = dr_fresnel_unpolarized(n, cos_phi, DR_FROM_OUTSIDE).t;
     p.side = side;

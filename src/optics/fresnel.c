@@ -1,4 +1,4 @@
-/* fresnel.c — model.md §5.4: unpolarised Fresnel reflectance and
+/* fresnel.c — model.md §5: unpolarised Fresnel reflectance and
  * transmittance of a smooth dielectric interface. */
 #include <math.h>
 

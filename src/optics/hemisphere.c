@@ -1,4 +1,4 @@
-/* hemisphere.c — model.md §4: the hemisphere parametrisation of a
+/* hemisphere.c — model.md §3: the hemisphere parametrisation of a
  * tessellated quad, its inverse, and the hemisphere frame. */
 #include <math.h>
 

@@ -1,4 +1,4 @@
-/* lod.c — model.md §3: the LOD sector formula and the tessellation levels
+/* lod.c — model.md §2: the LOD sector formula and the tessellation levels
  * that keep its bound for the quad-to-hemisphere mapping. */
 #include <math.h>
 

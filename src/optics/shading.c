@@ -1,4 +1,4 @@
-/* shading.c — model.md §5.2, §5.5, §5.6: Table 1, the diffuse and specular
+/* shading.c — model.md §7: Table 1, the diffuse and specular
  * lobes, Bouguer–Beer attenuation. */
 #include <math.h>
 
@@ -40,7 +40,7 @@ double dr_specular_lobe(dr_vec3 normal, dr_vec3 to_light, dr_vec3 to_viewer,
                         double roughness)
 {
     /* N on the light's side; the viewer mirrored onto that side when the
-     * lobe is seen through the surface (model.md §5.2 "specular lobe"). */
+     * lobe is seen through the surface (model.md §7 "specular lobe"). */
     double nl = v3_dot(normal, to_light);
     if (nl < 0.0) {
         normal = v3_scale(normal, -1.0);

@@ -27,6 +27,15 @@ static inline dr_vec3 v3_combine(dr_vec3 a, double s, dr_vec3 b, double t)
 }
 static inline dr_vec3 v3_normalize(dr_vec3 a) { return v3_scale(a, 1.0 / v3_length(a)); }
 
+/* Snell refraction when both cosines are known (docs/model.md §4 "Snell
+ * refraction"): T = η D + (η cos θi − cos θt) N, N facing the incident side.
+ * The one place the refracted direction is formed. */
+static inline dr_vec3 snell_direction(dr_vec3 dir, dr_vec3 normal, double eta, double cos_i,
+                                      double cos_t)
+{
+    return v3_combine(dir, eta, normal, eta * cos_i - cos_t);
+}
+
 /* sqrt(1 − x²) without the cancellation of 1 − x·x near |x| = 1. */
 static inline double sqrt_one_minus_sq(double x)
 {

@@ -23,39 +23,41 @@ dr_ray render_primary_ray(const render_ctx *c, double px, double py)
     return r;
 }
 
-void composite_ray(const render_ctx *c, const dr_ray *ray, ray_radiance *out)
+void trace_ray(const render_ctx *c, const dr_ray *ray, int layers, ray_hits *h)
+{
+    h->hit_opaque = dr_tracer_intersect_opaque(c->tracer, ray, &h->opaque);
+    dr_ray peel = *ray;
+    if (h->hit_opaque)
+        peel.tmax = h->opaque.t; /* peel only what lies in front */
+    if (layers > RENDER_MAX_LAYERS)
+        layers = RENDER_MAX_LAYERS; /* defensive: the scene layer bounds K */
+    h->count = dr_tracer_droplet_layers(c->tracer, &peel, &c->silhouette, layers, h->hits);
+}
+
+int shading_layers(const render_ctx *c)
+{
+    return (c->scene->effects & DR_EFFECT_ENV_REFRACTION) ? 1 : c->layers;
+}
+
+void composite_ray(const render_ctx *c, const dr_ray *ray, const ray_hits *h, ray_radiance *out)
 {
     memset(out, 0, sizeof *out);
     const dr_scene_data *s = c->scene;
-    dr_opaque_hit opaque;
-    int hit_opaque = dr_tracer_intersect_opaque(c->tracer, ray, &opaque);
-    dr_ray peel = *ray;
-    if (hit_opaque)
-        peel.tmax = opaque.t;
-
-    /* With env_refraction on, nothing behind the first droplet is seen
-     * (τ' = 0): peeling one layer is all the model requires. */
-    int refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
-    int k_max = refract_env ? 1 : c->layers;
-    dr_droplet_hit hits[RENDER_MAX_LAYERS];
-    if (k_max > RENDER_MAX_LAYERS)
-        k_max = RENDER_MAX_LAYERS; /* defensive: the scene layer bounds K */
-    int count = dr_tracer_droplet_layers(c->tracer, &peel, &c->silhouette, k_max, hits);
-
+    int count = h->count < shading_layers(c) ? h->count : shading_layers(c);
     layer_stack stack;
-    layer_stack_begin(&stack, refract_env);
+    layer_stack_begin(&stack, (s->effects & DR_EFFECT_ENV_REFRACTION) != 0);
     for (int i = 0; i < count; i++) {
-        const dr_droplet *d = &s->droplets[hits[i].droplet];
+        const dr_droplet *d = &s->droplets[h->hits[i].droplet];
         droplet_shading sh;
-        droplet_model_shade(&c->model, d->radius, hits[i].normal, ray->dir, &sh);
+        droplet_model_shade(&c->model, d->radius, h->hits[i].normal, ray->dir, &sh);
         layer_stack_add(&stack, sh.term, sh.transmittance);
     }
     out->covered = count > 0;
     if (!layer_stack_opaque(&stack)) {
         dr_rgb background;
-        if (hit_opaque)
-            background = opaque_shade(&s->light, &c->env, s->objects[opaque.mesh].mesh.albedo,
-                                      opaque.normal, ray->dir);
+        if (h->hit_opaque)
+            background = opaque_shade(&s->light, &c->env, s->objects[h->opaque.mesh].mesh.albedo,
+                                      h->opaque.normal, ray->dir);
         else
             background = render_env_eval(&c->env, ray->dir);
         layer_stack_end(&stack, background);

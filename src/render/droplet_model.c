@@ -67,8 +67,7 @@ static void shade_point(const droplet_model *m, dr_surface surface, double radiu
     dr_entry_result paths = dr_entry_solve(liq->n, m->light_dir, normal, m->entry_iterations);
     for (int i = 0; i < paths.count; i++) {
         const dr_entry_path *p = &paths.paths[i];
-        double t_path = on(m, DR_EFFECT_FRESNEL) ? p->transmission : 1.0;
-        dr_factors f = factors(m, surface, DR_ARRIVAL_REFRACTED, t_view, t_path);
+        dr_factors f = factors(m, surface, DR_ARRIVAL_REFRACTED, t_view, p->transmission);
         dr_rgb beer = on(m, DR_EFFECT_ABSORPTION) ? rgb_beer(liq->absorption, radius * p->length)
                                                   : rgb_all(1.0);
         dr_vec3 to_light = neg(p->chord_dir);

@@ -5,15 +5,20 @@
 
 static const double pi = 3.14159265358979323846264338327950;
 
-dr_rgb opaque_shade(const dr_light *light, const render_env *env, dr_rgb albedo,
-                    dr_vec3 normal, dr_vec3 view_dir)
+dr_vec3 opaque_facing_normal(dr_vec3 normal, dr_vec3 view_dir)
 {
-    double facing = normal.x * view_dir.x + normal.y * view_dir.y + normal.z * view_dir.z;
-    if (facing > 0.0) { /* the tracer's normal follows the winding: face the eye */
+    if (normal.x * view_dir.x + normal.y * view_dir.y + normal.z * view_dir.z > 0.0) {
         normal.x = -normal.x;
         normal.y = -normal.y;
         normal.z = -normal.z;
     }
+    return normal;
+}
+
+dr_rgb opaque_shade(const dr_light *light, const render_env *env, dr_rgb albedo,
+                    dr_vec3 normal, dr_vec3 view_dir)
+{
+    normal = opaque_facing_normal(normal, view_dir);
     double lambert = -(light->direction.x * normal.x + light->direction.y * normal.y +
                        light->direction.z * normal.z);
     if (lambert < 0.0)

@@ -5,6 +5,10 @@
 #include "dropref/dr_scene.h"
 #include "environment.h"
 
+/* The surface normal turned to face a ray travelling along view_dir (the
+ * tracer's normal follows the triangle's winding). */
+dr_vec3 opaque_facing_normal(dr_vec3 normal, dr_vec3 view_dir);
+
 /* Lambert lit by the directional light plus env(N) as ambient:
  * ρ (E max(0, −(L, N))/π + env(N)), N turned to face the viewer. */
 dr_rgb opaque_shade(const dr_light *light, const render_env *env, dr_rgb albedo,

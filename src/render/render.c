@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "dropref/dr_optics.h"
+#include "opaque.h"
 #include "render_internal.h"
 #include "result.h"
 #include "rgb.h"
@@ -33,31 +34,20 @@ static double now_seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Depth, normal, id and layer count from the pixel-centre ray (§11). */
-static void aux_pixel(const render_ctx *c, const dr_ray *ray, size_t p, const result_planes *pl)
+/* Depth, normal, id and layer count from what the pixel-centre ray meets
+ * (§11). */
+static void store_aux(const render_ctx *c, const dr_ray *ray, const ray_hits *h, size_t p,
+                      const result_planes *pl)
 {
     const dr_camera *cam = &c->scene->camera;
-    dr_opaque_hit opaque;
-    int hit_opaque = dr_tracer_intersect_opaque(c->tracer, ray, &opaque);
-    dr_ray peel = *ray;
-    if (hit_opaque)
-        peel.tmax = opaque.t;
-    dr_droplet_hit hits[RENDER_MAX_LAYERS];
-    int k = c->layers > RENDER_MAX_LAYERS ? RENDER_MAX_LAYERS : c->layers;
-    int count = dr_tracer_droplet_layers(c->tracer, &peel, &c->silhouette, k, hits);
     double t = INFINITY;
     dr_vec3 n = {0.0, 0.0, 0.0};
-    if (count > 0) {
-        t = hits[0].t;
-        n = hits[0].normal;
-    } else if (hit_opaque) {
-        t = opaque.t;
-        n = opaque.normal;
-        if (n.x * ray->dir.x + n.y * ray->dir.y + n.z * ray->dir.z > 0.0) {
-            n.x = -n.x;
-            n.y = -n.y;
-            n.z = -n.z;
-        }
+    if (h->count > 0) {
+        t = h->hits[0].t;
+        n = h->hits[0].normal;
+    } else if (h->hit_opaque) {
+        t = h->opaque.t;
+        n = opaque_facing_normal(h->opaque.normal, ray->dir);
     }
     double depth = cam->far_plane;
     if (isfinite(t)) {
@@ -68,8 +58,8 @@ static void aux_pixel(const render_ctx *c, const dr_ray *ray, size_t p, const re
     pl->normal[0][p] = (float)n.x;
     pl->normal[1][p] = (float)n.y;
     pl->normal[2][p] = (float)n.z;
-    pl->id[p] = count > 0 ? (float)hits[0].droplet : -1.0f;
-    pl->layer_count[p] = (float)count;
+    pl->id[p] = h->count > 0 ? (float)h->hits[0].droplet : -1.0f;
+    pl->layer_count[p] = (float)h->count;
 }
 
 static void render_pixel(const render_ctx *c, uint32_t i, uint32_t j, const result_planes *pl)
@@ -81,12 +71,17 @@ static void render_pixel(const render_ctx *c, uint32_t i, uint32_t j, const resu
     memset(sum, 0, sizeof sum);
     dr_rgb beauty_sum = rgb_all(0.0), beauty_sq = rgb_all(0.0);
     uint32_t covered = 0;
+    ray_hits hits;
+    /* At 1 spp the sample is the pixel centre: one trace of all K layers
+     * serves both the shading and the auxiliary layers. */
+    int layers = spp == 1 ? c->layers : shading_layers(c);
     for (uint32_t k = 0; k < spp; k++) {
         double ox, oy;
         render_sampler_offset(&c->sampler, p, k, &ox, &oy);
         dr_ray ray = render_primary_ray(c, i + ox, j + oy);
+        trace_ray(c, &ray, layers, &hits);
         ray_radiance rr;
-        composite_ray(c, &ray, &rr);
+        composite_ray(c, &ray, &hits, &rr);
         dr_rgb b = rgb_all(0.0);
         for (int t = 0; t < TERM_COUNT; t++) {
             sum[t] = rgb_add(sum[t], rr.term[t]);
@@ -95,29 +90,15 @@ static void render_pixel(const render_ctx *c, uint32_t i, uint32_t j, const resu
         beauty_sum = rgb_add(beauty_sum, b);
         beauty_sq = rgb_add(beauty_sq, rgb_mul(b, b));
         covered += (uint32_t)rr.covered;
+        if (spp == 1)
+            store_aux(c, &ray, &hits, p, pl);
     }
-    double inv = 1.0 / spp;
-    for (int t = 0; t < TERM_COUNT; t++) {
-        pl->term[t][0][p] = (float)(sum[t].r * inv);
-        pl->term[t][1][p] = (float)(sum[t].g * inv);
-        pl->term[t][2][p] = (float)(sum[t].b * inv);
+    result_finish_pixel(pl, p, spp, sum, beauty_sum, beauty_sq, covered);
+    if (spp > 1) {
+        dr_ray centre = render_primary_ray(c, i + 0.5, j + 0.5);
+        trace_ray(c, &centre, c->layers, &hits);
+        store_aux(c, &centre, &hits, p, pl);
     }
-    dr_rgb mean = rgb_scale(beauty_sum, inv);
-    pl->beauty[0][p] = (float)mean.r;
-    pl->beauty[1][p] = (float)mean.g;
-    pl->beauty[2][p] = (float)mean.b;
-    pl->beauty[3][p] = (float)(covered * inv);
-    if (pl->variance[0]) {
-        /* Variance of the pixel mean: the sample variance over spp. */
-        double m[3] = {mean.r, mean.g, mean.b};
-        double q[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
-        for (int ch = 0; ch < 3; ch++) {
-            double var = (q[ch] - spp * m[ch] * m[ch]) / (spp - 1.0);
-            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
-        }
-    }
-    dr_ray centre = render_primary_ray(c, i + 0.5, j + 0.5);
-    aux_pixel(c, &centre, p, pl);
 }
 
 static void *render_worker(void *arg)

@@ -26,12 +26,29 @@ typedef struct render_ctx {
  * near to the far plane, as GL clips. */
 dr_ray render_primary_ray(const render_ctx *c, double px, double py);
 
+/* What a view ray meets: the nearest opaque surface and the droplet layers
+ * in front of it, in depth order. */
+typedef struct ray_hits {
+    int hit_opaque;
+    dr_opaque_hit opaque;
+    int count;
+    dr_droplet_hit hits[RENDER_MAX_LAYERS];
+} ray_hits;
+
+/* Traces up to `layers` droplet layers (≤ RENDER_MAX_LAYERS). */
+void trace_ray(const render_ctx *c, const dr_ray *ray, int layers, ray_hits *h);
+
+/* The layers that must be traced for shading: one when env_refraction is on
+ * (τ' = 0, nothing behind the first droplet is seen), K otherwise. */
+int shading_layers(const render_ctx *c);
+
 /* What one view ray sees (docs/model.md §9). */
 typedef struct ray_radiance {
     dr_rgb term[TERM_COUNT]; /* weighted per-term radiance; beauty is their sum */
     int covered;             /* a droplet was hit */
 } ray_radiance;
 
-void composite_ray(const render_ctx *c, const dr_ray *ray, ray_radiance *out);
+/* Shades the first shading_layers(c) layers of h over the background. */
+void composite_ray(const render_ctx *c, const dr_ray *ray, const ray_hits *h, ray_radiance *out);
 
 #endif

@@ -84,6 +84,28 @@ dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl
     return DR_OK;
 }
 
+void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
+                         const dr_rgb term_sum[TERM_COUNT], dr_rgb beauty_sum, dr_rgb beauty_sq,
+                         uint32_t covered)
+{
+    double inv = 1.0 / spp;
+    for (int t = 0; t < TERM_COUNT; t++) {
+        pl->term[t][0][p] = (float)(term_sum[t].r * inv);
+        pl->term[t][1][p] = (float)(term_sum[t].g * inv);
+        pl->term[t][2][p] = (float)(term_sum[t].b * inv);
+    }
+    double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
+    double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
+    for (int ch = 0; ch < 3; ch++) {
+        pl->beauty[ch][p] = (float)mean[ch];
+        if (pl->variance[ch]) {
+            double var = (sq[ch] - spp * mean[ch] * mean[ch]) / (spp - 1.0);
+            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
+        }
+    }
+    pl->beauty[3][p] = (float)(covered * inv);
+}
+
 void dr_render_result_destroy(dr_render_result *r)
 {
     if (!r)

@@ -30,6 +30,13 @@ typedef struct result_planes {
 /* Adds every channel a render produces, zeroed; DR_ERR_NOMEM on failure. */
 dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl);
 
+/* Stores pixel p from its sums over spp samples (docs/model.md §11): the
+ * mean of every term, the beauty mean, the variance of that mean (spp > 1,
+ * the sample variance over spp) and the covered fraction A. */
+void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
+                         const dr_rgb term_sum[TERM_COUNT], dr_rgb beauty_sum, dr_rgb beauty_sq,
+                         uint32_t covered);
+
 /* Adds a zeroed channel; returns its data or NULL on allocation failure. */
 float *result_add_channel(dr_render_result *r, const char *name);
 /* Adds a string attribute (copied); returns 0 on allocation failure. */

@@ -61,8 +61,14 @@ dr_status dr_camera_validate(const dr_camera *cam, dr_error *err)
 {
     if (!cam)
         return dr_error_set(err, DR_ERR_INVALID, "camera: NULL");
-    if (!finite3(cam->position) || !finite3(cam->look_at) || !finite3(cam->up))
-        return dr_error_set(err, DR_ERR_INVALID, "camera: position, look_at and up must be finite");
+    const struct {
+        const char *name;
+        dr_vec3 v;
+    } vectors[3] = {{"position", cam->position}, {"look_at", cam->look_at}, {"up", cam->up}};
+    for (int i = 0; i < 3; i++)
+        if (!finite3(vectors[i].v))
+            return dr_error_set(err, DR_ERR_INVALID, "camera: %s must be finite (got %g, %g, %g)",
+                                vectors[i].name, vectors[i].v.x, vectors[i].v.y, vectors[i].v.z);
     if (cam->type != DR_CAMERA_PERSPECTIVE && cam->type != DR_CAMERA_ORTHOGRAPHIC)
         return dr_error_set(err, DR_ERR_INVALID, "camera: unknown type %d", (int)cam->type);
     if (cam->width == 0 || cam->height == 0)

@@ -164,7 +164,9 @@ static dr_status parse_params(sc_ctx *ctx, const json_t *v, const sc_path *path,
         (s = sc_check_range_open(ctx, &psp, p->spread_degrees, 0.0, 180.0)) ||
         (s = sc_check_gt(ctx, &pv, p->speed, 0.0)) ||
         (s = sc_check_ge(ctx, &pj, p->speed_jitter, 0.0)) ||
-        (s = sc_check_range_open(ctx, &pj, p->speed_jitter, -1.0, 1.0)) ||
+        (s = p->speed_jitter < 1.0 ? DR_OK
+                                   : sc_fail(ctx, DR_ERR_INVALID, &pj, "must be in [0, 1) (got %g)",
+                                             p->speed_jitter)) ||
         (s = sc_check_ge(ctx, &pt0, p->time_min, 0.0)) ||
         (s = sc_check_ge(ctx, &pt1, p->time_max, p->time_min)))
         return s;
