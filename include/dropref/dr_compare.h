@@ -8,7 +8,8 @@
  *   background  no droplet in either image (id.id = −1 and A = 0 in both);
  *   interior    a droplet in both, and in neither image does the pixel lie
  *               on a coverage edge;
- *   silhouette  the rest: pixels on a coverage edge of either image.
+ *   silhouette  the rest: pixels covered in one image only, and pixels on a
+ *               coverage edge of either image.
  * A pixel lies on a coverage edge when one of its 4-neighbours carries a
  * different coverage label (the droplet id, or "no droplet"), or when its
  * own coverage is partial (0 < A < 1). The masks need id.id or A in both
@@ -65,6 +66,14 @@ typedef enum dr_compare_mask {
 
 /* "all", "background", "interior", "silhouette"; "?" out of range. */
 const char *dr_compare_mask_name(dr_compare_mask mask);
+
+/* The layers a comparison knows, beauty first: "beauty", the term layers
+ * ("front_diffuse", ..., "background"), "depth", "normal". The names a
+ * caller may pass as required_layers; NULL when out of range. */
+size_t dr_compare_known_layer_count(void);
+const char *dr_compare_known_layer_name(size_t index);
+/* 1 when `name` is one of the known layers. */
+int dr_compare_layer_is_known(const char *name);
 
 /* One float plane: width*height values, row 0 at the top. */
 typedef struct dr_compare_plane {

@@ -279,6 +279,26 @@ typedef struct compare_settings {
     int ztest_decides;
 } compare_settings;
 
+/* A name outside the known layers is a mistake on the command line, told
+ * before any file is read; a known one missing from an image is the
+ * comparison's error (it names the file). */
+static dr_status unknown_layer(const char *name, size_t length, const char *text, dr_error *err)
+{
+    char known[512] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < dr_compare_known_layer_count() && used < sizeof known; i++) {
+        int n = snprintf(known + used, sizeof known - used, "%s%s", i ? ", " : "",
+                         dr_compare_known_layer_name(i));
+        if (n < 0)
+            break;
+        used += (size_t)n;
+    }
+    return dr_error_set(err, DR_ERR_INVALID,
+                        "--layer: unknown layer '%.*s' in '%s' (expected 'all' or "
+                        "comma-separated names among %s)",
+                        (int)length, name, text, known);
+}
+
 static dr_status split_layers(const char *text, compare_settings *cs, dr_error *err)
 {
     if (strcmp(text, "all") == 0) {
@@ -289,11 +309,18 @@ static dr_status split_layers(const char *text, compare_settings *cs, dr_error *
     while (1) {
         const char *comma = strchr(p, ',');
         size_t length = comma ? (size_t)(comma - p) : strlen(p);
-        if (length == 0 || length >= sizeof cs->layers[0] || cs->layer_count >= 16)
+        if (length == 0 || cs->layer_count >= COUNT(cs->layers))
             return dr_error_set(err, DR_ERR_INVALID,
                                 "--layer: expected comma-separated layer names, got '%s'", text);
-        memcpy(cs->layers[cs->layer_count], p, length);
-        cs->layers[cs->layer_count++][length] = '\0';
+        /* Every known name fits: a longer one is unknown. */
+        char *name = cs->layers[cs->layer_count];
+        if (length >= sizeof cs->layers[0])
+            return unknown_layer(p, length, text, err);
+        memcpy(name, p, length);
+        name[length] = '\0';
+        if (!dr_compare_layer_is_known(name))
+            return unknown_layer(p, length, text, err);
+        cs->layer_count++;
         if (!comma)
             return DR_OK;
         p = comma + 1;

@@ -553,10 +553,13 @@ static void print_validate_help(FILE *out)
           "default the GL path against the model with the hemisphere\n"
           "silhouette), compares them as 'dropref compare' does and holds each\n"
           "to its thresholds: per layer and mask max_abs / mean_abs / rmse /\n"
-          "mean_rel, silhouette_px, fail_abs + fail_percent. Backends: gl,\n"
-          "model, model-exact. One table row per case; exit status 0 when every\n"
-          "case passes, 1 when one fails (a backend that is not built in, a\n"
-          "missing scene or NaN/Inf fail too), 2 bad command line.\n"
+          "mean_rel, silhouette_px, fail_abs + fail_percent. Backends: gl (the\n"
+          "GL path), gl-exact-normal (the GL path with the per-fragment sphere\n"
+          "normal), model (the oracle, hemisphere silhouette), model-exact (the\n"
+          "oracle, exact sphere outline). One table row per case; exit status 0\n"
+          "when every case passes, 1 when one fails (a GL case where no GL\n"
+          "context can be made fails with the reason, as do a missing scene and\n"
+          "NaN/Inf), 2 bad command line.\n"
           "\nOptions:\n",
           out);
     cli_args_print_help(out, validate_options, COUNT(validate_options));

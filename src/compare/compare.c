@@ -217,13 +217,18 @@ static void measure_layer(const dr_compare_desc *d, const compare_layer_def *def
 
 static void beauty_error(const dr_compare_desc *d, double *out)
 {
+    /* The planes are looked up once: a lookup is a scan by channel name. */
     const compare_layer_def *def = &compare_layer_defs[0];
+    const float *a[3], *b[3];
+    for (int c = 0; c < 3; c++) {
+        a[c] = compare_channel(&d->test, def->channels[c]);
+        b[c] = compare_channel(&d->reference, def->channels[c]);
+    }
     size_t n = (size_t)d->reference.width * (size_t)d->reference.height;
     for (size_t p = 0; p < n; p++) {
         double e = 0.0;
         for (int c = 0; c < 3; c++) {
-            double diff = (double)compare_channel(&d->test, def->channels[c])[p] -
-                          (double)compare_channel(&d->reference, def->channels[c])[p];
+            double diff = (double)a[c][p] - (double)b[c][p];
             if (!isfinite(diff)) {
                 e = NAN;
                 break;

@@ -34,11 +34,17 @@ static float srgb_to_linear(double c)
     return (float)(c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4));
 }
 
-static void put(float *rgb, int width, int x, int y, const double srgb[3])
+/* A colour is converted once and then written to as many pixels as show
+ * it: the conversion (pow) costs far more than the store. */
+static void to_linear(const double srgb[3], float out[3])
 {
-    float *px = rgb + 3 * ((size_t)y * (size_t)width + (size_t)x);
     for (int c = 0; c < 3; c++)
-        px[c] = srgb_to_linear(srgb[c]);
+        out[c] = srgb_to_linear(srgb[c]);
+}
+
+static void put(float *rgb, int width, int x, int y, const float linear[3])
+{
+    memcpy(rgb + 3 * ((size_t)y * (size_t)width + (size_t)x), linear, 3 * sizeof(float));
 }
 
 /* t in [0, 1] → sRGB in [0, 1]. */
@@ -71,7 +77,7 @@ void dr_compare_heatmap_size(int width, int height, int *scale, int *out_width,
 
 static void draw_text(float *rgb, int width, int height, int x0, int y0, const char *text)
 {
-    static const double white[3] = {1.0, 1.0, 1.0};
+    static const float white[3] = {1.0f, 1.0f, 1.0f};
     for (const char *ch = text; *ch; ch++, x0 += (HEATMAP_GLYPH_W + 1) * FONT_SCALE) {
         const unsigned char *rows = heatmap_glyph(*ch);
         if (!rows)
@@ -95,12 +101,14 @@ static int text_width(const char *text)
 
 static void draw_legend(float *rgb, int width, int height, double lo, double hi)
 {
-    static const double white[3] = {1.0, 1.0, 1.0};
+    static const float white[3] = {1.0f, 1.0f, 1.0f};
     int top = height - LEGEND_HEIGHT;
     int x0 = LEGEND_MARGIN, x1 = width - 1 - LEGEND_MARGIN;
     for (int x = x0; x <= x1; x++) {
-        double col[3];
-        colour_map(x1 > x0 ? (double)(x - x0) / (x1 - x0) : 0.0, col);
+        double srgb[3];
+        float col[3];
+        colour_map(x1 > x0 ? (double)(x - x0) / (x1 - x0) : 0.0, srgb);
+        to_linear(srgb, col);
         for (int y = 0; y < BAR_HEIGHT; y++)
             put(rgb, width, x, top + BAR_TOP + y, col);
     }
@@ -130,16 +138,22 @@ dr_status dr_compare_write_heatmap(const dr_compare_report *r, const char *path,
         if (isfinite(r->beauty_error[p]) && r->beauty_error[p] > hi)
             hi = r->beauty_error[p];
     double lo = hi * pow(10.0, -heatmap_decades);
-    static const double magenta[3] = {1.0, 0.0, 1.0};
-    for (int y = 0; y < h * s; y++)
-        for (int x = 0; x < w * s; x++) {
-            double e = r->beauty_error[(size_t)(y / s) * (size_t)w + (size_t)(x / s)];
-            double col[3];
-            if (isnan(e))
+    static const float magenta[3] = {1.0f, 0.0f, 1.0f};
+    /* One colour per source pixel, copied into its s × s block. */
+    for (int sy = 0; sy < h; sy++)
+        for (int sx = 0; sx < w; sx++) {
+            double e = r->beauty_error[(size_t)sy * (size_t)w + (size_t)sx];
+            float col[3];
+            if (isnan(e)) {
                 memcpy(col, magenta, sizeof col);
-            else
-                colour_map(scale_position(e, lo, hi), col);
-            put(rgb, ow, x, y, col);
+            } else {
+                double srgb[3];
+                colour_map(scale_position(e, lo, hi), srgb);
+                to_linear(srgb, col);
+            }
+            for (int y = sy * s; y < (sy + 1) * s; y++)
+                for (int x = sx * s; x < (sx + 1) * s; x++)
+                    put(rgb, ow, x, y, col);
         }
     draw_legend(rgb, ow, oh, lo, hi);
     dr_status st = dr_png_write_preview(path, ow, oh, rgb, 0.0, err);

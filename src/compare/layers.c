@@ -19,6 +19,21 @@ const compare_layer_def compare_layer_defs[] = {
 const size_t compare_layer_def_count =
     sizeof compare_layer_defs / sizeof compare_layer_defs[0];
 
+size_t dr_compare_known_layer_count(void) { return compare_layer_def_count; }
+
+const char *dr_compare_known_layer_name(size_t index)
+{
+    return index < compare_layer_def_count ? compare_layer_defs[index].name : NULL;
+}
+
+int dr_compare_layer_is_known(const char *name)
+{
+    for (size_t i = 0; name && i < compare_layer_def_count; i++)
+        if (strcmp(compare_layer_defs[i].name, name) == 0)
+            return 1;
+    return 0;
+}
+
 const float *compare_channel(const dr_compare_image *image, const char *name)
 {
     if (image->lookup)

@@ -136,8 +136,25 @@ static void test_compare(void)
                  strstr(err_text, "6x8"),
              "size mismatch: exit %d (1), stderr names both files and sizes: %s", rc, err_text);
     rc = run("compare", a, b, "--layer", "front_diffuse", NULL);
-    th_check(rc == 1 && strstr(err_text, "front_diffuse"),
-             "missing --layer: exit %d (1), stderr: %s", rc, err_text);
+    th_check(rc == 1 && strstr(err_text, "front_diffuse") && strstr(err_text, a),
+             "known layer absent from A: exit %d (1), stderr names the layer and %s: %s", rc, a,
+             err_text);
+    /* A name outside the known layers is a usage error naming --layer, found
+     * before any file is read: with files that do not exist it is still 2. */
+    rc = run("compare", a, b, "--layer", "frnt", NULL);
+    th_check(rc == 2 && strstr(err_text, "--layer") && strstr(err_text, "'frnt'"),
+             "--layer frnt: exit %d (2), stderr names --layer and frnt: %s", rc, err_text);
+    rc = run("compare", "/nonexistent/a.exr", "/nonexistent/b.exr", "--layer", "beauty,frnt",
+             NULL);
+    th_check(rc == 2 && strstr(err_text, "--layer") && strstr(err_text, "'frnt'") &&
+                 !strstr(err_text, "nonexistent"),
+             "--layer beauty,frnt before reading the files: exit %d (2), stderr: %s", rc,
+             err_text);
+    rc = run("compare", a, b, "--layer", "beauty,", NULL);
+    th_check(rc == 2 && strstr(err_text, "--layer"), "--layer 'beauty,': exit %d (2): %s", rc,
+             err_text);
+    rc = run("compare", b, b, "--layer", "beauty", NULL);
+    th_check(rc == 0, "--layer beauty on identical images: exit %d (0): %s", rc, err_text);
     rc = run("compare", n, b, "--fail", "1e9", NULL);
     th_check(rc == 1 && strstr(out_text, "NaN"), "NaN with a huge --fail: exit %d (1)", rc);
     rc = run("compare", b, n, "--fail", "1e9", NULL);

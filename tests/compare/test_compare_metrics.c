@@ -1,7 +1,8 @@
 /* test_compare_metrics.c — dr_compare_run on tiny synthetic images whose
  * metrics are worked out by hand below (no code shared with the library):
  * metrics, masks on a square and a disk, the silhouette deviation of two
- * disks, NaN/Inf, size and layer errors, the z-test, the heatmap. */
+ * disks, NaN/Inf, size and layer errors, the z-test, the heatmap, the
+ * known layer names. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -350,6 +351,18 @@ static void test_heatmap(void)
                        fabs((double)cold[2] - srgb_to_linear(84 / 255.0));
         th_measure_le("heatmap max pixel vs viridis(1) (linear L1)", dhot, 0.01);
         th_measure_le("heatmap zero pixel vs viridis(0) (linear L1)", dcold, 0.01);
+        /* Every pixel of the image area takes its source pixel's colour:
+         * the 10 x 10 block of (7,3) the hot one, all others the cold one. */
+        double block_dev = 0.0;
+        for (int y = 0; y < 10 * 10; y++)
+            for (int x = 0; x < ow; x++) {
+                const float *want = x / 10 == 7 && y / 10 == 3 ? hot : cold;
+                const float *px = img.rgb + 3 * ((size_t)y * (size_t)ow + (size_t)x);
+                for (int c = 0; c < 3; c++)
+                    block_dev = fmax(block_dev, fabs((double)px[c] - (double)want[c]));
+            }
+        th_measure_le("heatmap: max deviation of a pixel from its block's colour", block_dev,
+                      0.0);
         /* legend: the bar's right end is viridis(1) too */
         const float *bar = img.rgb + 3 * ((size_t)(100 + 8) * (size_t)ow + (size_t)(ow - 5));
         double dbar = fabs((double)bar[0] - srgb_to_linear(253 / 255.0)) +
@@ -362,8 +375,34 @@ static void test_heatmap(void)
     dr_compare_report_destroy(r);
 }
 
+/* The known layers are those of docs/model.md §9, §11, written out here. */
+static void test_known_layers(void)
+{
+    static const char *const doc[] = {"beauty",         "front_diffuse",  "front_specular",
+                                      "back_diffuse",   "back_specular",  "env_reflection",
+                                      "env_refraction", "background",     "depth",
+                                      "normal"};
+    size_t n = sizeof doc / sizeof doc[0];
+    th_check(dr_compare_known_layer_count() == n, "known layers: %zu (%zu)",
+             dr_compare_known_layer_count(), n);
+    for (size_t i = 0; i < n; i++) {
+        const char *name = dr_compare_known_layer_name(i);
+        th_check(name && strcmp(name, doc[i]) == 0, "known layer %zu: %s (%s)", i,
+                 name ? name : "NULL", doc[i]);
+        th_check(dr_compare_layer_is_known(doc[i]), "%s is known", doc[i]);
+    }
+    th_check(dr_compare_known_layer_name(n) == NULL, "known layer %zu out of range: NULL", n);
+    static const char *const not_layers[] = {"frnt", "", "Beauty", "beauty.R", "id", "A",
+                                             "variance"};
+    for (size_t i = 0; i < sizeof not_layers / sizeof not_layers[0]; i++)
+        th_check(!dr_compare_layer_is_known(not_layers[i]), "'%s' is not a known layer",
+                 not_layers[i]);
+    th_check(!dr_compare_layer_is_known(NULL), "NULL is not a known layer");
+}
+
 int main(void)
 {
+    test_known_layers();
     test_metrics();
     test_square_masks();
     test_disks();
