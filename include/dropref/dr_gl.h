@@ -37,7 +37,8 @@ typedef struct dr_gl_stats {
     double composite_ms;                /* the CPU composite (layer_stack_*) */
     double setup_ms;                    /* context, programs, uploads */
     double total_ms;                    /* the whole dr_gl_render call */
-    int layers;                         /* peels drawn per pass */
+    int layers;                         /* peels drawn per pass (the most in one pass;
+                                           ≤ K, fewer when peeling ran out of depth) */
     int shaded_layers;                  /* of which shaded (the rest count only) */
     size_t droplets;                    /* in the scene */
     size_t kept_after_cull;             /* after the first culling pass (centre pass) */

@@ -25,7 +25,8 @@ static const cli_option render_options[] = {
                                       "(default: the scene's)"},
     {"--silhouette", CLI_OPTION_VALUE, "exact|hemisphere",
      "droplet outline: the sphere, or the GL path's front\n"
-     "hemisphere (default: the scene's)"},
+     "hemisphere (default: the scene's); gl draws hemispheres\n"
+     "only"},
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
@@ -56,11 +57,12 @@ static void print_render_help(FILE *out)
           "       dropref render --demo -o OUT.exr [options]\n"
           "\n"
           "Renders a dropref-scene/1 file (docs/scene.md) with the model of\n"
-          "docs/model.md in double precision and writes a layered OpenEXR:\n"
-          "beauty R,G,B,A; variance.* (spp > 1); one layer per term\n"
-          "(front_diffuse, front_specular, back_diffuse, back_specular,\n"
-          "env_reflection, env_refraction, background); depth.Z; normal.*;\n"
-          "id.id; layers.count. Files are written to a temporary name and\n"
+          "docs/model.md (in double precision with the model backend, the\n"
+          "default; in float on OpenGL 4 with --backend gl) and writes a\n"
+          "layered OpenEXR: beauty R,G,B,A; variance.* (spp > 1); one layer\n"
+          "per term (front_diffuse, front_specular, back_diffuse,\n"
+          "back_specular, env_reflection, env_refraction, background);\n"
+          "depth.Z; normal.*; id.id; layers.count. Files are written to a temporary name and\n"
           "renamed, so an interrupted run leaves no half image. A progress bar\n"
           "shows on a terminal; a summary is printed at the end.\n"
           "\nOptions:\n",
@@ -115,11 +117,11 @@ static void print_summary(const dr_render_result *r, const char *out_path)
            (double)st.image_bytes / (1 << 20), (double)ru.ru_maxrss / 1024.0);
 }
 
-static void print_gl_summary(const dr_gl_stats *g)
+static void print_gl_summary(const dr_gl_stats *g, unsigned max_layers)
 {
     printf("  GL: %s, %s\n", g->renderer, g->version);
-    printf("  passes %u, layers %d (%d shaded), droplets %zu, kept after culling %zu", g->passes,
-           g->layers, g->shaded_layers, g->droplets, g->kept_after_cull);
+    printf("  passes %u, peels drawn %d of %u (%d shaded), droplets %zu, kept after culling %zu",
+           g->passes, g->layers, max_layers, g->shaded_layers, g->droplets, g->kept_after_cull);
     for (int k = 1; k < g->layers; k++)
         printf(k == 1 ? ", per layer %zu" : " %zu", g->kept_after_cascade[k]);
     printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
@@ -272,6 +274,9 @@ int cli_render_run(int argc, char **argv)
         return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
     if (use_gl && cli_args_given(&args, "--threads"))
         return usage_error("--threads applies to --backend model only");
+    if (use_gl && desc.silhouette == DR_RENDER_SILHOUETTE_EXACT)
+        return usage_error("--silhouette exact applies to --backend model only (the GL path draws "
+                           "tessellated hemispheres)");
 
     dr_scene *scene = NULL;
     dr_status st = load_scene(&args, scene_path, &scene, &err);
@@ -308,7 +313,7 @@ int cli_render_run(int argc, char **argv)
     if (st == DR_OK && use_gl) {
         printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
                dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1);
-        print_gl_summary(&gl_stats);
+        print_gl_summary(&gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
     } else if (st == DR_OK) {
         print_summary(result, out_path);
     }

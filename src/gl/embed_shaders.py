@@ -7,17 +7,20 @@
       looked up by file name (gl_shader_source_find).
 
   embed_shaders.py check --validator GLSLANG --stamp STAMP --work DIR
-                         [--defines A,B,...] FILE...
+                         [--defines A,B=0|1|2,...] FILE...
       Assembles every stage file exactly as the host does (gl_shader.c):
-          #version 450 core, the permutation #defines, then
+          #version <V> core, the permutation #defines, then
           common.glsl, optics.glsl, the libraries the stage names on a
           "// @libraries: a.glsl b.glsl" line, the stage file,
-      each part preceded by "#line <line> <part number>", and runs glslangValidator
-      on it twice: with every define of --defines set to 1 (all effects on)
-      and with none (all off). Every other .glsl library is also checked on
-      its own (common + optics + library + an empty main, as a fragment
-      shader). A failure prints glslang's messages with the part numbers
-      mapped back to file names and exits 1; success writes STAMP.
+      each part preceded by "#line <line> <part number>", and runs
+      glslangValidator on it. V is the lowest version the host compiles
+      with: 400 (an OpenGL 4.0 context), 430 for compute stages. The
+      permutations: every define of --defines on ("A" set to 1; "B=0|1|2"
+      once with each value listed, so every value of a multi-valued define
+      is checked), and every define off. Every other .glsl library is also
+      checked on its own (common + optics + library + an empty main, as a
+      fragment shader). A failure prints glslang's messages with the part
+      numbers mapped back to file names and exits 1; success writes STAMP.
 
 Standard library only: the build runs it with the system python3.
 """
@@ -28,6 +31,10 @@ import subprocess
 import sys
 
 CORE_LIBRARIES = ["common.glsl", "optics.glsl"]
+# The lowest #version the host assembles a stage with (gl_shader.c takes the
+# context's; gl_context.c accepts OpenGL 4.0): what the check compiles.
+GLSL_VERSION = {"comp": 430}
+GLSL_VERSION_DEFAULT = 400
 STAGE_SUFFIXES = {".vert": "vert", ".tesc": "tesc", ".tese": "tese",
                   ".geom": "geom", ".frag": "frag", ".comp": "comp"}
 LIBRARIES_RE = re.compile(r"^\s*//\s*@libraries:\s*(.*)$", re.MULTILINE)
@@ -112,10 +119,10 @@ def stage_libraries(stage_text):
     return m.group(1).split() if m else []
 
 
-def assemble(parts, defines):
+def assemble(parts, defines, version):
     """parts: [(name, text)]. Returns the text gl_stage_assemble builds and
     the first line (of the assembled text) of every part."""
-    out = ["#version 450 core\n"]
+    out = ["#version %d core\n" % version]
     for d in defines:
         if "=" in d:
             k, v = d.split("=", 1)
@@ -157,8 +164,26 @@ def check(args):
             sys.exit("embed_shaders.py check: %s is not among the shader files" % lib)
     texts = {name: read_text(path) for name, path in by_name.items()}
     core = [(lib, texts[lib]) for lib in CORE_LIBRARIES]
-    defines_on = [d for d in (args.defines or "").split(",") if d]
-    permutations = [("all effects on", defines_on), ("all effects off", [])]
+    single, multi = [], []
+    for d in (args.defines or "").split(","):
+        if not d:
+            continue
+        if "=" in d:
+            name, values = d.split("=", 1)
+            multi.append((name, values.split("|")))
+        else:
+            single.append(d)
+    # Every define on, once per value of each multi-valued define (one at a
+    # time, the others at their first value), then every define off.
+    permutations = []
+    variants = [[]] if not multi else []
+    for i, (name, values) in enumerate(multi):
+        for v in values if i == 0 else values[1:]:
+            variants.append([(n, v if n == name else vs[0]) for n, vs in multi])
+    for variant in variants:
+        label = "all on" + "".join(", %s=%s" % nv for nv in variant)
+        permutations.append((label, single + ["%s=%s" % nv for nv in variant]))
+    permutations.append(("all off", []))
     os.makedirs(args.work, exist_ok=True)
 
     jobs = []  # (label, stage suffix, parts)
@@ -179,26 +204,21 @@ def check(args):
         elif ext != ".glsl":
             sys.exit("embed_shaders.py check: %s: unknown shader suffix %s"
                      % (by_name[name], ext))
-    if not any(suffix for _, suffix, _ in jobs):
-        # Only the core libraries so far: check them as a compute and a
-        # fragment stage so optics.glsl is validated from the first day.
-        stub = ("<empty main>", "void main() {}\n")
-        jobs.append(("common.glsl + optics.glsl", "comp",
-                     core + [stub]))
     failures = []
     for label, suffix, parts in jobs:
-        for perm_name, defines in permutations:
-            text, first_lines = assemble(parts, defines)
+        version = GLSL_VERSION.get(suffix, GLSL_VERSION_DEFAULT)
+        for index, (perm_name, defines) in enumerate(permutations):
+            text, first_lines = assemble(parts, defines, version)
             safe = re.sub(r"[^A-Za-z0-9_.]", "_", label)
-            path = os.path.join(args.work, "%s.%s.%s" % (safe,
-                                "on" if defines else "off", suffix))
+            path = os.path.join(args.work, "%s.%d.%s" % (safe, index, suffix))
             write_atomic(path, text)
             proc = subprocess.run([args.validator, "-S", suffix, path],
                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                   universal_newlines=True)
             if proc.returncode != 0:
-                failures.append("%s (%s, assembled in %s):\n%s" % (
-                    label, perm_name, path, map_messages(proc.stdout.strip(), parts, first_lines)))
+                failures.append("%s (#version %d core, %s, assembled in %s):\n%s" % (
+                    label, version, perm_name, path,
+                    map_messages(proc.stdout.strip(), parts, first_lines)))
     if failures:
         sys.stderr.write("GLSL check failed (glslangValidator):\n\n" +
                          "\n\n".join(failures) + "\n")

@@ -325,6 +325,8 @@ dr_status gl_context_create(const gl_context_desc *desc, gl_context **out, dr_er
     glGetIntegerv(GL_MAX_DRAW_BUFFERS, &ctx->limits.max_draw_buffers);
     glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &ctx->limits.max_color_attachments);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &ctx->limits.max_texture_size);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &ctx->limits.max_renderbuffer_size);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, ctx->limits.max_viewport_dims);
     glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &ctx->limits.max_array_texture_layers);
 
     if (ctx->debug) {

@@ -31,6 +31,8 @@ typedef struct gl_limits {
     GLint max_draw_buffers;     /* GL_MAX_DRAW_BUFFERS */
     GLint max_color_attachments;/* GL_MAX_COLOR_ATTACHMENTS */
     GLint max_texture_size;     /* GL_MAX_TEXTURE_SIZE */
+    GLint max_renderbuffer_size;/* GL_MAX_RENDERBUFFER_SIZE */
+    GLint max_viewport_dims[2]; /* GL_MAX_VIEWPORT_DIMS */
     GLint max_array_texture_layers; /* GL_MAX_ARRAY_TEXTURE_LAYERS */
 } gl_limits;
 

@@ -10,7 +10,15 @@
 #include "gl_context.h"
 #include "gl_shader_sources.h"
 
-static const char version_line[] = "#version 450 core\n";
+/* The GLSL version of the current context: GL 3.3 and later share their
+ * version number with GLSL (4.0 → 400); earlier ones map by table. */
+static int context_glsl_version(void)
+{
+    int gl = epoxy_gl_version();
+    if (gl >= 33)
+        return gl * 10;
+    return gl >= 32 ? 150 : gl >= 31 ? 140 : 130;
+}
 
 const char *gl_stage_name(GLenum stage)
 {
@@ -69,10 +77,13 @@ static int count_lines(const char *text)
 
 /* Builds the stage text; first_line[i] receives the line number (in the
  * assembled text, from 1) of part i's first line. */
-static char *assemble(const gl_stage_source *stage, const char *const *defines,
+static char *assemble(const gl_stage_source *stage, int glsl_version, const char *const *defines,
                       int define_count, int *first_line)
 {
-    size_t size = sizeof version_line + 1;
+    char version_line[32];
+    int vw = snprintf(version_line, sizeof version_line, "#version %d core\n", glsl_version);
+    size_t used = vw > 0 ? (size_t)vw : 0;
+    size_t size = used + 2;
     for (int i = 0; i < define_count; i++)
         size += strlen(defines[i]) + 16;
     for (int i = 0; i < stage->part_count; i++)
@@ -80,7 +91,6 @@ static char *assemble(const gl_stage_source *stage, const char *const *defines,
     char *text = malloc(size);
     if (!text)
         return NULL;
-    size_t used = sizeof version_line - 1;
     memcpy(text, version_line, used);
     for (int i = 0; i < define_count; i++)
         used += format_define(text + used, size - used, defines[i]);
@@ -107,10 +117,11 @@ static char *assemble(const gl_stage_source *stage, const char *const *defines,
     return text;
 }
 
-char *gl_stage_assemble(const gl_stage_source *stage, const char *const *defines,
-                        int define_count)
+char *gl_stage_assemble(const gl_stage_source *stage, int glsl_version,
+                        const char *const *defines, int define_count)
 {
-    return assemble(stage, defines, define_count, NULL);
+    return assemble(stage, glsl_version ? glsl_version : context_glsl_version(), defines,
+                    define_count, NULL);
 }
 
 static int parse_uint(const char **p, long *value)
@@ -265,7 +276,7 @@ static char *program_log(GLuint program)
     return log;
 }
 
-static dr_status compile_stage(const gl_stage_source *s, const char *const *defines,
+static dr_status compile_stage(const gl_stage_source *s, int glsl_version, const char *const *defines,
                                int define_count, GLuint *shader, dr_error *err)
 {
     const char *label = stage_label(s);
@@ -277,7 +288,7 @@ static dr_status compile_stage(const gl_stage_source *s, const char *const *defi
             return dr_error_set(err, DR_ERR_INVALID, "shader %s: part %d (%s) has no text",
                                 label, i + 1, s->parts[i].name ? s->parts[i].name : "unnamed");
     int first_line[GLSH_MAX_PARTS];
-    char *text = assemble(s, defines, define_count, first_line);
+    char *text = assemble(s, glsl_version, defines, define_count, first_line);
     if (!text)
         return dr_error_set(err, DR_ERR_NOMEM, "shader %s: out of memory", label);
     GLuint sh = glCreateShader(s->stage);
@@ -297,8 +308,9 @@ static dr_status compile_stage(const gl_stage_source *s, const char *const *defi
         char *raw = shader_log(sh);
         char first[320];
         char *mapped = raw ? map_log(s, first_line, raw, first, sizeof first) : NULL;
-        dr_error_set(err, DR_ERR_BACKEND, "shader %s (%s stage) failed to compile at %s:\n%s",
-                     label, gl_stage_name(s->stage), first[0] && mapped ? first : "(no location)",
+        dr_error_set(err, DR_ERR_BACKEND,
+                     "shader %s (%s stage, #version %d core) failed to compile at %s:\n%s", label,
+                     gl_stage_name(s->stage), glsl_version, first[0] && mapped ? first : "(no location)",
                      mapped ? mapped : (raw ? raw : "(no log)"));
         free(mapped);
         free(raw);
@@ -328,11 +340,12 @@ dr_status gl_program_build_desc(const gl_program_desc *desc, GLuint *program, dr
         if (w > 0 && (size_t)w < sizeof names - used)
             used += (size_t)w;
     }
+    int glsl_version = desc->glsl_version ? desc->glsl_version : context_glsl_version();
     GLuint shaders[GLSH_MAX_STAGES] = {0};
     dr_status st = DR_OK;
     int built = 0;
     for (; built < desc->stage_count; built++) {
-        st = compile_stage(&desc->stages[built], desc->defines, desc->define_count,
+        st = compile_stage(&desc->stages[built], glsl_version, desc->defines, desc->define_count,
                            &shaders[built], err);
         if (st != DR_OK)
             break;

@@ -3,7 +3,8 @@
  * Every stage is assembled the same way (and checked the same way at build
  * time by embed_shaders.py):
  *
- *     #version 450 core
+ *     #version <V> core                     (V: the context's GLSL version,
+ *                                            400 on GL 4.0, 450 on GL 4.5)
  *     #define <permutation define> 1        (one per define)
  *     #line <L> 1    <part 1, e.g. common.glsl>
  *     #line <L> 2    <part 2, e.g. optics.glsl>
@@ -50,9 +51,14 @@ typedef struct gl_program_desc {
     const char *const *tf_varyings;
     int tf_varying_count;
     GLenum tf_buffer_mode;
+    /* The #version line's number; 0: the current context's GLSL version
+     * (GL 4.0 → 400, 4.3 → 430, 4.5 → 450). The pipeline's shaders need
+     * GLSL 4.00 only (embed_shaders.py checks them as #version 400 core). */
+    int glsl_version;
 } gl_program_desc;
 
-/* Compiles and links the stages into *program. On a compile error the
+/* Compiles and links the stages into *program (the current context's GLSL
+ * version). On a compile error the
  * message names the stage, the FILE and LINE of the first error and quotes
  * the compiler's log with every location mapped back to "file:line:col".
  * Link errors name every stage of the program and quote the log. */
@@ -85,8 +91,9 @@ GLenum gl_stage_for_file(const char *file_name);
 const char *gl_stage_name(GLenum stage);
 
 /* Builds the assembled text of one stage into a malloc'ed string (what the
- * driver compiles), for debugging and tests. NULL on allocation failure. */
-char *gl_stage_assemble(const gl_stage_source *stage, const char *const *defines,
-                        int define_count);
+ * driver compiles), for debugging and tests; glsl_version as in
+ * gl_program_desc. NULL on allocation failure. */
+char *gl_stage_assemble(const gl_stage_source *stage, int glsl_version,
+                        const char *const *defines, int define_count);
 
 #endif

@@ -1,15 +1,10 @@
 # The GL path: a headless OpenGL context (EGL + libepoxy), GLSL programs built
 # from shader files embedded at build time, and the droplet pipeline.
 
-# ---------------------------------------------------------------------------
-# Lists the pipeline adds to. A file that does not exist yet is skipped, so
-# the build never breaks while the pipeline is written.
-#   gl_pipeline_sources : the pipeline's .c files (this folder)
-#   gl_pipeline_shaders : its shader files under shaders/ (stages .vert .tesc
-#                         .tese .geom .frag .comp and libraries .glsl)
-#   gl_shader_permutation_defines : every #define a stage may be built with;
-#                         the build-time check compiles each stage with all of
-#                         them set to 1 and with none
+# The pipeline's .c files, its shader files under shaders/ (stages .vert
+# .tesc .tese .geom .frag .comp and libraries .glsl), and every #define a
+# stage may be built with: the build-time check compiles each stage with all
+# of them on (a multi-valued one, NAME=A|B|..., once per value) and with none.
 gl_pipeline_sources = [
   'pipeline_programs.c',
   'pipeline_env.c',
@@ -43,14 +38,13 @@ gl_shader_permutation_defines = [
   'DR_EFFECT_FRESNEL',
   'PL_CAMERA_ORTHO',
   'PL_POLE_AXIS',
-  'PL_ENV',
+  'PL_ENV=0|1|2|3', # constant, cubemap, lat-long, sky
   'PL_EXACT_NORMAL',
   'PL_PEEL',
   'PL_COUNT_ONLY',
   'PL_CASCADE',
   'PL_LOD_CULL',
 ]
-# ---------------------------------------------------------------------------
 
 epoxy_dep = dependency('epoxy')
 egl_dep = dependency('egl')
@@ -59,9 +53,7 @@ glslang = find_program('glslangValidator', required : false)
 
 gl_shader_files = []
 foreach name : ['common.glsl', 'optics.glsl'] + gl_pipeline_shaders
-  if fs.exists('shaders' / name)
-    gl_shader_files += files('shaders' / name)
-  endif
+  gl_shader_files += files('shaders' / name)
 endforeach
 
 embed_script = files('embed_shaders.py')
@@ -90,12 +82,7 @@ else
   warning('glslangValidator not found (Debian: glslang-tools): GLSL is not checked at build time')
 endif
 
-gl_sources = ['gl_context.c', 'gl_shader.c']
-foreach name : gl_pipeline_sources
-  if fs.exists(name)
-    gl_sources += files(name)
-  endif
-endforeach
+gl_sources = files('gl_context.c', 'gl_shader.c') + files(gl_pipeline_sources)
 
 gl_generated_inc = include_directories('.')  # build dir twin holds the generated header
 gl_lib = static_library('dropref_gl',

@@ -54,25 +54,24 @@ void pl_env_release(pl_env_gpu *g)
     g->cube = g->latlong = 0;
 }
 
-static void rgb3(GLuint program, const char *name, dr_rgb c)
+static void rgb3(const pl_program *p, pl_uniform u, dr_rgb c)
 {
-    glUniform3f(glGetUniformLocation(program, name), (float)c.r, (float)c.g, (float)c.b);
+    glUniform3f(p->loc[u], (float)c.r, (float)c.g, (float)c.b);
 }
 
-void pl_env_uniforms(GLuint program, const render_env *env)
+void pl_env_uniforms(const pl_program *p, const render_env *env)
 {
-    rgb3(program, "u_env_color", env->color);
-    glUniform1i(glGetUniformLocation(program, "u_env_cube"), PL_UNIT_CUBE);
-    glUniform1i(glGetUniformLocation(program, "u_env_latlong"), PL_UNIT_LATLONG);
+    rgb3(p, PL_U_ENV_COLOR, env->color);
+    glUniform1i(p->loc[PL_U_ENV_CUBE], PL_UNIT_CUBE);
+    glUniform1i(p->loc[PL_U_ENV_LATLONG], PL_UNIT_LATLONG);
     const dr_sky *sky = &env->sky;
-    rgb3(program, "u_sky_zenith", sky->zenith);
-    rgb3(program, "u_sky_horizon", sky->horizon);
-    rgb3(program, "u_sky_ground", sky->ground);
-    glUniform1i(glGetUniformLocation(program, "u_sky_has_sun"), sky->has_sun ? 1 : 0);
-    glUniform3f(glGetUniformLocation(program, "u_sky_sun_direction"), (float)sky->sun_direction.x,
+    rgb3(p, PL_U_SKY_ZENITH, sky->zenith);
+    rgb3(p, PL_U_SKY_HORIZON, sky->horizon);
+    rgb3(p, PL_U_SKY_GROUND, sky->ground);
+    glUniform1i(p->loc[PL_U_SKY_HAS_SUN], sky->has_sun ? 1 : 0);
+    glUniform3f(p->loc[PL_U_SKY_SUN_DIRECTION], (float)sky->sun_direction.x,
                 (float)sky->sun_direction.y, (float)sky->sun_direction.z);
     const double pi = 3.14159265358979323846;
-    glUniform1f(glGetUniformLocation(program, "u_sky_sun_cos"),
-                (float)cos(sky->sun_angular_radius_degrees * pi / 180.0));
-    rgb3(program, "u_sky_sun_radiance", sky->sun_radiance);
+    glUniform1f(p->loc[PL_U_SKY_SUN_COS], (float)cos(sky->sun_angular_radius_degrees * pi / 180.0));
+    rgb3(p, PL_U_SKY_SUN_RADIANCE, sky->sun_radiance);
 }

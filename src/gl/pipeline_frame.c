@@ -1,8 +1,10 @@
 /* pipeline_frame.c — the passes of method.md §2 on the GPU: opaque pass,
- * culling pass with transform feedback, the tessellated draw with K depth
- * peels and cascade culling between them, and the readback of every target.
+ * culling pass with transform feedback, the tessellated draw with up to K
+ * depth peels and cascade culling between them (peeling stops at the first
+ * peel that draws nothing), and the readback of the targets a pass needs.
  * Each pass ends with glFinish so its time is its own. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -33,12 +35,13 @@ static GLuint make_texture(GLenum internal, GLenum format, int w, int h)
     return t;
 }
 
-static dr_status fbo_complete(const char *what, dr_error *err)
+static dr_status fbo_complete(const pl_frame *f, const char *what, dr_error *err)
 {
     GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (s != GL_FRAMEBUFFER_COMPLETE)
-        return dr_error_set(err, DR_ERR_BACKEND, "GL path: the %s framebuffer is incomplete (0x%04x)",
-                            what, (unsigned)s);
+        return dr_error_set(err, DR_ERR_BACKEND,
+                            "GL path: the %s framebuffer (%dx%d) is incomplete (0x%04x)", what,
+                            f->width, f->height, (unsigned)s);
     return DR_OK;
 }
 
@@ -142,6 +145,7 @@ static dr_status upload_droplets(pl_frame *f, dr_error *err)
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(n * 2 * sizeof(GLint)), NULL, GL_DYNAMIC_READ);
     glGenTransformFeedbacks(1, &f->tf_object);
     glGenQueries(1, &f->query);
+    glGenQueries(1, &f->occlusion_query);
     return gl_check("droplet upload", err);
 }
 
@@ -158,7 +162,7 @@ static dr_status create_targets(pl_frame *f, dr_error *err)
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, f->opaque_depth, 0);
     static const GLenum two[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, two);
-    dr_status st = fbo_complete("opaque", err);
+    dr_status st = fbo_complete(f, "opaque pass (colour, normal, depth)", err);
     if (st != DR_OK)
         return st;
     for (int t = 0; t < PL_LAYER_TARGETS; t++)
@@ -174,61 +178,64 @@ static dr_status create_targets(pl_frame *f, dr_error *err)
         }
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, f->layer_depth[b], 0);
         glDrawBuffers(PL_LAYER_TARGETS, bufs);
-        if ((st = fbo_complete("droplet layer", err)) != DR_OK)
+        char what[96];
+        snprintf(what, sizeof what, "droplet layer %d of 2 (%d RGBA32F targets, depth)", b + 1,
+                 PL_LAYER_TARGETS);
+        if ((st = fbo_complete(f, what, err)) != DR_OK)
             return st;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return gl_check("render target creation", err);
 }
 
-static void set_vec3(GLuint p, const char *name, dr_vec3 v)
+static void set_vec3(const pl_program *p, pl_uniform u, dr_vec3 v)
 {
-    glUniform3f(glGetUniformLocation(p, name), (float)v.x, (float)v.y, (float)v.z);
+    glUniform3f(p->loc[u], (float)v.x, (float)v.y, (float)v.z);
 }
 
-static void set_rgb(GLuint p, const char *name, dr_rgb v)
+static void set_rgb(const pl_program *p, pl_uniform u, dr_rgb v)
 {
-    glUniform3f(glGetUniformLocation(p, name), (float)v.r, (float)v.g, (float)v.b);
+    glUniform3f(p->loc[u], (float)v.r, (float)v.g, (float)v.b);
 }
 
-/* Every uniform a stage of the pipeline may declare; absent ones are -1 and
- * ignored by GL. Called with the program bound. */
-static void set_uniforms(const pl_frame *f, GLuint p)
+/* Every uniform a stage of the pipeline may declare; those the program
+ * lacks have location −1 and GL ignores them. Called with the program bound. */
+static void set_uniforms(const pl_frame *f, const pl_program *p)
 {
     const dr_scene_data *s = f->scene;
     const dr_camera *cam = &s->camera;
     double view[16], proj[16];
     dr_camera_view_matrix(cam, view);
     dr_camera_projection_matrix(cam, proj);
-    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, f->view_proj);
-    glUniform2f(glGetUniformLocation(p, "u_viewport"), (float)f->width, (float)f->height);
-    glUniform2f(glGetUniformLocation(p, "u_sample_offset"), f->sample_offset[0], f->sample_offset[1]);
-    set_vec3(p, "u_eye", cam->position);
+    glUniformMatrix4fv(p->loc[PL_U_VIEW_PROJ], 1, GL_FALSE, f->view_proj);
+    glUniform2f(p->loc[PL_U_VIEWPORT], (float)f->width, (float)f->height);
+    glUniform2f(p->loc[PL_U_SAMPLE_OFFSET], f->sample_offset[0], f->sample_offset[1]);
+    set_vec3(p, PL_U_EYE, cam->position);
     dr_vec3 side = {view[0], view[4], view[8]}, up = {view[1], view[5], view[9]};
     dr_vec3 fwd = dr_camera_forward(cam);
-    set_vec3(p, "u_cam_side", side);
-    set_vec3(p, "u_cam_up", up);
-    set_vec3(p, "u_cam_forward", fwd);
-    glUniform2f(glGetUniformLocation(p, "u_proj_scale"), (float)proj[0], (float)proj[5]);
-    glUniform1f(glGetUniformLocation(p, "u_near"), (float)cam->near_plane);
-    glUniform1f(glGetUniformLocation(p, "u_far"), (float)cam->far_plane);
+    set_vec3(p, PL_U_CAM_SIDE, side);
+    set_vec3(p, PL_U_CAM_UP, up);
+    set_vec3(p, PL_U_CAM_FORWARD, fwd);
+    glUniform2f(p->loc[PL_U_PROJ_SCALE], (float)proj[0], (float)proj[5]);
+    glUniform1f(p->loc[PL_U_NEAR], (float)cam->near_plane);
+    glUniform1f(p->loc[PL_U_FAR], (float)cam->far_plane);
     pl_env_uniforms(p, f->env);
-    set_vec3(p, "u_light_dir", s->light.direction);
-    set_rgb(p, "u_light_rgb", s->light.intensity);
-    glUniform1f(glGetUniformLocation(p, "u_n"), (float)s->liquid.n);
-    set_rgb(p, "u_absorption", s->liquid.absorption);
-    set_rgb(p, "u_diffuse", s->liquid.diffuse);
-    glUniform1f(glGetUniformLocation(p, "u_roughness"), (float)s->liquid.roughness);
-    glUniform1f(glGetUniformLocation(p, "u_specular_weight"), (float)s->liquid.specular_weight);
-    glUniform1i(glGetUniformLocation(p, "u_entry_iterations"), -1); /* DR_ENTRY_EXACT */
-    glUniform1f(glGetUniformLocation(p, "u_lod_dp"), (float)s->render.lod_dp);
-    glUniform1i(glGetUniformLocation(p, "u_lod_cap"), f->level_cap);
-    glUniform4fv(glGetUniformLocation(p, "u_frustum"), 6, f->frustum);
-    glUniform1i(glGetUniformLocation(p, "u_footprint_limit"), 65536);
-    glUniform1i(glGetUniformLocation(p, "u_opaque_depth"), PL_UNIT_OPAQUE_DEPTH);
-    glUniform1i(glGetUniformLocation(p, "u_layer_depth"), PL_UNIT_LAYER_DEPTH);
-    glUniform1i(glGetUniformLocation(p, "u_prev_depth"), PL_UNIT_LAYER_DEPTH);
-    glUniform1i(glGetUniformLocation(p, "u_layer_id"), PL_UNIT_LAYER_ID);
+    set_vec3(p, PL_U_LIGHT_DIR, s->light.direction);
+    set_rgb(p, PL_U_LIGHT_RGB, s->light.intensity);
+    glUniform1f(p->loc[PL_U_N], (float)s->liquid.n);
+    set_rgb(p, PL_U_ABSORPTION, s->liquid.absorption);
+    set_rgb(p, PL_U_DIFFUSE, s->liquid.diffuse);
+    glUniform1f(p->loc[PL_U_ROUGHNESS], (float)s->liquid.roughness);
+    glUniform1f(p->loc[PL_U_SPECULAR_WEIGHT], (float)s->liquid.specular_weight);
+    glUniform1i(p->loc[PL_U_ENTRY_ITERATIONS], -1); /* DR_ENTRY_EXACT */
+    glUniform1f(p->loc[PL_U_LOD_DP], (float)s->render.lod_dp);
+    glUniform1i(p->loc[PL_U_LOD_CAP], f->level_cap);
+    glUniform4fv(p->loc[PL_U_FRUSTUM], 6, f->frustum);
+    glUniform1i(p->loc[PL_U_FOOTPRINT_LIMIT], 65536);
+    glUniform1i(p->loc[PL_U_OPAQUE_DEPTH], PL_UNIT_OPAQUE_DEPTH);
+    glUniform1i(p->loc[PL_U_LAYER_DEPTH], PL_UNIT_LAYER_DEPTH);
+    glUniform1i(p->loc[PL_U_PREV_DEPTH], PL_UNIT_LAYER_DEPTH);
+    glUniform1i(p->loc[PL_U_LAYER_ID], PL_UNIT_LAYER_ID);
 }
 
 void pl_frame_set_sample(pl_frame *f, double ox, double oy)
@@ -270,7 +277,8 @@ void pl_frame_set_sample(pl_frame *f, double ox, double oy)
 
 dr_status pl_frame_create(pl_frame *f, const dr_scene_data *s, const render_env *env,
                           const pl_permutation *perm, const pl_geometry_hook *hook,
-                          int cull, int cascade, GLint level_cap, dr_error *err)
+                          int cull, int cascade, int aux_only_passes, GLint level_cap,
+                          dr_error *err)
 {
     memset(f, 0, sizeof *f);
     f->scene = s;
@@ -281,10 +289,16 @@ dr_status pl_frame_create(pl_frame *f, const dr_scene_data *s, const render_env 
     f->layers = (int)s->render.layers;
     f->shaded_layers = (s->effects & DR_EFFECT_ENV_REFRACTION) ? 1 : f->layers;
     f->cull = cull;
-    f->cascade = cascade;
+    f->cascade = cascade && f->layers > 1;
     f->level_cap = level_cap;
+    f->scene_name = s->name;
+    pl_program_needs needs;
+    needs.cull = f->cull;
+    needs.cascade = f->cascade;
+    needs.peel = f->shaded_layers > 1;
+    needs.count = f->layers > f->shaded_layers || (f->layers > 1 && aux_only_passes);
     dr_status st;
-    if ((st = pl_programs_build(perm, hook, &f->prog, err)) != DR_OK)
+    if ((st = pl_programs_build(perm, &needs, hook, &f->prog, err)) != DR_OK)
         return st;
     if ((st = pl_env_upload(env, &f->env_gpu, err)) != DR_OK)
         return st;
@@ -314,6 +328,8 @@ void pl_frame_destroy(pl_frame *f)
         glDeleteTransformFeedbacks(1, &f->tf_object);
     if (f->query)
         glDeleteQueries(1, &f->query);
+    if (f->occlusion_query)
+        glDeleteQueries(1, &f->occlusion_query);
     if (f->opaque_fbo)
         glDeleteFramebuffers(1, &f->opaque_fbo);
     glDeleteFramebuffers(2, f->layer_fbo);
@@ -336,19 +352,19 @@ static dr_status opaque_pass(pl_frame *f, dr_error *err)
     /* The environment behind everything, then the meshes depth-tested. */
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
-    glUseProgram(f->prog.background);
-    set_uniforms(f, f->prog.background);
+    glUseProgram(f->prog.background.id);
+    set_uniforms(f, &f->prog.background);
     glBindVertexArray(f->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     if (f->scene->object_count) {
-        glUseProgram(f->prog.opaque);
-        set_uniforms(f, f->prog.opaque);
+        glUseProgram(f->prog.opaque.id);
+        set_uniforms(f, &f->prog.opaque);
         glBindVertexArray(f->mesh_vao);
         for (size_t o = 0; o < f->scene->object_count; o++) {
-            set_rgb(f->prog.opaque, "u_albedo", f->scene->objects[o].mesh.albedo);
+            set_rgb(&f->prog.opaque, PL_U_ALBEDO, f->scene->objects[o].mesh.albedo);
             glDrawArrays(GL_TRIANGLES, f->mesh_first[o], f->mesh_count[o]);
         }
     }
@@ -358,10 +374,10 @@ static dr_status opaque_pass(pl_frame *f, dr_error *err)
 
 /* Runs a culling program (first pass or cascade) from record array `src`
  * into `dst`; returns the kept count in *kept. */
-static dr_status cull_pass(pl_frame *f, GLuint program, int src, int dst, size_t count,
+static dr_status cull_pass(pl_frame *f, const pl_program *program, int src, int dst, size_t count,
                            size_t *kept, const char *what, dr_error *err)
 {
-    glUseProgram(program);
+    glUseProgram(program->id);
     set_uniforms(f, program);
     glEnable(GL_RASTERIZER_DISCARD);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, f->tf_object);
@@ -383,15 +399,15 @@ static dr_status cull_pass(pl_frame *f, GLuint program, int src, int dst, size_t
 }
 
 /* The levels the TCS emits for the droplets of array `src` (the same
- * lod.glsl code), captured by transform feedback. */
+ * pl_lod_level of pipeline.glsl), captured by transform feedback. */
 static dr_status probe_levels(pl_frame *f, int src, size_t count, dr_gl_stats *stats, dr_error *err)
 {
     stats->level_min = stats->level_max = 0;
     stats->bound_broken = 0;
     if (count == 0)
         return DR_OK;
-    glUseProgram(f->prog.probe);
-    set_uniforms(f, f->prog.probe);
+    glUseProgram(f->prog.probe.id);
+    set_uniforms(f, &f->prog.probe);
     glEnable(GL_RASTERIZER_DISCARD);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, f->tf_object);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, f->probe_vbo);
@@ -421,7 +437,11 @@ static dr_status probe_levels(pl_frame *f, int src, size_t count, dr_gl_stats *s
     return gl_check("tessellation level probe", err);
 }
 
-static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, dr_error *err)
+/* Draws peel `layer` (0-based) of the `count` droplets of array `src` and
+ * sets *drew to whether any fragment passed (an occlusion query): a peel
+ * that draws nothing leaves every later peel empty too. */
+static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, unsigned what,
+                            int *drew, dr_error *err)
 {
     int b = layer % 2;
     /* The layer's depth starts as the opaque depth: droplet fragments behind
@@ -434,14 +454,12 @@ static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, dr_er
     static const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     for (int t = 0; t < PL_LAYER_TARGETS; t++)
         glClearBufferfv(GL_COLOR, t, zero);
-    if (count == 0) {
-        glFinish();
-        return gl_check("droplet layer clear", err);
-    }
-    GLuint program = layer == 0 ? f->prog.draw_first
-                     : layer < f->shaded_layers ? f->prog.draw_peel
-                                                : f->prog.draw_count;
-    glUseProgram(program);
+    /* Layers past the shaded ones, and every peel ≥ 2 of a pass that needs
+     * only the auxiliary layers, only count coverage. */
+    const pl_program *program = layer == 0 ? &f->prog.draw_first
+                                : layer < f->shaded_layers && (what & PL_PASS_TERMS) ? &f->prog.draw_peel
+                                                                                   : &f->prog.draw_count;
+    glUseProgram(program->id);
     set_uniforms(f, program);
     glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_DEPTH);
     glBindTexture(GL_TEXTURE_2D, layer > 0 ? f->layer_depth[1 - b] : 0);
@@ -454,6 +472,7 @@ static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, dr_er
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, f->occlusion_query);
     if (f->hook) {
         f->hook->draw(f->hook->user, f->record_vbo[src], (GLsizei)count);
     } else {
@@ -461,9 +480,16 @@ static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, dr_er
         glPatchParameteri(GL_PATCH_VERTICES, 1);
         glDrawArrays(GL_PATCHES, 0, (GLsizei)count);
     }
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    GLuint any = 0;
+    glGetQueryObjectuiv(f->occlusion_query, GL_QUERY_RESULT, &any);
+    *drew = any != 0;
     glDisable(GL_CULL_FACE);
     glFinish();
-    return gl_check(layer == 0 ? "droplet draw pass (layer 1)" : "droplet peel pass", err);
+    char where[64];
+    snprintf(where, sizeof where, "%s (layer %d)",
+             layer == 0 ? "droplet draw pass" : "droplet peel pass", layer + 1);
+    return gl_check(where, err);
 }
 
 static void read_target(GLuint fbo, int attachment, int w, int h, float *dst)
@@ -491,7 +517,7 @@ static dr_status mark_kept(pl_frame *f, int src, size_t count, unsigned char *ma
     return gl_check("kept droplet readback", err);
 }
 
-dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats,
+dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats, unsigned what,
                             int want_stats, unsigned char *kept_mask, dr_error *err)
 {
     dr_status st;
@@ -510,7 +536,7 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
     int src = 0;
     size_t count = f->droplet_count;
     if (f->cull) {
-        if ((st = cull_pass(f, f->prog.cull, 0, 1, count, &count, "culling pass", err)) != DR_OK)
+        if ((st = cull_pass(f, &f->prog.cull, 0, 1, count, &count, "culling pass", err)) != DR_OK)
             return st;
         src = 1;
     }
@@ -526,43 +552,51 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
 
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     out->layers_drawn = 0;
-    for (int k = 0; k < f->layers; k++) {
-        if (k > 0 && f->cascade && count > 0) {
+    out->peels = 0;
+    int peels = (what & PL_PASS_AUX) ? f->layers : f->shaded_layers;
+    for (int k = 0; k < peels && count > 0; k++) {
+        if (k > 0 && f->cascade) {
             double c0 = now_ms();
             glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_DEPTH);
             glBindTexture(GL_TEXTURE_2D, f->layer_depth[(k - 1) % 2]);
             /* The colour targets still hold layer k − 1 (cleared only when
              * layer k is drawn). */
             glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_ID);
-            glBindTexture(GL_TEXTURE_2D, f->layer_color[4]);
+            glBindTexture(GL_TEXTURE_2D, f->layer_color[PL_TARGET_ID]);
             glActiveTexture(GL_TEXTURE0);
             int dst = src == 1 ? 2 : 1;
-            if ((st = cull_pass(f, f->prog.cascade, src, dst, count, &count, "cascade culling pass",
-                                err)) != DR_OK)
+            char what_pass[64];
+            snprintf(what_pass, sizeof what_pass, "cascade culling pass (before layer %d)", k + 1);
+            if ((st = cull_pass(f, &f->prog.cascade, src, dst, count, &count, what_pass, err)) != DR_OK)
                 return st;
             src = dst;
             stats->cascade_ms += now_ms() - c0;
-        }
-        if (want_stats)
+            if (want_stats)
+                stats->kept_after_cascade[k] = count;
+            if (count == 0)
+                break; /* no droplet can reach this layer or a later one */
+        } else if (want_stats) {
             stats->kept_after_cascade[k] = count;
+        }
         double d0 = now_ms();
         glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_ID);
         glBindTexture(GL_TEXTURE_2D, 0); /* about to be drawn into */
         glActiveTexture(GL_TEXTURE0);
-        if ((st = draw_layer(f, k, src, count, err)) != DR_OK)
+        int drew = 0;
+        if ((st = draw_layer(f, k, src, count, what, &drew, err)) != DR_OK)
             return st;
         double d1 = now_ms();
         stats->draw_ms[k] += d1 - d0;
         stats->draw_total_ms += d1 - d0;
-        if (count > 0)
-            out->layers_drawn = k + 1;
-        /* Count-only layers need only the coverage target. */
+        out->peels = k + 1;
+        if (!drew)
+            break; /* nothing lies behind this layer's (empty) depth: every later peel is empty */
+        out->layers_drawn = k + 1;
+        unsigned need = pl_layer_targets(k, f->shaded_layers, what);
         for (int t = 0; t < PL_LAYER_TARGETS; t++)
-            if (out->layer[k][t] && (k < f->shaded_layers || t == 5))
+            if (need & (1u << t))
                 read_target(f->layer_fbo[k % 2], t, f->width, f->height, out->layer[k][t]);
         stats->readback_ms += now_ms() - d1;
-        if (count == 0)
-            break; /* every later layer is empty too */
     }
     double r0 = now_ms();
     read_target(f->opaque_fbo, 0, f->width, f->height, out->opaque_color);
@@ -572,7 +606,21 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
     return gl_check("readback", err);
 }
 
-dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers)
+unsigned pl_layer_targets(int k, int shaded_layers, unsigned what)
+{
+    unsigned need = 0;
+    if ((what & PL_PASS_TERMS) && k < shaded_layers)
+        need |= (1u << (PL_TARGET_COVERAGE + 1)) - 1u; /* the terms and τ: targets 0..5 */
+    if (what & PL_PASS_AUX) {
+        need |= 1u << PL_TARGET_COVERAGE; /* layers.count */
+        if (k == 0)
+            need |= 1u << PL_TARGET_DEPTH | 1u << PL_TARGET_ID | 1u << PL_TARGET_NORMAL;
+    }
+    return need;
+}
+
+dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers,
+                               int shaded_layers)
 {
     memset(o, 0, sizeof *o);
     size_t n = (size_t)width * (size_t)height * 4;
@@ -580,10 +628,12 @@ dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int lay
     o->opaque_normal = malloc(n * sizeof(float));
     if (!o->opaque_color || !o->opaque_normal)
         return DR_ERR_NOMEM;
-    for (int k = 0; k < layers; k++)
+    for (int k = 0; k < layers; k++) {
+        unsigned need = pl_layer_targets(k, shaded_layers, PL_PASS_TERMS | PL_PASS_AUX);
         for (int t = 0; t < PL_LAYER_TARGETS; t++)
-            if (!(o->layer[k][t] = malloc(n * sizeof(float))))
+            if ((need & (1u << t)) && !(o->layer[k][t] = malloc(n * sizeof(float))))
                 return DR_ERR_NOMEM;
+    }
     return DR_OK;
 }
 

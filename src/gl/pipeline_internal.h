@@ -18,8 +18,16 @@ typedef struct pl_record {
     uint32_t id;
 } pl_record;
 
-/* The colour targets of a droplet layer (droplet.frag). */
-enum { PL_LAYER_TARGETS = 7, PL_TARGET_NORMAL = 6 };
+/* The colour targets of a droplet layer (droplet.frag): 0..5 the six terms
+ * in .rgb, with τ in .a of 0..2, the view depth in .a of 3, the droplet
+ * index in .a of 4, coverage in .a of 5; 6 the normal. */
+enum {
+    PL_LAYER_TARGETS = 7,
+    PL_TARGET_DEPTH = 3,
+    PL_TARGET_ID = 4,
+    PL_TARGET_COVERAGE = 5,
+    PL_TARGET_NORMAL = 6
+};
 
 /* Replaces the tessellated hemisphere by other geometry (the bench's naive
  * baseline): `vertex_source` is a vertex stage (appended to common.glsl,
@@ -32,10 +40,32 @@ typedef struct pl_geometry_hook {
     void *user;
 } pl_geometry_hook;
 
+/* Every uniform a stage of the pipeline may declare. A program's locations
+ * are looked up once, when it is built (pipeline_programs.c names them);
+ * one a program does not declare is −1, which glUniform* ignores. */
+typedef enum pl_uniform {
+    PL_U_VIEW_PROJ, PL_U_VIEWPORT, PL_U_SAMPLE_OFFSET, PL_U_EYE, PL_U_CAM_SIDE, PL_U_CAM_UP,
+    PL_U_CAM_FORWARD, PL_U_PROJ_SCALE, PL_U_NEAR, PL_U_FAR,
+    PL_U_ENV_COLOR, PL_U_ENV_CUBE, PL_U_ENV_LATLONG, PL_U_SKY_ZENITH, PL_U_SKY_HORIZON,
+    PL_U_SKY_GROUND, PL_U_SKY_HAS_SUN, PL_U_SKY_SUN_DIRECTION, PL_U_SKY_SUN_COS,
+    PL_U_SKY_SUN_RADIANCE,
+    PL_U_LIGHT_DIR, PL_U_LIGHT_RGB, PL_U_N, PL_U_ABSORPTION, PL_U_DIFFUSE, PL_U_ROUGHNESS,
+    PL_U_SPECULAR_WEIGHT, PL_U_ENTRY_ITERATIONS, PL_U_LOD_DP, PL_U_LOD_CAP, PL_U_FRUSTUM,
+    PL_U_FOOTPRINT_LIMIT, PL_U_OPAQUE_DEPTH, PL_U_LAYER_DEPTH, PL_U_PREV_DEPTH, PL_U_LAYER_ID,
+    PL_U_ALBEDO,
+    PL_UNIFORM_COUNT
+} pl_uniform;
+
+/* A linked program (id 0: not built) and its uniform locations. */
+typedef struct pl_program {
+    GLuint id;
+    GLint loc[PL_UNIFORM_COUNT];
+} pl_program;
+
 typedef struct pl_programs {
-    GLuint background, opaque;
-    GLuint cull, cascade, probe;
-    GLuint draw_first, draw_peel, draw_count;
+    pl_program background, opaque;
+    pl_program cull, cascade, probe;
+    pl_program draw_first, draw_peel, draw_count;
 } pl_programs;
 
 /* Which permutation a scene needs (shader #defines). */
@@ -44,8 +74,17 @@ typedef struct pl_permutation {
     uint32_t effects;
 } pl_permutation;
 
-dr_status pl_programs_build(const pl_permutation *perm, const pl_geometry_hook *hook,
-                            pl_programs *out, dr_error *err);
+/* Which of the optional programs a render uses (the others are not built):
+ * the first culling pass, the cascade culling pass, the shaded peel
+ * (layers ≥ 2 with env_refraction off), the counting peel (layers ≥ 2 with
+ * env_refraction on, and every peel ≥ 2 of a pass that only needs the
+ * auxiliary layers). */
+typedef struct pl_program_needs {
+    int cull, cascade, peel, count;
+} pl_program_needs;
+
+dr_status pl_programs_build(const pl_permutation *perm, const pl_program_needs *needs,
+                            const pl_geometry_hook *hook, pl_programs *out, dr_error *err);
 void pl_programs_release(pl_programs *p);
 
 /* Environment textures (texture units PL_UNIT_CUBE, PL_UNIT_LATLONG). */
@@ -64,7 +103,7 @@ typedef struct pl_env_gpu {
 dr_status pl_env_upload(const render_env *env, pl_env_gpu *out, dr_error *err);
 void pl_env_release(pl_env_gpu *g);
 /* Sets the env_radiance uniforms of environment.glsl on the bound program. */
-void pl_env_uniforms(GLuint program, const render_env *env);
+void pl_env_uniforms(const pl_program *program, const render_env *env);
 
 
 /* ------------------------------------------------------------------------ */
@@ -76,10 +115,11 @@ typedef struct pl_frame {
     const render_env *env;
     const pl_geometry_hook *hook;
     int width, height;
-    int layers;        /* peels per pass */
+    int layers;        /* K: the most peels a pass draws */
     int shaded_layers; /* 1 with env_refraction on (τ' = 0), else layers */
     int cull, cascade;
     GLint level_cap;
+    const char *scene_name; /* for messages */
     pl_programs prog;
     pl_env_gpu env_gpu;
     GLuint empty_vao;
@@ -91,7 +131,7 @@ typedef struct pl_frame {
     /* droplet arrays: [0] all droplets, [1] and [2] culled (ping-pong) */
     GLuint record_vbo[3], record_vao[3];
     size_t droplet_count;
-    GLuint tf_object, query;
+    GLuint tf_object, query, occlusion_query;
     GLuint probe_vbo;
     /* peeled layers: colour targets shared, depth ping-pong */
     GLuint layer_fbo[2], layer_depth[2];
@@ -106,26 +146,42 @@ typedef struct pl_frame {
 typedef struct pl_pass_output {
     float *opaque_color;  /* width·height RGBA, GL row order */
     float *opaque_normal;
-    float *layer[DR_GL_MAX_LAYERS][PL_LAYER_TARGETS]; /* NULL: not read */
-    int layers_drawn;     /* layers with at least one droplet drawn */
+    /* Only the targets a layer needs are allocated and read (pl_layer_targets);
+     * the others are NULL. */
+    float *layer[DR_GL_MAX_LAYERS][PL_LAYER_TARGETS];
+    int layers_drawn;     /* layers 0 .. layers_drawn − 1 hold fragments; later ones are absent */
+    int peels;            /* peels drawn (the last may have drawn nothing) */
 } pl_pass_output;
 
+/* What a pass is for: the term layers (composited), the auxiliary layers
+ * (depth.Z, normal, id, layers.count from the pixel-centre pass), or both. */
+enum { PL_PASS_TERMS = 1, PL_PASS_AUX = 2 };
+
+/* The targets (bit t = target t) layer k needs read back for a pass of
+ * kind `what`, shaded_layers as in pl_frame. */
+unsigned pl_layer_targets(int k, int shaded_layers, unsigned what);
+
+/* aux_only_passes: some passes only need the auxiliary layers (spp > 1). */
 dr_status pl_frame_create(pl_frame *f, const dr_scene_data *s, const render_env *env,
                           const pl_permutation *perm, const pl_geometry_hook *hook,
-                          int cull, int cascade, GLint level_cap, dr_error *err);
+                          int cull, int cascade, int aux_only_passes, GLint level_cap,
+                          dr_error *err);
 void pl_frame_destroy(pl_frame *f);
 
 /* Sets the camera of one pass: the sample at (ox, oy) inside each pixel. */
 void pl_frame_set_sample(pl_frame *f, double ox, double oy);
 
-/* Runs one pass — opaque, cull, K peels with cascade culling — and reads
- * every target back into out (buffers owned by out, allocated by the
- * caller through pl_pass_output_alloc). want_stats: fill the culling and
- * level statistics. */
-dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats,
+/* Runs one pass — opaque, cull, then peels with cascade culling until a
+ * peel draws no fragment (or K peels) — and reads the targets `what` needs
+ * back into out (buffers owned by out, allocated by the caller through
+ * pl_pass_output_alloc). A pass without PL_PASS_AUX peels only the shaded
+ * layers. want_stats: fill the culling and level statistics. */
+dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats, unsigned what,
                             int want_stats, unsigned char *kept_mask, dr_error *err);
 
-dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers);
+/* Allocates what pl_frame_run_pass may read for `layers` layers. */
+dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers,
+                               int shaded_layers);
 void pl_pass_output_free(pl_pass_output *o);
 
 /* dr_gl_render with an optional geometry hook (NULL: the tessellated

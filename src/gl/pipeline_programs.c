@@ -53,11 +53,52 @@ static void base_defines(const pl_permutation *perm, define_list *d)
     add_define(d, env);
 }
 
-/* Builds a program from stage files (NULL entries skipped). A stage whose
- * file is "*hook*" takes its text from the geometry hook instead. */
+static const char *const uniform_names[PL_UNIFORM_COUNT] = {
+    [PL_U_VIEW_PROJ] = "u_view_proj",
+    [PL_U_VIEWPORT] = "u_viewport",
+    [PL_U_SAMPLE_OFFSET] = "u_sample_offset",
+    [PL_U_EYE] = "u_eye",
+    [PL_U_CAM_SIDE] = "u_cam_side",
+    [PL_U_CAM_UP] = "u_cam_up",
+    [PL_U_CAM_FORWARD] = "u_cam_forward",
+    [PL_U_PROJ_SCALE] = "u_proj_scale",
+    [PL_U_NEAR] = "u_near",
+    [PL_U_FAR] = "u_far",
+    [PL_U_ENV_COLOR] = "u_env_color",
+    [PL_U_ENV_CUBE] = "u_env_cube",
+    [PL_U_ENV_LATLONG] = "u_env_latlong",
+    [PL_U_SKY_ZENITH] = "u_sky_zenith",
+    [PL_U_SKY_HORIZON] = "u_sky_horizon",
+    [PL_U_SKY_GROUND] = "u_sky_ground",
+    [PL_U_SKY_HAS_SUN] = "u_sky_has_sun",
+    [PL_U_SKY_SUN_DIRECTION] = "u_sky_sun_direction",
+    [PL_U_SKY_SUN_COS] = "u_sky_sun_cos",
+    [PL_U_SKY_SUN_RADIANCE] = "u_sky_sun_radiance",
+    [PL_U_LIGHT_DIR] = "u_light_dir",
+    [PL_U_LIGHT_RGB] = "u_light_rgb",
+    [PL_U_N] = "u_n",
+    [PL_U_ABSORPTION] = "u_absorption",
+    [PL_U_DIFFUSE] = "u_diffuse",
+    [PL_U_ROUGHNESS] = "u_roughness",
+    [PL_U_SPECULAR_WEIGHT] = "u_specular_weight",
+    [PL_U_ENTRY_ITERATIONS] = "u_entry_iterations",
+    [PL_U_LOD_DP] = "u_lod_dp",
+    [PL_U_LOD_CAP] = "u_lod_cap",
+    [PL_U_FRUSTUM] = "u_frustum",
+    [PL_U_FOOTPRINT_LIMIT] = "u_footprint_limit",
+    [PL_U_OPAQUE_DEPTH] = "u_opaque_depth",
+    [PL_U_LAYER_DEPTH] = "u_layer_depth",
+    [PL_U_PREV_DEPTH] = "u_prev_depth",
+    [PL_U_LAYER_ID] = "u_layer_id",
+    [PL_U_ALBEDO] = "u_albedo",
+};
+
+/* Builds a program from stage files (NULL entries skipped) and looks up its
+ * uniforms. A stage whose file is "*hook*" takes its text from the geometry
+ * hook instead. */
 static dr_status build(const char *const *files, int file_count, const define_list *d,
                        const char *const *tf, int tf_count, const char *hook_source,
-                       GLuint *program, dr_error *err)
+                       pl_program *program, dr_error *err)
 {
     gl_stage_source stages[GLSH_MAX_STAGES];
     int n = 0;
@@ -86,11 +127,23 @@ static dr_status build(const char *const *files, int file_count, const define_li
     desc.tf_varyings = tf;
     desc.tf_varying_count = tf_count;
     desc.tf_buffer_mode = GL_INTERLEAVED_ATTRIBS;
-    return gl_program_build_desc(&desc, program, err);
+    dr_status st = gl_program_build_desc(&desc, &program->id, err);
+    if (st != DR_OK)
+        return st;
+    for (int u = 0; u < PL_UNIFORM_COUNT; u++)
+        program->loc[u] = glGetUniformLocation(program->id, uniform_names[u]);
+    return DR_OK;
 }
 
-dr_status pl_programs_build(const pl_permutation *perm, const pl_geometry_hook *hook,
-                            pl_programs *out, dr_error *err)
+/* d->ptr points into d->text; a copied list needs its pointers renewed. */
+static void renew_pointers(define_list *d)
+{
+    for (int i = 0; i < d->count; i++)
+        d->ptr[i] = d->text[i];
+}
+
+dr_status pl_programs_build(const pl_permutation *perm, const pl_program_needs *needs,
+                            const pl_geometry_hook *hook, pl_programs *out, dr_error *err)
 {
     memset(out, 0, sizeof *out);
     define_list base, d;
@@ -107,19 +160,21 @@ dr_status pl_programs_build(const pl_permutation *perm, const pl_geometry_hook *
         goto fail;
 
     const char *cull[] = {"cull.vert", "cull.geom"};
-    d = base;
-    if (perm->lod_cull)
-        add_define(&d, "PL_LOD_CULL");
-    for (int i = 0; i < d.count; i++)
-        d.ptr[i] = d.text[i];
-    if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cull, err)) != DR_OK)
-        goto fail;
-    d = base;
-    add_define(&d, "PL_CASCADE");
-    for (int i = 0; i < d.count; i++)
-        d.ptr[i] = d.text[i];
-    if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cascade, err)) != DR_OK)
-        goto fail;
+    if (needs->cull) {
+        d = base;
+        if (perm->lod_cull)
+            add_define(&d, "PL_LOD_CULL");
+        renew_pointers(&d);
+        if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cull, err)) != DR_OK)
+            goto fail;
+    }
+    if (needs->cascade) {
+        d = base;
+        add_define(&d, "PL_CASCADE");
+        renew_pointers(&d);
+        if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cascade, err)) != DR_OK)
+            goto fail;
+    }
     const char *probe[] = {"lod_probe.vert"};
     if ((st = build(probe, 1, &base, probe_tf, 2, NULL, &out->probe, err)) != DR_OK)
         goto fail;
@@ -131,19 +186,16 @@ dr_status pl_programs_build(const pl_permutation *perm, const pl_geometry_hook *
     d = base;
     if (perm->exact_normal)
         add_define(&d, "PL_EXACT_NORMAL");
-    for (int i = 0; i < d.count; i++)
-        d.ptr[i] = d.text[i];
+    renew_pointers(&d);
     if ((st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_first, err)) != DR_OK)
         goto fail;
     add_define(&d, "PL_PEEL");
-    for (int i = 0; i < d.count; i++)
-        d.ptr[i] = d.text[i];
-    if ((st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_peel, err)) != DR_OK)
+    renew_pointers(&d);
+    if (needs->peel && (st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_peel, err)) != DR_OK)
         goto fail;
     add_define(&d, "PL_COUNT_ONLY");
-    for (int i = 0; i < d.count; i++)
-        d.ptr[i] = d.text[i];
-    if ((st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_count, err)) != DR_OK)
+    renew_pointers(&d);
+    if (needs->count && (st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_count, err)) != DR_OK)
         goto fail;
     return DR_OK;
 fail:
@@ -153,11 +205,11 @@ fail:
 
 void pl_programs_release(pl_programs *p)
 {
-    GLuint *all[] = {&p->background, &p->opaque, &p->cull, &p->cascade,
-                     &p->probe, &p->draw_first, &p->draw_peel, &p->draw_count};
+    pl_program *all[] = {&p->background, &p->opaque, &p->cull, &p->cascade,
+                         &p->probe, &p->draw_first, &p->draw_peel, &p->draw_count};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-        if (*all[i]) {
-            glDeleteProgram(*all[i]);
-            *all[i] = 0;
+        if (all[i]->id) {
+            glDeleteProgram(all[i]->id);
+            all[i]->id = 0;
         }
 }

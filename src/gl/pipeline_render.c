@@ -46,10 +46,21 @@ static int add_metadata(dr_render_result *r, const dr_scene_data *s, const rende
     return ok;
 }
 
-/* Composites one pass into the per-term sums (image row order) and returns
- * nothing; `covered` counts the samples that met a droplet. */
+/* Where composite_pass puts each pixel's terms: spp = 1 writes the one
+ * pass's value into the result planes; spp > 1 adds it to double sums (as
+ * the oracle accumulates), so that beauty = Σ term layers + background holds
+ * for the means as it does for every sample. */
+typedef struct term_target {
+    float *(*planes)[3]; /* [TERM_COUNT][3], spp = 1 */
+    double *sum;               /* [(q · 3 + c) · pixels + p], spp > 1 */
+    size_t pixels;
+} term_target;
+
+/* Composites one pass (layers 0 .. layers_drawn − 1, a later layer is
+ * absent) into the terms and the beauty sums; `covered` counts the samples
+ * that met a droplet. */
 static void composite_pass(const pl_pass_output *o, int width, int height, int shaded_layers,
-                           int refract_env, float *sum[TERM_COUNT][3], double *beauty_sum,
+                           int refract_env, const term_target *terms, double *beauty_sum,
                            double *beauty_sq, uint32_t *covered)
 {
     for (int gy = 0; gy < height; gy++) {
@@ -62,7 +73,7 @@ static void composite_pass(const pl_pass_output *o, int width, int height, int s
             int hit = 0;
             for (int k = 0; k < o->layers_drawn && k < shaded_layers; k++) {
                 float *const *t = o->layer[k];
-                if (t[5][g + 3] == 0.0f)
+                if (t[PL_TARGET_COVERAGE][g + 3] == 0.0f)
                     break; /* peeling: no layer k means no layer k + 1 */
                 dr_rgb term[TERM_COUNT];
                 for (int q = 0; q < TERM_BACKGROUND; q++) {
@@ -81,12 +92,14 @@ static void composite_pass(const pl_pass_output *o, int width, int height, int s
             }
             double b[3] = {0.0, 0.0, 0.0};
             for (int q = 0; q < TERM_COUNT; q++) {
-                sum[q][0][p] += (float)stack.term[q].r;
-                sum[q][1][p] += (float)stack.term[q].g;
-                sum[q][2][p] += (float)stack.term[q].b;
-                b[0] += stack.term[q].r;
-                b[1] += stack.term[q].g;
-                b[2] += stack.term[q].b;
+                double v[3] = {stack.term[q].r, stack.term[q].g, stack.term[q].b};
+                for (int c = 0; c < 3; c++) {
+                    if (terms->sum)
+                        terms->sum[((size_t)q * 3 + (size_t)c) * terms->pixels + p] += v[c];
+                    else
+                        terms->planes[q][c][p] = (float)v[c];
+                    b[c] += v[c];
+                }
             }
             for (int c = 0; c < 3; c++) {
                 beauty_sum[3 * p + (size_t)c] += b[c];
@@ -98,7 +111,8 @@ static void composite_pass(const pl_pass_output *o, int width, int height, int s
     }
 }
 
-/* depth.Z, normal, id, layers.count from the pixel-centre pass (§11). */
+/* depth.Z, normal, id, layers.count from the pixel-centre pass (§11);
+ * layers from layers_drawn on are absent. */
 static void aux_layers(const pl_pass_output *o, int width, int height, const result_planes *pl)
 {
     for (int gy = 0; gy < height; gy++) {
@@ -108,15 +122,15 @@ static void aux_layers(const pl_pass_output *o, int width, int height, const res
             size_t p = (size_t)j * (size_t)width + (size_t)i;
             int count = 0;
             for (int k = 0; k < o->layers_drawn; k++) {
-                if (o->layer[k][5][g + 3] == 0.0f)
+                if (o->layer[k][PL_TARGET_COVERAGE][g + 3] == 0.0f)
                     break;
                 count++;
             }
             if (count > 0) {
-                pl->depth[p] = o->layer[0][3][g + 3];
+                pl->depth[p] = o->layer[0][PL_TARGET_DEPTH][g + 3];
                 for (int c = 0; c < 3; c++)
                     pl->normal[c][p] = o->layer[0][PL_TARGET_NORMAL][g + (size_t)c];
-                pl->id[p] = o->layer[0][4][g + 3];
+                pl->id[p] = o->layer[0][PL_TARGET_ID][g + 3];
             } else {
                 pl->depth[p] = o->opaque_color[g + 3];
                 for (int c = 0; c < 3; c++)
@@ -151,6 +165,31 @@ static dr_status check_desc(const dr_gl_render_desc *desc, dr_error *err)
         return dr_error_set(err, DR_ERR_UNSUPPORTED,
                             "%s: %zu droplets; the GL path's id layer is exact up to 2^24", s->name,
                             s->droplet_count);
+    return DR_OK;
+}
+
+/* Every target is a texture of the image's size, drawn through a viewport
+ * of that size: refuse an image the implementation cannot hold before
+ * allocating anything (GL would fail, or clamp the viewport silently). */
+static dr_status check_image_size(const dr_scene_data *s, const gl_context *ctx, dr_error *err)
+{
+    const gl_limits *lim = gl_context_limits(ctx);
+    const struct {
+        GLint limit_w, limit_h;
+        const char *name;
+    } limits[] = {
+        {lim->max_texture_size, lim->max_texture_size, "GL_MAX_TEXTURE_SIZE"},
+        {lim->max_renderbuffer_size, lim->max_renderbuffer_size, "GL_MAX_RENDERBUFFER_SIZE"},
+        {lim->max_viewport_dims[0], lim->max_viewport_dims[1], "GL_MAX_VIEWPORT_DIMS"},
+    };
+    uint32_t w = s->camera.width, h = s->camera.height;
+    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
+        if (w > (uint32_t)limits[i].limit_w || h > (uint32_t)limits[i].limit_h)
+            return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                                "%s: the image is %ux%u pixels; the GL path's targets on %s can be at "
+                                "most %dx%d (%s)",
+                                s->name, (unsigned)w, (unsigned)h, gl_context_renderer(ctx),
+                                (int)limits[i].limit_w, (int)limits[i].limit_h, limits[i].name);
     return DR_OK;
 }
 
@@ -189,6 +228,10 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
         return dr_error_set(err, DR_ERR_UNSUPPORTED, "%s: %s has no tessellation (GL_MAX_TESS_GEN_LEVEL 0)",
                             s->name, gl_context_renderer(ctx));
     }
+    if ((st = check_image_size(s, ctx, err)) != DR_OK) {
+        gl_context_destroy(ctx);
+        return st;
+    }
 
     render_env env;
     if ((st = render_env_init(&env, &s->environment, err)) != DR_OK) {
@@ -211,10 +254,10 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     pl_frame frame;
     pl_pass_output po;
     memset(&po, 0, sizeof po);
-    double *beauty_sum = NULL, *beauty_sq = NULL;
+    double *beauty_sum = NULL, *beauty_sq = NULL, *term_sum = NULL;
     uint32_t *covered = NULL;
     st = pl_frame_create(&frame, s, &env, &perm, hook, !desc->no_cull, !desc->no_cascade,
-                         lim->max_tess_gen_level, err);
+                         sampler.spp > 1, lim->max_tess_gen_level, err);
     if (st != DR_OK) {
         dr_error_prefix(err, "%s", s->name);
         goto done;
@@ -231,9 +274,11 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     result_planes pl;
     beauty_sum = calloc(pixels * 3, sizeof *beauty_sum);
     beauty_sq = sampler.spp > 1 ? calloc(pixels * 3, sizeof *beauty_sq) : NULL;
+    term_sum = sampler.spp > 1 ? calloc(pixels * 3 * TERM_COUNT, sizeof *term_sum) : NULL;
     covered = calloc(pixels, sizeof *covered);
-    if (result_add_planes(r, sampler.spp, &pl) != DR_OK || !beauty_sum || (sampler.spp > 1 && !beauty_sq) ||
-        !covered || pl_pass_output_alloc(&po, w, h, frame.layers) != DR_OK ||
+    if (result_add_planes(r, sampler.spp, &pl) != DR_OK || !beauty_sum ||
+        (sampler.spp > 1 && (!beauty_sq || !term_sum)) || !covered ||
+        pl_pass_output_alloc(&po, w, h, frame.layers, frame.shaded_layers) != DR_OK ||
         !add_metadata(r, s, &sampler, perm.pole_axis, desc, ctx)) {
         st = dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %dx%d image with %d layers", s->name, w,
                           h, frame.layers);
@@ -242,9 +287,12 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     for (int k = 0; options && k < options->warmup; k++) {
         dr_gl_stats scratch;
         memset(&scratch, 0, sizeof scratch);
-        if ((st = pl_frame_run_pass(&frame, &po, &scratch, 0, NULL, err)) != DR_OK)
+        if ((st = pl_frame_run_pass(&frame, &po, &scratch, PL_PASS_TERMS | PL_PASS_AUX, 0, NULL, err)) !=
+            DR_OK)
             goto done;
     }
+    term_target terms = {pl.term, term_sum, pixels};
+    int peels = 0;
     stats.setup_ms = now_ms() - start;
     int refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     /* spp = 1: the one pass is the pixel centre and gives every layer.
@@ -258,37 +306,42 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
         if (!(centre && sampler.spp > 1))
             render_sampler_offset(&sampler, 0, k, &ox, &oy);
         pl_frame_set_sample(&frame, ox, oy);
-        if ((st = pl_frame_run_pass(&frame, &po, &stats, centre, desc->kept_mask, err)) != DR_OK) {
+        unsigned what = (centre ? PL_PASS_AUX : 0u) | (centre && sampler.spp > 1 ? 0u : PL_PASS_TERMS);
+        if ((st = pl_frame_run_pass(&frame, &po, &stats, what, centre, desc->kept_mask, err)) != DR_OK) {
             dr_error_prefix(err, "%s", s->name);
             goto done;
         }
+        if (po.peels > peels)
+            peels = po.peels;
         double c0 = now_ms();
-        if (!(centre && sampler.spp > 1))
-            composite_pass(&po, w, h, frame.shaded_layers, refract_env, pl.term, beauty_sum, beauty_sq,
+        if (what & PL_PASS_TERMS)
+            composite_pass(&po, w, h, frame.shaded_layers, refract_env, &terms, beauty_sum, beauty_sq,
                            covered);
         if (centre)
             aux_layers(&po, w, h, &pl);
         stats.composite_ms += now_ms() - c0;
     }
     double c0 = now_ms();
-    double inv = 1.0 / sampler.spp;
     for (size_t p = 0; p < pixels; p++) {
-        for (int t = 0; t < TERM_COUNT; t++)
+        /* spp = 1 wrote the terms already; the round trip through double is exact. */
+        dr_rgb term_sums[TERM_COUNT];
+        for (int t = 0; t < TERM_COUNT; t++) {
+            double v[3];
             for (int c = 0; c < 3; c++)
-                pl.term[t][c][p] = (float)((double)pl.term[t][c][p] * inv);
-        for (int c = 0; c < 3; c++) {
-            double m = beauty_sum[3 * p + (size_t)c] * inv;
-            pl.beauty[c][p] = (float)m;
-            if (beauty_sq) {
-                double var = (beauty_sq[3 * p + (size_t)c] - sampler.spp * m * m) / (sampler.spp - 1.0);
-                pl.variance[c][p] = (float)(var > 0.0 ? var / sampler.spp : 0.0);
-            }
+                v[c] = term_sum ? term_sum[((size_t)t * 3 + (size_t)c) * pixels + p] : (double)pl.term[t][c][p];
+            term_sums[t] = (dr_rgb){v[0], v[1], v[2]};
         }
-        pl.beauty[3][p] = (float)(covered[p] * inv);
+        const double *bs = beauty_sum + 3 * p;
+        dr_rgb bsum = {bs[0], bs[1], bs[2]}, bsq = {0.0, 0.0, 0.0};
+        if (beauty_sq)
+            bsq = (dr_rgb){beauty_sq[3 * p], beauty_sq[3 * p + 1], beauty_sq[3 * p + 2]};
+        result_finish_pixel(&pl, p, sampler.spp, term_sums, bsum, bsq, covered[p]);
     }
     stats.composite_ms += now_ms() - c0;
-    stats.layers = frame.layers;
-    stats.shaded_layers = frame.shaded_layers;
+    /* The peels actually drawn (the most in one pass): peeling stops at the
+     * first peel that draws nothing. */
+    stats.layers = peels;
+    stats.shaded_layers = frame.shaded_layers < peels ? frame.shaded_layers : peels;
     stats.droplets = s->droplet_count;
     stats.level_cap = lim->max_tess_gen_level;
     stats.passes = passes;
@@ -305,6 +358,7 @@ done:
     pl_pass_output_free(&po);
     free(beauty_sum);
     free(beauty_sq);
+    free(term_sum);
     free(covered);
     render_env_release(&env);
     gl_context_destroy(ctx);

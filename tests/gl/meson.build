@@ -1,24 +1,21 @@
 # Tests of the GL path. Each needs an OpenGL context: without one (no EGL
 # display, no GL 4.x) it exits 77 and meson reports SKIP.
-#
-# The list registers every test whose source exists, so adding a test is
-# writing tests/gl/test_gl_<name>.c, adding <name> here and reconfiguring.
-gl_test_names = [
-  'optics',
-  'images',
-  'culling',
-]
-foreach name : gl_test_names
-  src = 'test_gl_' + name + '.c'
-  if fs.exists(src)
-    exe = executable('test_gl_' + name, src,
-      include_directories : [inc, test_inc, render_internal_inc],
-      c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
-      dependencies : [gl_dep, libm])
-    test('gl_' + name, exe, suite : 'gl', timeout : 120,
-      workdir : meson.current_build_dir())
-  endif
+foreach name : ['optics', 'images', 'culling']
+  exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
+    include_directories : [inc, test_inc, render_internal_inc],
+    c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
+    dependencies : [gl_dep, libm])
+  test('gl_' + name, exe, suite : 'gl', timeout : 120,
+    workdir : meson.current_build_dir())
 endforeach
+
+# Peeling's early stop, the image size limit, the term sums at spp > 1 and
+# the CLI's refusal of options the GL path lacks (argv[1]: dropref).
+test_gl_pipeline = executable('test_gl_pipeline', 'test_gl_pipeline.c',
+  include_directories : [inc, test_inc, render_internal_inc],
+  dependencies : [gl_dep, libm])
+test('gl_pipeline', test_gl_pipeline, args : [dropref_exe],
+  suite : 'gl', timeout : 120, workdir : meson.current_build_dir())
 
 # The project's validation suite (golden/suite.json): the GL path against the
 # oracle, scene by scene, with the thresholds the suite states and justifies.

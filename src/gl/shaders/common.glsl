@@ -1,8 +1,9 @@
 // common.glsl — constants and permutation defaults shared by every stage.
 //
-// The host puts "#version 450 core" and the permutation defines in front of
-// this file (src/gl/gl_shader.c); a define the host does not set is 0 here,
-// so every stage can test it with #if.
+// The host puts "#version <V> core" (the context's GLSL version; the
+// shaders need 4.00 only) and the permutation defines in front of this file
+// (src/gl/gl_shader.c); a define the host does not set is 0 here, so every
+// stage can test it with #if.
 
 #ifndef DR_EFFECT_FRONT_DIFFUSE
 #define DR_EFFECT_FRONT_DIFFUSE 0
