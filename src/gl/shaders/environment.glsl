@@ -23,9 +23,13 @@ vec3 env_radiance(vec3 d)
 #if PL_ENV == 1
     return textureLod(u_env_cube, d, 0.0).rgb;
 #elif PL_ENV == 2
-    float y = clamp(d.y, -1.0, 1.0);
+    // v = acos(d_y)/π written as atan(|d_xz|, d_y)/π (equal for a unit d):
+    // acos in float is ill-conditioned at the poles (a rounding of d_y near
+    // ±1 moves acos by its square root) and GLSL leaves its accuracy to the
+    // implementation (Mesa's polynomial is off by ~1e-4 rad); atan is well
+    // conditioned everywhere and accurate to float there.
     float u = 0.5 + atan(d.x, -d.z) / DR_TWO_PI;
-    float v = acos(y) / DR_PI;
+    float v = atan(length(d.xz), d.y) / DR_PI;
     return textureLod(u_env_latlong, vec2(u, v), 0.0).rgb;
 #elif PL_ENV == 3
     vec3 c;
