@@ -155,6 +155,9 @@ typedef struct dr_float_image {
  *   absent or empty                    -> integer pixel formats (8/16-bit) are
  *                                         taken as sRGB, float/half as linear;
  *   anything else                      -> DR_ERR_UNSUPPORTED naming it.
+ * A single-part scanline ".exr" with R, G, B (or Y) channels is read with
+ * dr_exr_read instead, without loading OpenImageIO: the same values (EXR is
+ * linear), R, G, B taken by name.
  * On success *out owns rgb; free it with dr_float_image_free(). On failure
  * *out is zeroed. */
 dr_status dr_image_read_linear(const char *path, dr_float_image *out,

@@ -1,5 +1,6 @@
 /* oiio_loader.c — the public image functions of dr_image.h that need
- * OpenImageIO, forwarded to the module (oiio_module.h explains why).
+ * OpenImageIO, forwarded to the module (oiio_module.h explains why); plain
+ * scanline EXRs are read without it.
  *
  * Each call asks the dynamic loader for the module; after the first time
  * dlopen only finds the already loaded module and counts a reference, so
@@ -7,6 +8,8 @@
  * module is never closed: unloading OpenImageIO is not worth its cost. */
 #include <dlfcn.h>
 #include <stdlib.h>
+#include <string.h>
+#include <strings.h>
 
 #include "oiio_module.h"
 
@@ -55,12 +58,51 @@ dr_status dr_png_write_preview(const char *path, int width, int height, const fl
     return fn(path, width, height, rgb, exposure, err);
 }
 
+/* A scanline OpenEXR with R, G, B (or Y) channels, read with the project's
+ * own Core API reader: OpenEXR is linear by definition, and this avoids
+ * loading OpenImageIO (and its large per-read buffers) for the common
+ * environment-map format. Returns DR_ERR_UNSUPPORTED when the file is not
+ * such an EXR, so the caller can hand it to OpenImageIO. */
+static dr_status read_plain_exr(const char *path, dr_float_image *out)
+{
+    size_t len = strlen(path);
+    if (len < 4 || strcasecmp(path + len - 4, ".exr") != 0)
+        return DR_ERR_UNSUPPORTED;
+    dr_exr_image *img = NULL;
+    if (dr_exr_read(path, &img, NULL) != DR_OK)
+        return DR_ERR_UNSUPPORTED; /* tiled, multi-part...: OpenImageIO decides */
+    const float *c[3] = {dr_exr_image_channel(img, "R"), dr_exr_image_channel(img, "G"),
+                         dr_exr_image_channel(img, "B")};
+    if (!c[0] || !c[1] || !c[2]) {
+        const float *y = dr_exr_image_channel(img, "Y");
+        c[0] = c[1] = c[2] = y;
+    }
+    dr_status st = DR_ERR_UNSUPPORTED;
+    if (c[0]) {
+        size_t pixels = (size_t)dr_exr_image_width(img) * (size_t)dr_exr_image_height(img);
+        float *rgb = malloc(pixels * 3 * sizeof *rgb);
+        if (rgb) {
+            for (size_t p = 0; p < pixels; p++)
+                for (int k = 0; k < 3; k++)
+                    rgb[3 * p + (size_t)k] = c[k][p];
+            out->width = dr_exr_image_width(img);
+            out->height = dr_exr_image_height(img);
+            out->rgb = rgb;
+            st = DR_OK;
+        }
+    }
+    dr_exr_image_destroy(img);
+    return st;
+}
+
 dr_status dr_image_read_linear(const char *path, dr_float_image *out, dr_error *err)
 {
     if (out) {
         out->width = out->height = 0;
         out->rgb = NULL;
     }
+    if (path && out && read_plain_exr(path, out) == DR_OK)
+        return DR_OK;
     dr_oiio_read_fn fn;
     void *sym = find_symbol(DR_OIIO_READ_SYMBOL, err);
     if (!sym)

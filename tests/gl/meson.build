@@ -5,12 +5,7 @@ foreach name : ['optics', 'images', 'culling', 'environment']
     include_directories : [inc, test_inc, render_internal_inc],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
     dependencies : [gl_dep, libm])
-  # gl_environment reads its environment images 84 times (the oracle and
-  # the GL path each load them per scene); OpenImageIO's read_image
-  # allocates a 64 MiB scanline buffer per read whatever the image size, and
-  # meson's MALLOC_PERTURB_ fills each one: ~13 s instead of ~1 s.
   test('gl_' + name, exe, suite : 'gl', timeout : 120,
-    env : name == 'environment' ? {'MALLOC_PERTURB_' : '0'} : {},
     workdir : meson.current_build_dir())
 endforeach
 
