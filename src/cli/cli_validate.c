@@ -170,10 +170,7 @@ static dr_status non_negative_number(const json_t *value, const char *where, dou
 static dr_status parse_layer_limits(json_t *masks, const char *layer, const char *where,
                                     suite_case *c, dr_error *err)
 {
-    static const char *const layer_words[] = {
-        "beauty", "front_diffuse", "front_specular", "back_diffuse", "back_specular",
-        "env_reflection", "env_refraction", "background", "depth", "normal"};
-    if (find_word(layer_words, COUNT(layer_words), layer) < 0)
+    if (!dr_compare_layer_is_known(layer))
         return dr_error_set(err, DR_ERR_PARSE,
                             "%s: unknown key (a layer: beauty, front_diffuse, ..., depth, "
                             "normal; or silhouette_px, fail_abs, fail_percent)",

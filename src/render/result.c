@@ -6,22 +6,13 @@
 #include "dropref/dr_image.h"
 #include "result.h"
 
-static char *copy_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *c = malloc(n);
-    if (c)
-        memcpy(c, s, n);
-    return c;
-}
-
 float *result_add_channel(dr_render_result *r, const char *name)
 {
     if (r->channel_count == RESULT_MAX_CHANNELS)
         return NULL; /* defensive: the renderer adds a fixed set */
     size_t pixels = (size_t)r->width * (size_t)r->height;
     float *data = calloc(pixels, sizeof *data);
-    char *copy = copy_string(name);
+    char *copy = strdup(name);
     if (!data || !copy) {
         free(data);
         free(copy);
@@ -38,7 +29,7 @@ int result_add_attr(dr_render_result *r, const char *name, const char *value)
 {
     if (r->attr_count == RESULT_MAX_ATTRS)
         return 0;
-    char *n = copy_string(name), *v = copy_string(value);
+    char *n = strdup(name), *v = strdup(value);
     if (!n || !v) {
         free(n);
         free(v);

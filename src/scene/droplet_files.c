@@ -133,13 +133,8 @@ dr_status sc_droplets_csv(sc_ctx *ctx, const sc_path *path, const char *file,
                     file);
         goto done;
     }
-    if ((s = sc_reserve_droplets(ctx, path, n)))
+    if ((s = sc_alloc_droplets(ctx, path, n, &d)))
         goto done;
-    d = malloc(n * sizeof *d);
-    if (!d) {
-        s = sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
-        goto done;
-    }
 
     /* Pass 2: the values. */
     rewind(f);
@@ -208,13 +203,8 @@ dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
         goto done;
     }
     size_t n = size / RECORD;
-    if ((s = sc_reserve_droplets(ctx, path, n)))
+    if ((s = sc_alloc_droplets(ctx, path, n, &d)))
         goto done;
-    d = malloc(n * sizeof *d);
-    if (!d) {
-        s = sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
-        goto done;
-    }
     unsigned char buf[CHUNK * RECORD];
     for (size_t first = 0; first < n; first += CHUNK) {
         size_t want = n - first < CHUNK ? n - first : CHUNK;

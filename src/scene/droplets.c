@@ -13,27 +13,31 @@ int sc_droplet_valid(const dr_droplet *d)
            isfinite(d->radius) && d->radius > 0.0;
 }
 
-static dr_status reserve_droplets(sc_ctx *ctx, const sc_path *path, size_t n)
+dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out)
 {
+    *out = NULL;
     if (n == 0)
         return sc_fail(ctx, DR_ERR_INVALID, path, "must hold at least one droplet");
     if (n > ctx->max_droplets)
         return sc_fail(ctx, DR_ERR_NOMEM, path,
                        "%zu droplets exceed the limit of %zu (dr_scene_load_desc.max_droplets)",
                        n, ctx->max_droplets);
-    return sc_reserve(ctx, path, n, sizeof(dr_droplet), "droplets");
+    dr_status s = sc_reserve(ctx, path, n, sizeof(dr_droplet), "droplets");
+    if (s)
+        return s;
+    if (!(*out = malloc(n * sizeof **out)))
+        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
+    return DR_OK;
 }
 
 static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               dr_droplet **out, size_t *count)
 {
     size_t n = json_array_size(v);
-    dr_status s = reserve_droplets(ctx, path, n);
+    dr_droplet *d;
+    dr_status s = sc_alloc_droplets(ctx, path, n, &d);
     if (s)
         return s;
-    dr_droplet *d = malloc(n * sizeof *d);
-    if (!d)
-        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
     for (size_t i = 0; i < n; i++) {
         const json_t *e = json_array_get(v, i);
         sc_path pi = sc_path_index(path, i);
@@ -63,11 +67,6 @@ static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
     *out = d;
     *count = n;
     return DR_OK;
-}
-
-dr_status sc_reserve_droplets(sc_ctx *ctx, const sc_path *path, size_t n)
-{
-    return reserve_droplets(ctx, path, n);
 }
 
 static dr_status parse_file(sc_ctx *ctx, const json_t *v, const sc_path *path,

@@ -18,15 +18,6 @@ struct dr_scene {
     dr_droplet *droplets;
 };
 
-static char *dup_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 void dr_scene_destroy(dr_scene *scene)
 {
     if (!scene)
@@ -167,7 +158,7 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
                             jerr.text);
     dr_scene *sc = calloc(1, sizeof *sc);
     dr_status s = DR_OK;
-    if (!sc || !(sc->name = dup_string(name)) || !(sc->base_dir = dup_string(base_dir)))
+    if (!sc || !(sc->name = strdup(name)) || !(sc->base_dir = strdup(base_dir)))
         s = dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", name);
     if (!s)
         s = build_sections(&ctx, root, sc);
@@ -230,7 +221,7 @@ dr_status dr_scene_load(const char *path, const dr_scene_load_desc *desc, dr_sce
     }
     text[len] = '\0';
     /* Relative paths inside the scene are relative to its directory. */
-    char *dir = dup_string(path);
+    char *dir = strdup(path);
     if (!dir) {
         free(text);
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);

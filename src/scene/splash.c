@@ -186,11 +186,9 @@ dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
     if (s)
         return s;
     sc_path pc = sc_path_key(path, "count");
-    if ((s = sc_reserve_droplets(ctx, &pc, p.count)))
+    dr_droplet *d;
+    if ((s = sc_alloc_droplets(ctx, &pc, p.count, &d)))
         return s;
-    dr_droplet *d = malloc(p.count * sizeof *d);
-    if (!d)
-        return sc_fail(ctx, DR_ERR_NOMEM, &pc, "out of memory for %zu droplets", p.count);
     /* u, v: a fixed orthonormal pair around the throw direction. */
     dr_vec3 not_parallel = fabs(p.direction.y) < 0.9 ? (dr_vec3){0, 1, 0} : (dr_vec3){1, 0, 0};
     double k = not_parallel.x * p.direction.x + not_parallel.y * p.direction.y + not_parallel.z * p.direction.z;
