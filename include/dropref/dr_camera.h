@@ -62,6 +62,20 @@ void dr_camera_projection_matrix(const dr_camera *cam, double proj[16]);
 void dr_camera_ray(const dr_camera *cam, double px, double py, dr_vec3 *origin,
                    dr_vec3 *dir);
 
+/* What dr_camera_ray derives from the camera (the view basis and the
+ * projection's diagonal), computed once for a loop over many rays. */
+typedef struct dr_camera_rays {
+    dr_camera camera;
+    dr_vec3 side, up, forward; /* view +x, +y and -z in world space */
+    double p0, p5;             /* projection matrix [0][0] and [1][1] */
+} dr_camera_rays;
+
+void dr_camera_rays_init(const dr_camera *cam, dr_camera_rays *rays);
+
+/* dr_camera_ray with the set-up done once: the same bits. */
+void dr_camera_rays_ray(const dr_camera_rays *rays, double px, double py, dr_vec3 *origin,
+                        dr_vec3 *dir);
+
 /* The inverse: world point -> continuous pixel point and view depth (the
  * distance along the view axis in front of the eye, -z_view). Returns 0 when
  * the point is not in front of the eye (view depth <= 0 for perspective; the

@@ -11,7 +11,7 @@ dr_ray render_primary_ray(const render_ctx *c, double px, double py)
 {
     const dr_camera *cam = &c->scene->camera;
     dr_ray r;
-    dr_camera_ray(cam, px, py, &r.origin, &r.dir);
+    dr_camera_rays_ray(&c->rays, px, py, &r.origin, &r.dir);
     if (cam->type == DR_CAMERA_ORTHOGRAPHIC) {
         r.tmin = 0.0; /* the origin is on the near plane */
         r.tmax = cam->far_plane - cam->near_plane;

@@ -170,6 +170,7 @@ static void init_context(render_ctx *c, const dr_render_desc *desc, const dr_sce
 {
     c->scene = s;
     c->forward = dr_camera_forward(&s->camera);
+    dr_camera_rays_init(&s->camera, &c->rays);
     c->layers = (int)s->render.layers;
     int mode = desc->silhouette == DR_RENDER_SILHOUETTE_SCENE
                    ? (s->render.silhouette == DR_SCENE_SILHOUETTE_HEMISPHERE)

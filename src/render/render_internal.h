@@ -20,6 +20,7 @@ typedef struct render_ctx {
     render_sampler sampler;
     int layers;        /* K */
     dr_vec3 forward;   /* the camera's unit view direction */
+    dr_camera_rays rays; /* the camera's ray set-up, done once */
 } render_ctx;
 
 /* The clipped primary ray through continuous pixel point (px, py): t from the

@@ -149,18 +149,38 @@ void dr_camera_projection_matrix(const dr_camera *cam, double m[16])
     }
 }
 
-void dr_camera_ray(const dr_camera *cam, double px, double py, dr_vec3 *origin,
-                   dr_vec3 *dir)
+void dr_camera_rays_init(const dr_camera *cam, dr_camera_rays *rays)
 {
     double proj[16];
     dr_camera_projection_matrix(cam, proj);
     basis b = view_basis(cam);
+    rays->camera = *cam;
+    rays->side = b.side;
+    rays->up = b.up;
+    rays->forward = b.forward;
+    rays->p0 = proj[0];
+    rays->p5 = proj[5];
+}
+
+void dr_camera_ray(const dr_camera *cam, double px, double py, dr_vec3 *origin,
+                   dr_vec3 *dir)
+{
+    dr_camera_rays rays;
+    dr_camera_rays_init(cam, &rays);
+    dr_camera_rays_ray(&rays, px, py, origin, dir);
+}
+
+void dr_camera_rays_ray(const dr_camera_rays *rays, double px, double py, dr_vec3 *origin,
+                        dr_vec3 *dir)
+{
+    const dr_camera *cam = &rays->camera;
+    basis b = {rays->side, rays->up, rays->forward};
     double ndc_x = 2.0 * px / (double)cam->width - 1.0;
     double ndc_y = 1.0 - 2.0 * py / (double)cam->height;
     /* Invert the projection's diagonal: x_ndc = m0 x_v / w_clip with w_clip = 1
      * (ortho) or -z_v = 1 (perspective, on the plane z_v = -1). */
-    double xv = ndc_x / proj[0];
-    double yv = ndc_y / proj[5];
+    double xv = ndc_x / rays->p0;
+    double yv = ndc_y / rays->p5;
     dr_vec3 lateral = {b.side.x * xv + b.up.x * yv, b.side.y * xv + b.up.y * yv,
                        b.side.z * xv + b.up.z * yv};
     if (cam->type == DR_CAMERA_PERSPECTIVE) {
