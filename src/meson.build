@@ -4,8 +4,12 @@
 #   scene  — JSON scenes, droplet sources, meshes (jansson, assimp)
 #   io     — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
 #   trace  — Embree scene: droplets as double-precision user geometry
-#   render — the model integrator
-#   gl     — the GL path: EGL + libepoxy, the paper's pipeline (OpenGL 4)
+#   render — the render set-up every backend shares (plan, result, sampler,
+#            environment lookup, layer stack, threaded rows)
+#   model  — the model backend: the double-precision reference
+#   compare — image comparison (metrics, masks, z-test, heatmaps)
+#   gl     — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
+#   backends — dr_render: the backend table
 #   cli    — the dropref command
 subdir('base')
 subdir('optics')
@@ -13,6 +17,8 @@ subdir('scene')
 subdir('io')
 subdir('trace')
 subdir('render')
+subdir('model')
 subdir('compare')
 subdir('gl')
+subdir('backends')
 subdir('cli')

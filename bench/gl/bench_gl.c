@@ -157,23 +157,11 @@ static char *scene_json(size_t n)
  * largest projected droplet. */
 static int naive_segments(const dr_scene_data *s)
 {
-    double proj[16];
-    dr_camera_projection_matrix(&s->camera, proj);
     int worst = 3;
     for (size_t i = 0; i < s->droplet_count; i++) {
-        const dr_droplet *d = &s->droplets[i];
-        dr_lod_desc ld = {0};
-        ld.radius = d->radius;
-        dr_vec3 e = {d->center.x - s->camera.position.x, d->center.y - s->camera.position.y,
-                     d->center.z - s->camera.position.z};
-        ld.distance = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
-        ld.width = (int)s->camera.width;
-        ld.height = (int)s->camera.height;
-        ld.sx = proj[0];
-        ld.sy = proj[5];
-        ld.dp = s->render.lod_dp;
         dr_lod lod;
-        if (dr_lod_compute(&ld, &lod, NULL) == DR_OK && lod.sectors > worst)
+        if (dr_droplet_lod(&s->camera, &s->droplets[i], s->render.lod_dp, 0, &lod, NULL) == DR_OK &&
+            lod.sectors > worst)
             worst = lod.sectors;
     }
     return worst;
@@ -188,16 +176,21 @@ static run render(const dr_scene *scene, int no_cull, const pl_geometry_hook *ho
 {
     run r;
     memset(&r, 0, sizeof r);
-    dr_gl_render_desc d = {0};
+    dr_gl_options gl = {0};
+    gl.no_cull = no_cull;
+    gl.no_cascade = 1;
+    gl.stats = &r.st;
+    dr_render_desc d = {0};
     d.scene = scene;
+    d.backend = DR_BACKEND_GL;
     d.spp = 1;
-    d.no_cull = no_cull;
-    d.no_cascade = 1;
-    d.stats = &r.st;
+    d.gl = &gl;
     pl_render_options opt = {hook, 1};
     dr_error err = {0};
     dr_render_result *res = NULL;
-    if (pl_render(&d, &opt, &res, &err) != DR_OK) {
+    render_plan plan;
+    if (render_plan_make(&d, &plan, &err) != DR_OK ||
+        pl_render(&plan, &gl, &opt, &res, &err) != DR_OK) {
         fprintf(stderr, "bench_gl: %s\n", err.message);
         return r;
     }

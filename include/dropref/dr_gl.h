@@ -1,13 +1,16 @@
-/* dr_gl.h — the GL path: the paper's droplet pipeline on OpenGL 4, headless.
+/* dr_gl.h — the GL backend: the paper's droplet pipeline on OpenGL 4, headless.
  *
- * dr_gl_render draws a scene through EGL (Mesa's surfaceless platform, or an
- * EGL device with the NVIDIA driver) the way method.md §2 describes —
- * opaque pass, culling pass with transform feedback, tessellated front
- * hemispheres shaded per docs/model.md §8, K depth-peeled layers with
- * cascade culling — and returns a dr_render_result with exactly the oracle's
- * channels (dr_render.h), composited on the CPU by the oracle's own
- * compositing rule. docs/model.md §12 states what differs from the oracle
- * (float precision, the tessellated silhouette, the culling artefact).
+ * dr_render with desc.backend = DR_BACKEND_GL draws a scene through EGL
+ * (Mesa's surfaceless platform, or an EGL device with the NVIDIA driver) the
+ * way method.md §2 describes — opaque pass, culling pass with transform
+ * feedback, tessellated front hemispheres shaded per docs/model.md §8, K
+ * depth-peeled layers with cascade culling — and returns a dr_render_result
+ * with exactly the model's channels (dr_render.h), composited on the CPU by
+ * the model's own compositing rule. docs/model.md §12 states what differs
+ * from the model (float precision, the tessellated silhouette, the culling
+ * artefact). It fails with DR_ERR_UNSUPPORTED (message naming what is
+ * missing) when no suitable GL 4 context can be created, with
+ * DR_ERR_BACKEND naming the pass on a GL error.
  */
 #ifndef DROPREF_DR_GL_H
 #define DROPREF_DR_GL_H
@@ -23,7 +26,8 @@
 extern "C" {
 #endif
 
-enum { DR_GL_MAX_LAYERS = 32 };
+/* DR_GL_MAX_LAYERS (the most layers the GL path peels) is a limit of
+ * dr_tables.h. */
 
 /* Where the time of one render went, and what the culling kept. Times are
  * wall milliseconds summed over the spp passes (glFinish after each pass). */
@@ -36,7 +40,7 @@ typedef struct dr_gl_stats {
     double readback_ms;                 /* glReadPixels of every target */
     double composite_ms;                /* the CPU composite (layer_stack_*) */
     double setup_ms;                    /* context, programs, uploads */
-    double total_ms;                    /* the whole dr_gl_render call */
+    double total_ms;                    /* the whole GL render (dr_render) */
     int layers;                         /* peels drawn per pass (the most in one pass;
                                            ≤ K, fewer when peeling ran out of depth) */
     int shaded_layers;                  /* of which shaded (the rest count only) */
@@ -51,15 +55,9 @@ typedef struct dr_gl_stats {
     char version[128];                  /* GL_VERSION */
 } dr_gl_stats;
 
-/* Zero fields mean "the scene's value" or the default named. */
-typedef struct dr_gl_render_desc {
-    const dr_scene *scene;     /* required; must outlive the call */
-    uint32_t spp;              /* 0: the scene's */
-    int override_seed;         /* nonzero: use `seed` below */
-    uint64_t seed;
-    /* The GL path draws tessellated hemispheres: SCENE and HEMISPHERE are
-     * accepted, EXACT fails with DR_ERR_UNSUPPORTED. */
-    dr_render_silhouette silhouette;
+/* The GL backend's own options (dr_render_desc.gl); zero fields mean the
+ * defaults: culling and cascade culling on, the paper's interpolated normal. */
+struct dr_gl_options {
     int no_cull;               /* nonzero: keep every droplet (no culling pass) */
     int no_cascade;            /* nonzero: no cascade culling between layers */
     int exact_normal;          /* nonzero: normal from the view ray ∩ sphere */
@@ -68,12 +66,7 @@ typedef struct dr_gl_render_desc {
     /* May be NULL; else droplet_count bytes, set to 1 for each droplet the
      * first culling pass kept (pixel-centre pass), 0 for the others. */
     unsigned char *kept_mask;
-} dr_gl_render_desc;
-
-/* Renders the scene. Fails with DR_ERR_UNSUPPORTED (message naming what is
- * missing) when no suitable GL 4 context can be created, DR_ERR_BACKEND with
- * the pass's name on a GL error, DR_ERR_INVALID on a bad desc. */
-dr_status dr_gl_render(const dr_gl_render_desc *desc, dr_render_result **out, dr_error *err);
+};
 
 #ifdef __cplusplus
 }

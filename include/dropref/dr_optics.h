@@ -24,6 +24,7 @@
 #define DROPREF_DR_OPTICS_H
 
 #include "dropref/dr_error.h"
+#include "dropref/dr_tables.h"
 #include "dropref/dr_types.h"
 
 #ifdef __cplusplus
@@ -134,11 +135,9 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side);
 /* Entry-point solve for refracted directional light — model.md §6       */
 /* ------------------------------------------------------------------------ */
 
-enum {
-    DR_ENTRY_MAX_PATHS = 4, /* geometry allows 3; one spare keeps bounds simple */
-    DR_ENTRY_EXACT = -1     /* iterations: Newton on the residual until a step is below
-                               2 ulp (at most 200 steps; model.md §6) */
-};
+/* DR_ENTRY_MAX_PATHS (room for the paths of one point: the geometry allows
+ * 3) and DR_ENTRY_EXACT (iterations: Newton on the residual until a step is
+ * below 2 ulp, at most 200 steps; model.md §6) are limits of dr_tables.h. */
 
 typedef enum dr_lit {
     DR_LIT_NONE = 0,     /* (L, m) ≥ 0 and no refracted path reaches m */

@@ -1,11 +1,18 @@
-/* dr_render.h — the reference renderer: a scene in, a layered image out.
+/* dr_render.h — rendering: a scene in, a layered image out, by one of the
+ * backends.
  *
- * Every pixel is computed as docs/model.md defines, in double precision,
- * independently of every other pixel: the image bits are the same for any
- * thread count. The result holds one float channel per EXR channel
- * (docs/model.md §9, §11): beauty R, G, B, A; variance.R/G/B (spp > 1);
- * <term>.R/G/B for each term of §8 and background; depth.Z; normal.X/Y/Z;
- * id.id; layers.count.
+ *  - model (the default): the reference. Every pixel is computed as
+ *    docs/model.md defines, in double precision, independently of every
+ *    other pixel: the image bits are the same for any thread count.
+ *  - gl: the method itself on OpenGL 4, headless (dr_gl.h, docs/model.md
+ *    §12), in float.
+ *
+ * Every backend goes through one set-up: the spp and seed, the silhouette
+ * and hemisphere pole, the K layers, the channels and the metadata are
+ * decided once, the same way for all. The result holds one float channel
+ * per EXR channel (docs/model.md §9, §11): beauty R, G, B, A; variance.R/G/B
+ * (spp > 1); <term>.R/G/B for each term of §8 and background (the rows of
+ * DR_TERM_TABLE, dr_tables.h); depth.Z; normal.X/Y/Z; id.id; layers.count.
  */
 #ifndef DROPREF_DR_RENDER_H
 #define DROPREF_DR_RENDER_H
@@ -15,10 +22,36 @@
 
 #include "dropref/dr_error.h"
 #include "dropref/dr_scene.h"
+#include "dropref/dr_tables.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The term layers, DR_TERM_<NAME> for each row of DR_TERM_TABLE. */
+typedef enum dr_term {
+#define DR_TERM_ROW(NAME, layer) DR_TERM_##NAME,
+    DR_TERM_TABLE(DR_TERM_ROW)
+#undef DR_TERM_ROW
+    DR_TERM_COUNT
+} dr_term;
+
+/* The layer name of a term ("front_diffuse", ..., "background"); NULL when
+ * out of range. */
+const char *dr_term_name(int term);
+
+typedef enum dr_backend {
+    DR_BACKEND_MODEL = 0, /* the double-precision reference */
+    DR_BACKEND_GL = 1,    /* the paper's OpenGL 4 pipeline (dr_gl.h) */
+    DR_BACKEND_COUNT
+} dr_backend;
+
+/* "model", "gl"; NULL when out of range. */
+const char *dr_backend_name(dr_backend backend);
+
+/* The backend called `name`. Fails with DR_ERR_INVALID naming the known
+ * backends. */
+dr_status dr_backend_from_name(const char *name, dr_backend *out, dr_error *err);
 
 typedef enum dr_render_silhouette {
     DR_RENDER_SILHOUETTE_SCENE = 0, /* what the scene's render block says */
@@ -26,18 +59,29 @@ typedef enum dr_render_silhouette {
     DR_RENDER_SILHOUETTE_HEMISPHERE = 2
 } dr_render_silhouette;
 
+/* The options only the GL backend has (dr_gl.h). */
+typedef struct dr_gl_options dr_gl_options;
+
 /* Zero fields mean "the scene's value" or the default named. */
 typedef struct dr_render_desc {
     const dr_scene *scene;         /* required; must outlive the call */
-    int threads;                   /* 0: every online core */
+    dr_backend backend;            /* default: the model */
+    int threads;                   /* model: 0 = every online core, at most 256;
+                                      the GL backend renders on the GPU and
+                                      ignores it */
     uint32_t spp;                  /* 0: the scene's */
     int override_seed;             /* nonzero: use `seed` below */
     uint64_t seed;
+    /* SCENE: the scene's. The GL backend draws hemispheres: it takes a
+     * scene's "exact" as the hemisphere outline (with the eye pole the two
+     * coincide, docs/model.md §3) and refuses an explicit EXACT with
+     * DR_ERR_UNSUPPORTED. */
     dr_render_silhouette silhouette;
     /* Called from the calling thread, about ten times a second, with the
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);
     void *progress_user;
+    const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
 } dr_render_desc;
 
 typedef struct dr_render_result dr_render_result;
@@ -54,6 +98,11 @@ typedef struct dr_render_stats {
     uint32_t spp;
 } dr_render_stats;
 
+/* Renders the scene with desc->backend. Fails with DR_ERR_INVALID (a bad
+ * desc, naming the field), DR_ERR_UNSUPPORTED (what the backend cannot do
+ * or the machine lacks, e.g. no GL 4 context), DR_ERR_NOMEM, DR_ERR_BACKEND
+ * (Embree or GL failed, naming the pass) or DR_ERR_IO (an environment
+ * image). *out is NULL on failure. */
 dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error *err);
 void dr_render_result_destroy(dr_render_result *result);
 

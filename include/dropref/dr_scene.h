@@ -14,6 +14,7 @@
 
 #include "dropref/dr_camera.h"
 #include "dropref/dr_error.h"
+#include "dropref/dr_tables.h"
 #include "dropref/dr_types.h"
 
 #ifdef __cplusplus
@@ -23,18 +24,16 @@ extern "C" {
 /* The format string a scene file must carry in its "format" key. */
 #define DR_SCENE_FORMAT "dropref-scene/1"
 
-/* Which terms of the model are drawn (all on by default). */
+/* Which terms of the model are drawn (all on by default): DR_EFFECT_<NAME>
+ * = 1 << bit for each row of DR_EFFECT_TABLE (dr_tables.h). */
 typedef enum dr_effect {
-    DR_EFFECT_FRONT_DIFFUSE = 1u << 0,
-    DR_EFFECT_FRONT_SPECULAR = 1u << 1,
-    DR_EFFECT_BACK_DIFFUSE = 1u << 2,
-    DR_EFFECT_BACK_SPECULAR = 1u << 3,
-    DR_EFFECT_LIGHT_REFRACTION = 1u << 4,
-    DR_EFFECT_FRESNEL = 1u << 5,
-    DR_EFFECT_ABSORPTION = 1u << 6,
-    DR_EFFECT_ENV_REFLECTION = 1u << 7,
-    DR_EFFECT_ENV_REFRACTION = 1u << 8,
-    DR_EFFECT_ALL = (1u << 9) - 1u
+#define DR_EFFECT_ROW(NAME, key, bit) DR_EFFECT_##NAME = 1u << (bit),
+    DR_EFFECT_TABLE(DR_EFFECT_ROW)
+#undef DR_EFFECT_ROW
+#define DR_EFFECT_ROW(NAME, key, bit) +1
+    DR_EFFECT_COUNT = 0 DR_EFFECT_TABLE(DR_EFFECT_ROW),
+#undef DR_EFFECT_ROW
+    DR_EFFECT_ALL = (1u << DR_EFFECT_COUNT) - 1u
 } dr_effect;
 
 /* The scene key of effect bit `bit` ("front_diffuse" for bit 0, ...), NULL
@@ -78,7 +77,8 @@ typedef enum dr_cube_face {
     DR_CUBE_FACE_COUNT
 } dr_cube_face;
 
-/* A procedural sky, world +y up (see dr_sky_radiance for the exact formula). */
+/* A procedural sky, world +y up (docs/model.md §10 "sky radiance" is the
+ * exact formula). */
 typedef struct dr_sky {
     dr_rgb zenith;         /* radiance straight up */
     dr_rgb horizon;        /* radiance at the horizon, from above */
@@ -97,10 +97,6 @@ typedef struct dr_environment {
     dr_sky sky;                            /* SKY */
 } dr_environment;
 
-/* Radiance of the SKY environment seen along unit direction dir:
- *   y = dir.y;  y >= 0: horizon + (zenith - horizon) * sqrt(y);  y < 0: ground;
- *   plus sun_radiance where angle(dir, sun_direction) <= sun angular radius. */
-dr_rgb dr_sky_radiance(const dr_sky *sky, dr_vec3 dir);
 
 typedef enum dr_object_kind {
     DR_OBJECT_GROUND = 0, /* a large finite quad, normal +y */

@@ -264,11 +264,15 @@ int cli_render_run(int argc, char **argv)
     dr_render_desc desc = {0};
     if (read_render_desc(&args, &desc, &err) != DR_OK)
         return usage_error(err.message);
-    static const char *const backends[] = {"model", "gl"};
-    int use_gl = 0;
+    const char *backends[DR_BACKEND_COUNT];
+    for (int b = 0; b < DR_BACKEND_COUNT; b++)
+        backends[b] = dr_backend_name((dr_backend)b);
+    int backend = DR_BACKEND_MODEL;
     if (cli_args_given(&args, "--backend") &&
-        cli_args_choice(&args, "--backend", backends, 2, 0, &use_gl, &err) != DR_OK)
+        cli_args_choice(&args, "--backend", backends, DR_BACKEND_COUNT, 0, &backend, &err) !=
+            DR_OK)
         return usage_error(err.message);
+    int use_gl = backend == DR_BACKEND_GL;
     if (!use_gl && (cli_args_given(&args, "--no-cull") || cli_args_given(&args, "--no-cascade") ||
                     cli_args_given(&args, "--exact-normal")))
         return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
@@ -287,25 +291,19 @@ int cli_render_run(int argc, char **argv)
         return CLI_EXIT_FAILURE;
     }
     desc.scene = scene;
+    desc.backend = (dr_backend)backend;
     if (isatty(STDERR_FILENO))
         desc.progress = progress_bar;
     dr_render_result *result = NULL;
     dr_gl_stats gl_stats;
-    if (use_gl) {
-        dr_gl_render_desc gd = {0};
-        gd.scene = scene;
-        gd.spp = desc.spp;
-        gd.override_seed = desc.override_seed;
-        gd.seed = desc.seed;
-        gd.silhouette = desc.silhouette;
-        gd.no_cull = cli_args_given(&args, "--no-cull");
-        gd.no_cascade = cli_args_given(&args, "--no-cascade");
-        gd.exact_normal = cli_args_given(&args, "--exact-normal");
-        gd.stats = &gl_stats;
-        st = dr_gl_render(&gd, &result, &err);
-    } else {
-        st = dr_render(&desc, &result, &err);
-    }
+    dr_gl_options gl = {0};
+    gl.no_cull = cli_args_given(&args, "--no-cull");
+    gl.no_cascade = cli_args_given(&args, "--no-cascade");
+    gl.exact_normal = cli_args_given(&args, "--exact-normal");
+    gl.stats = &gl_stats;
+    if (use_gl)
+        desc.gl = &gl;
+    st = dr_render(&desc, &result, &err);
     if (st == DR_OK)
         st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
     if (st == DR_OK && preview)

@@ -69,12 +69,15 @@ static dr_status render_model_exact(const dr_scene *scene, uint32_t spp,
 static dr_status render_gl_with(const dr_scene *scene, uint32_t spp, int exact_normal,
                                 dr_render_result **out, dr_error *err)
 {
-    dr_gl_render_desc desc = {0};
+    dr_gl_options gl = {0};
+    gl.exact_normal = exact_normal;
+    dr_render_desc desc = {0};
     desc.scene = scene;
+    desc.backend = DR_BACKEND_GL;
     desc.spp = spp;
     desc.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
-    desc.exact_normal = exact_normal;
-    return dr_gl_render(&desc, out, err);
+    desc.gl = &gl;
+    return dr_render(&desc, out, err);
 }
 
 static dr_status render_gl(const dr_scene *scene, uint32_t spp, dr_render_result **out,

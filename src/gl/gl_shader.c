@@ -477,11 +477,12 @@ dr_status gl_stage_from_file(GLenum stage, const char *stage_file, gl_stage_sour
                             ".vert .tesc .tese .geom .frag .comp", stage_file);
     out->name = stage_file;
     dr_status st;
-    if ((st = embedded_part("common.glsl", &out->parts[0], err)) != DR_OK ||
-        (st = embedded_part("optics.glsl", &out->parts[1], err)) != DR_OK ||
-        (st = embedded_part(stage_file, &out->parts[2], err)) != DR_OK)
+    if ((st = embedded_part("tables.glsl", &out->parts[0], err)) != DR_OK ||
+        (st = embedded_part("common.glsl", &out->parts[1], err)) != DR_OK ||
+        (st = embedded_part("optics.glsl", &out->parts[2], err)) != DR_OK ||
+        (st = embedded_part(stage_file, &out->parts[3], err)) != DR_OK)
         return st;
-    out->part_count = 3;
+    out->part_count = 4;
     return insert_declared_libraries(out, err);
 }
 

@@ -6,9 +6,10 @@
  *     #version <V> core                     (V: the context's GLSL version,
  *                                            400 on GL 4.0, 450 on GL 4.5)
  *     #define <permutation define> 1        (one per define)
- *     #line <L> 1    <part 1, e.g. common.glsl>
- *     #line <L> 2    <part 2, e.g. optics.glsl>
- *     #line <L> 3    <part 3, the stage file>
+ *     #line <L> 1    <part 1: tables.glsl, the shared tables>
+ *     #line <L> 2    <part 2: common.glsl>
+ *     #line <L> 3    <part 3: optics.glsl>
+ *     #line <L> 4    <part 4, the stage file>
  *
  * Each marker sets the GLSL source string number to the part's index and
  * keeps the natural line numbering (L is the number the next line has
@@ -70,7 +71,7 @@ dr_status gl_program_build(const gl_stage_source *stages, int count,
 dr_status gl_program_build_desc(const gl_program_desc *desc, GLuint *program,
                                 dr_error *err);
 
-/* The standard assembly common.glsl + optics.glsl + [the libraries the
+/* The standard assembly tables.glsl + common.glsl + optics.glsl + [the libraries the
  * stage file names on a "// @libraries: a.glsl b.glsl" line] + `stage_file`,
  * all looked up among the embedded sources (gl_shader_sources.h), exactly as
  * the build-time check assembles them. stage == 0

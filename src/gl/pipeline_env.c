@@ -54,24 +54,18 @@ void pl_env_release(pl_env_gpu *g)
     g->cube = g->latlong = 0;
 }
 
-static void rgb3(const pl_program *p, pl_uniform u, dr_rgb c)
-{
-    glUniform3f(p->loc[u], (float)c.r, (float)c.g, (float)c.b);
-}
-
 void pl_env_uniforms(const pl_program *p, const render_env *env)
 {
-    rgb3(p, PL_U_ENV_COLOR, env->color);
+    pl_set_rgb(p, PL_U_ENV_COLOR, env->color);
     glUniform1i(p->loc[PL_U_ENV_CUBE], PL_UNIT_CUBE);
     glUniform1i(p->loc[PL_U_ENV_LATLONG], PL_UNIT_LATLONG);
     const dr_sky *sky = &env->sky;
-    rgb3(p, PL_U_SKY_ZENITH, sky->zenith);
-    rgb3(p, PL_U_SKY_HORIZON, sky->horizon);
-    rgb3(p, PL_U_SKY_GROUND, sky->ground);
+    pl_set_rgb(p, PL_U_SKY_ZENITH, sky->zenith);
+    pl_set_rgb(p, PL_U_SKY_HORIZON, sky->horizon);
+    pl_set_rgb(p, PL_U_SKY_GROUND, sky->ground);
     glUniform1i(p->loc[PL_U_SKY_HAS_SUN], sky->has_sun ? 1 : 0);
     glUniform3f(p->loc[PL_U_SKY_SUN_DIRECTION], (float)sky->sun_direction.x,
                 (float)sky->sun_direction.y, (float)sky->sun_direction.z);
-    const double pi = 3.14159265358979323846;
-    glUniform1f(p->loc[PL_U_SKY_SUN_COS], (float)cos(sky->sun_angular_radius_degrees * pi / 180.0));
-    rgb3(p, PL_U_SKY_SUN_RADIANCE, sky->sun_radiance);
+    glUniform1f(p->loc[PL_U_SKY_SUN_COS], (float)cos(sky->sun_angular_radius_degrees * DR_PI / 180.0));
+    pl_set_rgb(p, PL_U_SKY_SUN_RADIANCE, sky->sun_radiance);
 }

@@ -7,9 +7,13 @@
 #include <epoxy/gl.h>
 
 #include "dropref/dr_gl.h"
-#include "environment.h"
+#include "dropref/dr_tables.h"
+#include "gl_backend.h"
 #include "gl_context.h"
 #include "gl_shader.h"
+#include "render_env.h"
+#include "render_plan.h"
+#include "render_result.h"
 
 /* One droplet record of the droplet arrays (input and every culled array):
  * the sphere and its index in the scene's droplet array. */
@@ -18,16 +22,33 @@ typedef struct pl_record {
     uint32_t id;
 } pl_record;
 
-/* The colour targets of a droplet layer (droplet.frag): 0..5 the six terms
- * in .rgb, with τ in .a of 0..2, the view depth in .a of 3, the droplet
- * index in .a of 4, coverage in .a of 5; 6 the normal. */
+/* The colour targets of a droplet layer (droplet.frag), DR_GL_TARGET_TABLE
+ * of dr_tables.h: PL_TARGET_<NAME> holds the term <NAME> (or the normal) in
+ * .rgb; PL_ALPHA_<ALPHA> is the target whose .a holds ALPHA. */
 enum {
-    PL_LAYER_TARGETS = 7,
-    PL_TARGET_DEPTH = 3,
-    PL_TARGET_ID = 4,
-    PL_TARGET_COVERAGE = 5,
-    PL_TARGET_NORMAL = 6
+#define PL_TARGET_ROW(NAME, index, ALPHA) PL_TARGET_##NAME = (index),
+    DR_GL_TARGET_TABLE(PL_TARGET_ROW)
+#undef PL_TARGET_ROW
+#define PL_TARGET_ROW(NAME, index, ALPHA) PL_ALPHA_##ALPHA = (index),
+    DR_GL_TARGET_TABLE(PL_TARGET_ROW)
+#undef PL_TARGET_ROW
+#define PL_TARGET_ROW(NAME, index, ALPHA) +1
+    PL_LAYER_TARGETS = 0 DR_GL_TARGET_TABLE(PL_TARGET_ROW)
+#undef PL_TARGET_ROW
 };
+
+/* The targets whose .rgb holds a droplet term: target PL_TARGET_<T> holds
+ * DR_TERM_<T>, at the same index (the composite reads them by term). */
+#define PL_TERM_TARGET_CHECK(T)                                                                \
+    _Static_assert((int)PL_TARGET_##T == (int)DR_TERM_##T, "GL target " #T " must sit at its term index");
+PL_TERM_TARGET_CHECK(FRONT_DIFFUSE)
+PL_TERM_TARGET_CHECK(FRONT_SPECULAR)
+PL_TERM_TARGET_CHECK(BACK_DIFFUSE)
+PL_TERM_TARGET_CHECK(BACK_SPECULAR)
+PL_TERM_TARGET_CHECK(ENV_REFLECTION)
+PL_TERM_TARGET_CHECK(ENV_REFRACTION)
+#undef PL_TERM_TARGET_CHECK
+enum { PL_TERM_TARGETS = (1u << DR_TERM_BACKGROUND) - 1u };
 
 /* Replaces the tessellated hemisphere by other geometry (the bench's naive
  * baseline): `vertex_source` is a vertex stage (appended to common.glsl,
@@ -102,7 +123,8 @@ typedef struct pl_env_gpu {
 
 dr_status pl_env_upload(const render_env *env, pl_env_gpu *out, dr_error *err);
 void pl_env_release(pl_env_gpu *g);
-/* Sets the env_radiance uniforms of environment.glsl on the bound program. */
+/* Sets the uniforms of environment.glsl (dr_environment_lookup) on the
+ * bound program. */
 void pl_env_uniforms(const pl_program *program, const render_env *env);
 
 
@@ -111,7 +133,8 @@ void pl_env_uniforms(const pl_program *program, const render_env *env);
 /* ------------------------------------------------------------------------ */
 
 typedef struct pl_frame {
-    const dr_scene_data *scene;
+    const render_plan *plan;
+    const dr_scene_data *scene; /* plan->scene */
     const render_env *env;
     const pl_geometry_hook *hook;
     int width, height;
@@ -158,18 +181,28 @@ typedef struct pl_pass_output {
 enum { PL_PASS_TERMS = 1, PL_PASS_AUX = 2 };
 
 /* The targets (bit t = target t) layer k needs read back for a pass of
- * kind `what`, shaded_layers as in pl_frame. */
+ * kind `what`, shaded_layers as in pl_frame (pipeline_readback.c). */
 unsigned pl_layer_targets(int k, int shaded_layers, unsigned what);
 
-/* aux_only_passes: some passes only need the auxiliary layers (spp > 1). */
-dr_status pl_frame_create(pl_frame *f, const dr_scene_data *s, const render_env *env,
+/* Reads colour attachment `attachment` of fbo (w·h RGBA floats, GL rows). */
+void pl_read_target(GLuint fbo, int attachment, int w, int h, float *dst);
+
+/* The programs, uploads and targets of one render (pipeline_resources.c).
+ * aux_only_passes: some passes only need the auxiliary layers (spp > 1). */
+dr_status pl_frame_create(pl_frame *f, const render_plan *plan, const render_env *env,
                           const pl_permutation *perm, const pl_geometry_hook *hook,
                           int cull, int cascade, int aux_only_passes, GLint level_cap,
                           dr_error *err);
 void pl_frame_destroy(pl_frame *f);
 
-/* Sets the camera of one pass: the sample at (ox, oy) inside each pixel. */
+/* Sets the camera of one pass: the sample at (ox, oy) inside each pixel
+ * (pipeline_uniforms.c). */
 void pl_frame_set_sample(pl_frame *f, double ox, double oy);
+
+/* Sets every uniform a stage of the pipeline may declare on the bound
+ * program p; those it lacks have location −1 and GL ignores them. */
+void pl_set_uniforms(const pl_frame *f, const pl_program *p);
+void pl_set_rgb(const pl_program *p, pl_uniform u, dr_rgb v);
 
 /* Runs one pass — opaque, cull, then peels with cascade culling until a
  * peel draws no fragment (or K peels) — and reads the targets `what` needs
@@ -184,7 +217,30 @@ dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int lay
                                int shaded_layers);
 void pl_pass_output_free(pl_pass_output *o);
 
-/* dr_gl_render with an optional geometry hook (NULL: the tessellated
+/* The CPU side of a pass (pipeline_composite.c): the peeled layers of one
+ * pass composited front to back through layer_stack_* (docs/model.md §9)
+ * into the term targets and the beauty sums, and the auxiliary layers of
+ * the pixel-centre pass. */
+typedef struct pl_accumulator {
+    result_planes planes;
+    uint32_t spp;
+    size_t pixels;
+    double *term_sum;   /* spp > 1: [(q · 3 + c) · pixels + p]; NULL at spp = 1 */
+    double *beauty_sum; /* 3 per pixel */
+    double *beauty_sq;  /* 3 per pixel; NULL at spp = 1 */
+    uint32_t *covered;  /* samples that met a droplet, per pixel */
+} pl_accumulator;
+
+dr_status pl_accumulator_init(pl_accumulator *a, const result_planes *planes, uint32_t spp,
+                              size_t pixels);
+void pl_accumulator_release(pl_accumulator *a);
+void pl_composite_pass(const pl_pass_output *o, int width, int height, int shaded_layers,
+                       int refract_env, pl_accumulator *a);
+void pl_aux_layers(const pl_pass_output *o, int width, int height, const result_planes *pl);
+/* Stores every pixel's means (result_finish_pixel) once all passes ran. */
+void pl_accumulator_finish(const pl_accumulator *a);
+
+/* The GL backend with an optional geometry hook (NULL: the tessellated
  * hemispheres) and `warmup` untimed passes first (so a driver that compiles
  * shaders on first use, as llvmpipe does, is timed warm). */
 typedef struct pl_render_options {
@@ -192,7 +248,7 @@ typedef struct pl_render_options {
     int warmup;
 } pl_render_options;
 
-dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *options,
-                    dr_render_result **out, dr_error *err);
+dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
+                    const pl_render_options *options, dr_render_result **out, dr_error *err);
 
 #endif

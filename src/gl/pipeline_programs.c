@@ -6,6 +6,7 @@
 
 #include "dropref/dr_scene.h"
 #include "pipeline_internal.h"
+#include "pipeline_permutations.h"
 
 enum { MAX_DEFINES = 24, DEFINE_TEXT = 32 };
 
@@ -24,32 +25,44 @@ static void add_define(define_list *d, const char *text)
     d->count++;
 }
 
+/* The pipeline permutations by name (pipeline_permutations.h): a define
+ * outside the table does not compile. */
+typedef enum permutation_id {
+#define PERMUTATION_ID(NAME, values) NAME##_ID,
+    PL_PERMUTATION_TABLE(PERMUTATION_ID)
+#undef PERMUTATION_ID
+    PERMUTATION_COUNT
+} permutation_id;
+
+static const char *const permutation_names[PERMUTATION_COUNT] = {
+#define PERMUTATION_NAME(NAME, values) #NAME,
+    PL_PERMUTATION_TABLE(PERMUTATION_NAME)
+#undef PERMUTATION_NAME
+};
+
+/* The effect defines (DR_EFFECT_TABLE of dr_tables.h: the generated
+ * tables.glsl defaults each to 0) and the scene's pipeline permutations
+ * (pipeline_permutations.h). */
 static void base_defines(const pl_permutation *perm, define_list *d)
 {
     static const struct {
         uint32_t bit;
         const char *name;
     } effects[] = {
-        {DR_EFFECT_FRONT_DIFFUSE, "DR_EFFECT_FRONT_DIFFUSE"},
-        {DR_EFFECT_FRONT_SPECULAR, "DR_EFFECT_FRONT_SPECULAR"},
-        {DR_EFFECT_BACK_DIFFUSE, "DR_EFFECT_BACK_DIFFUSE"},
-        {DR_EFFECT_BACK_SPECULAR, "DR_EFFECT_BACK_SPECULAR"},
-        {DR_EFFECT_LIGHT_REFRACTION, "DR_EFFECT_LIGHT_REFRACTION"},
-        {DR_EFFECT_FRESNEL, "DR_EFFECT_FRESNEL"},
-        {DR_EFFECT_ABSORPTION, "DR_EFFECT_ABSORPTION"},
-        {DR_EFFECT_ENV_REFLECTION, "DR_EFFECT_ENV_REFLECTION"},
-        {DR_EFFECT_ENV_REFRACTION, "DR_EFFECT_ENV_REFRACTION"},
+#define EFFECT_DEFINE(NAME, key, bit) {DR_EFFECT_##NAME, "DR_EFFECT_" #NAME},
+        DR_EFFECT_TABLE(EFFECT_DEFINE)
+#undef EFFECT_DEFINE
     };
     memset(d, 0, sizeof *d);
     for (size_t i = 0; i < sizeof effects / sizeof effects[0]; i++)
         if (perm->effects & effects[i].bit)
             add_define(d, effects[i].name);
     if (perm->ortho)
-        add_define(d, "PL_CAMERA_ORTHO");
+        add_define(d, permutation_names[PL_CAMERA_ORTHO_ID]);
     if (perm->pole_axis)
-        add_define(d, "PL_POLE_AXIS");
+        add_define(d, permutation_names[PL_POLE_AXIS_ID]);
     char env[DEFINE_TEXT];
-    snprintf(env, sizeof env, "PL_ENV=%d", perm->env_type);
+    snprintf(env, sizeof env, "%s=%d", permutation_names[PL_ENV_ID], perm->env_type);
     add_define(d, env);
 }
 
@@ -163,14 +176,14 @@ dr_status pl_programs_build(const pl_permutation *perm, const pl_program_needs *
     if (needs->cull) {
         d = base;
         if (perm->lod_cull)
-            add_define(&d, "PL_LOD_CULL");
+            add_define(&d, permutation_names[PL_LOD_CULL_ID]);
         renew_pointers(&d);
         if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cull, err)) != DR_OK)
             goto fail;
     }
     if (needs->cascade) {
         d = base;
-        add_define(&d, "PL_CASCADE");
+        add_define(&d, permutation_names[PL_CASCADE_ID]);
         renew_pointers(&d);
         if ((st = build(cull, 2, &d, record_tf, 2, NULL, &out->cascade, err)) != DR_OK)
             goto fail;
@@ -185,15 +198,15 @@ dr_status pl_programs_build(const pl_permutation *perm, const pl_program_needs *
     const char *hook_source = hook ? hook->vertex_source : NULL;
     d = base;
     if (perm->exact_normal)
-        add_define(&d, "PL_EXACT_NORMAL");
+        add_define(&d, permutation_names[PL_EXACT_NORMAL_ID]);
     renew_pointers(&d);
     if ((st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_first, err)) != DR_OK)
         goto fail;
-    add_define(&d, "PL_PEEL");
+    add_define(&d, permutation_names[PL_PEEL_ID]);
     renew_pointers(&d);
     if (needs->peel && (st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_peel, err)) != DR_OK)
         goto fail;
-    add_define(&d, "PL_COUNT_ONLY");
+    add_define(&d, permutation_names[PL_COUNT_ONLY_ID]);
     renew_pointers(&d);
     if (needs->count && (st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_count, err)) != DR_OK)
         goto fail;

@@ -1,11 +1,9 @@
 /* environment.c — docs/model.md §10: constant, cubemap, lat-long and sky
  * environments, sampled as the GL path samples them. */
-#include "environment.h"
+#include "render_env.h"
 
 #include <math.h>
 #include <string.h>
-
-static const double pi = 3.14159265358979323846264338327950;
 
 dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error *err)
 {
@@ -105,12 +103,35 @@ static dr_rgb cubemap(const render_env *env, dr_vec3 d)
 static dr_rgb latlong(const render_env *env, dr_vec3 d)
 {
     double y = d.y > 1.0 ? 1.0 : (d.y < -1.0 ? -1.0 : d.y);
-    double u = 0.5 + atan2(d.x, -d.z) / (2.0 * pi);
-    double v = acos(y) / pi;
+    double u = 0.5 + atan2(d.x, -d.z) / (2.0 * DR_PI);
+    double v = acos(y) / DR_PI;
     return bilinear(&env->latlong, u, v, 1);
 }
 
-dr_rgb render_env_eval(const render_env *env, dr_vec3 d)
+dr_rgb dr_sky_radiance(const dr_sky *sky, dr_vec3 d)
+{
+    dr_rgb c;
+    if (d.y >= 0.0) {
+        double t = sqrt(d.y > 1.0 ? 1.0 : d.y);
+        c.r = sky->horizon.r + (sky->zenith.r - sky->horizon.r) * t;
+        c.g = sky->horizon.g + (sky->zenith.g - sky->horizon.g) * t;
+        c.b = sky->horizon.b + (sky->zenith.b - sky->horizon.b) * t;
+    } else {
+        c = sky->ground;
+    }
+    if (sky->has_sun) {
+        double cos_sun = d.x * sky->sun_direction.x + d.y * sky->sun_direction.y +
+                         d.z * sky->sun_direction.z;
+        if (cos_sun >= cos(sky->sun_angular_radius_degrees * DR_PI / 180.0)) {
+            c.r += sky->sun_radiance.r;
+            c.g += sky->sun_radiance.g;
+            c.b += sky->sun_radiance.b;
+        }
+    }
+    return c;
+}
+
+dr_rgb dr_environment_lookup(const render_env *env, dr_vec3 d)
 {
     switch (env->type) {
     case DR_ENVIRONMENT_CONSTANT: return env->color;

@@ -1,20 +1,19 @@
-# The model integrator (docs/model.md §8–§11): optics + trace + scene + io.
+# The render set-up every backend goes through (docs/model.md §9–§11): the
+# plan (render_plan.h), the result and its channels and metadata, the
+# sampler, the environment lookup, the layer stack, the threaded rows. The
+# headers backends include live in api/ (render_dep puts it on their path).
 threads_dep = dependency('threads')
+render_api_inc = include_directories('api')
 render_lib = static_library('dropref_render',
-  'environment.c',
+  'backend_names.c',
+  'render_plan.c',
+  'render_rows.c',
   'sampler.c',
-  'droplet_model.c',
-  'opaque.c',
-  'layer_composite.c',
-  'composite.c',
+  'environment.c',
+  'layer_stack.c',
   'result.c',
-  'render.c',
-  include_directories : inc,
+  include_directories : [inc, render_api_inc],
   dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
 render_dep = declare_dependency(link_with : render_lib,
-  include_directories : inc,
+  include_directories : [inc, render_api_inc],
   dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
-
-# The GL path (src/gl) fills a dr_render_result and composites its layers
-# through the same code (result.h, layer_composite.h, droplet_model.h).
-render_internal_inc = include_directories('.')

@@ -4,9 +4,33 @@
 #include <string.h>
 
 #include "dropref/dr_image.h"
-#include "result.h"
+#include "render_result.h"
 
-float *result_add_channel(dr_render_result *r, const char *name)
+enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
+
+struct dr_render_result {
+    int width, height;
+    size_t channel_count;
+    char *names[RESULT_MAX_CHANNELS];
+    float *data[RESULT_MAX_CHANNELS];
+    size_t attr_count;
+    char *attr_names[RESULT_MAX_ATTRS];
+    char *attr_values[RESULT_MAX_ATTRS];
+    dr_render_stats stats;
+};
+
+const char *dr_term_name(int term)
+{
+    static const char *const names[DR_TERM_COUNT] = {
+#define TERM_NAME(NAME, layer) #layer,
+        DR_TERM_TABLE(TERM_NAME)
+#undef TERM_NAME
+    };
+    return term >= 0 && term < DR_TERM_COUNT ? names[term] : NULL;
+}
+
+/* Adds a zeroed channel; returns its data or NULL on allocation failure. */
+static float *add_channel(dr_render_result *r, const char *name)
 {
     if (r->channel_count == RESULT_MAX_CHANNELS)
         return NULL; /* defensive: the renderer adds a fixed set */
@@ -25,7 +49,7 @@ float *result_add_channel(dr_render_result *r, const char *name)
     return data;
 }
 
-int result_add_attr(dr_render_result *r, const char *name, const char *value)
+static int add_attr(dr_render_result *r, const char *name, const char *value)
 {
     if (r->attr_count == RESULT_MAX_ATTRS)
         return 0;
@@ -41,46 +65,109 @@ int result_add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
-dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
+static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};
     static const char *const xyz[3] = {"X", "Y", "Z"};
     char name[64];
     memset(pl, 0, sizeof *pl);
     for (int k = 0; k < 4; k++)
-        if (!(pl->beauty[k] = result_add_channel(r, rgba[k])))
+        if (!(pl->beauty[k] = add_channel(r, rgba[k])))
             return DR_ERR_NOMEM;
     if (spp > 1)
         for (int k = 0; k < 3; k++) {
             snprintf(name, sizeof name, "variance.%s", rgba[k]);
-            if (!(pl->variance[k] = result_add_channel(r, name)))
+            if (!(pl->variance[k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
-    for (int t = 0; t < TERM_COUNT; t++)
+    for (int t = 0; t < DR_TERM_COUNT; t++)
         for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "%s.%s", render_term_names[t], rgba[k]);
-            if (!(pl->term[t][k] = result_add_channel(r, name)))
+            snprintf(name, sizeof name, "%s.%s", dr_term_name(t), rgba[k]);
+            if (!(pl->term[t][k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
-    if (!(pl->depth = result_add_channel(r, "depth.Z")))
+    if (!(pl->depth = add_channel(r, "depth.Z")))
         return DR_ERR_NOMEM;
     for (int k = 0; k < 3; k++) {
         snprintf(name, sizeof name, "normal.%s", xyz[k]);
-        if (!(pl->normal[k] = result_add_channel(r, name)))
+        if (!(pl->normal[k] = add_channel(r, name)))
             return DR_ERR_NOMEM;
     }
-    if (!(pl->id = result_add_channel(r, "id.id")) ||
-        !(pl->layer_count = result_add_channel(r, "layers.count")))
+    if (!(pl->id = add_channel(r, "id.id")) ||
+        !(pl->layer_count = add_channel(r, "layers.count")))
         return DR_ERR_NOMEM;
     return DR_OK;
 }
 
+/* The metadata every backend writes (dr_render_write_exr), in this order. */
+static int add_common_attrs(dr_render_result *r, const render_plan *plan)
+{
+    const dr_scene_data *s = plan->scene;
+    char buf[512];
+    dr_effects_describe(s->effects, buf, sizeof buf);
+    int ok = add_attr(r, "dropref:effects", buf);
+    ok = ok && add_attr(r, "dropref:scene_hash", s->hash_hex);
+    snprintf(buf, sizeof buf, "%u", plan->sampler.spp);
+    ok = ok && add_attr(r, "dropref:spp", buf);
+    snprintf(buf, sizeof buf, "%llu", (unsigned long long)plan->sampler.seed);
+    ok = ok && add_attr(r, "dropref:seed", buf);
+    ok = ok && add_attr(r, "dropref:version", DROPREF_VERSION);
+    ok = ok && add_attr(r, "dropref:backend", dr_backend_name(plan->backend));
+    ok = ok && add_attr(r, "dropref:silhouette",
+                        plan->silhouette.mode == DR_SILHOUETTE_EXACT ? "exact" : "hemisphere");
+    ok = ok && add_attr(r, "dropref:hemisphere_pole",
+                        plan->silhouette.pole == DR_POLE_EYE ? "eye" : "axis");
+    snprintf(buf, sizeof buf, "%d", plan->layers);
+    ok = ok && add_attr(r, "dropref:layers", buf);
+    ok = ok && add_attr(r, "dropref:scene", s->name);
+    return ok;
+}
+
+dr_status render_result_create(const render_plan *plan, dr_render_result **out,
+                               result_planes *planes, dr_error *err)
+{
+    const dr_scene_data *s = plan->scene;
+    *out = NULL;
+    dr_render_result *r = calloc(1, sizeof *r);
+    if (!r)
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the render result", s->name);
+    r->width = (int)s->camera.width;
+    r->height = (int)s->camera.height;
+    if (add_planes(r, plan->sampler.spp, planes) != DR_OK) {
+        dr_render_result_destroy(r);
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %ux%u image", s->name,
+                            (unsigned)s->camera.width, (unsigned)s->camera.height);
+    }
+    if (!add_common_attrs(r, plan)) {
+        dr_render_result_destroy(r);
+        return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the image metadata", s->name);
+    }
+    *out = r;
+    return DR_OK;
+}
+
+dr_status render_result_add_attr(dr_render_result *r, const char *name, const char *value,
+                                 dr_error *err)
+{
+    if (add_attr(r, name, value))
+        return DR_OK;
+    return dr_error_set(err, DR_ERR_NOMEM, "render result: no room or memory for attribute %s",
+                        name);
+}
+
+void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)
+{
+    size_t image_bytes = r->stats.image_bytes;
+    r->stats = *stats;
+    r->stats.image_bytes = image_bytes;
+}
+
 void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
-                         const dr_rgb term_sum[TERM_COUNT], dr_rgb beauty_sum, dr_rgb beauty_sq,
-                         uint32_t covered)
+                         const dr_rgb term_sum[DR_TERM_COUNT], dr_rgb beauty_sum,
+                         dr_rgb beauty_sq, uint32_t covered)
 {
     double inv = 1.0 / spp;
-    for (int t = 0; t < TERM_COUNT; t++) {
+    for (int t = 0; t < DR_TERM_COUNT; t++) {
         pl->term[t][0][p] = (float)(term_sum[t].r * inv);
         pl->term[t][1][p] = (float)(term_sum[t].g * inv);
         pl->term[t][2][p] = (float)(term_sum[t].b * inv);

@@ -1,5 +1,5 @@
 /* sampler.c — stratified, jittered by a counter-based hash. */
-#include "sampler.h"
+#include "render_sampler.h"
 
 /* splitmix64's finaliser: a bijective 64-bit mix. */
 static uint64_t mix64(uint64_t x)

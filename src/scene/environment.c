@@ -137,27 +137,3 @@ dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path
         sc_environment_free(out);
     return s;
 }
-
-dr_rgb dr_sky_radiance(const dr_sky *sky, dr_vec3 dir)
-{
-    dr_rgb c;
-    if (dir.y >= 0.0) {
-        double t = sqrt(dir.y > 1.0 ? 1.0 : dir.y);
-        c.r = sky->horizon.r + (sky->zenith.r - sky->horizon.r) * t;
-        c.g = sky->horizon.g + (sky->zenith.g - sky->horizon.g) * t;
-        c.b = sky->horizon.b + (sky->zenith.b - sky->horizon.b) * t;
-    } else {
-        c = sky->ground;
-    }
-    if (sky->has_sun) {
-        const double pi = 3.14159265358979323846;
-        double cos_sun = dir.x * sky->sun_direction.x + dir.y * sky->sun_direction.y +
-                         dir.z * sky->sun_direction.z;
-        if (cos_sun >= cos(sky->sun_angular_radius_degrees * pi / 180.0)) {
-            c.r += sky->sun_radiance.r;
-            c.g += sky->sun_radiance.g;
-            c.b += sky->sun_radiance.b;
-        }
-    }
-    return c;
-}

@@ -4,6 +4,7 @@ jansson_dep = dependency('jansson')
 assimp_dep = dependency('assimp')
 scene_lib = static_library('dropref_scene',
   'camera.c',
+  'droplet_lod.c',
   'json_read.c',
   'parse_settings.c',
   'environment.c',
@@ -17,7 +18,7 @@ scene_lib = static_library('dropref_scene',
   'scene.c',
   'demo.c',
   include_directories : inc,
-  dependencies : [jansson_dep, assimp_dep, libm],
+  dependencies : [jansson_dep, assimp_dep, optics_dep, libm],
   link_with : base_lib)
 scene_dep = declare_dependency(link_with : [scene_lib, base_lib],
-  include_directories : inc, dependencies : [jansson_dep, assimp_dep, libm])
+  include_directories : inc, dependencies : [jansson_dep, assimp_dep, optics_dep, libm])

@@ -135,10 +135,11 @@ dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_l
 }
 
 /* The scene keys of the effects, in the order of the dr_effect bits. */
-static const char *const effect_keys[] = {"front_diffuse", "front_specular", "back_diffuse",
-                                          "back_specular", "light_refraction", "fresnel",
-                                          "absorption", "env_reflection", "env_refraction",
-                                          NULL};
+static const char *const effect_keys[DR_EFFECT_COUNT + 1] = {
+#define EFFECT_KEY(NAME, key, bit) [bit] = #key,
+    DR_EFFECT_TABLE(EFFECT_KEY)
+#undef EFFECT_KEY
+    [DR_EFFECT_COUNT] = NULL};
 
 const char *dr_effect_name(unsigned bit)
 {

@@ -2,9 +2,9 @@
 # display, no GL 4.x) it exits 77 and meson reports SKIP.
 foreach name : ['optics', 'images', 'culling', 'environment']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
-    include_directories : [inc, test_inc, render_internal_inc],
+    include_directories : [inc, test_inc],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
-    dependencies : [gl_dep, libm])
+    dependencies : [dropref_dep, libm])
   test('gl_' + name, exe, suite : 'gl', timeout : 120,
     workdir : meson.current_build_dir())
 endforeach
@@ -12,8 +12,8 @@ endforeach
 # Peeling's early stop, the image size limit, the term sums at spp > 1 and
 # the CLI's refusal of options the GL path lacks (argv[1]: dropref).
 test_gl_pipeline = executable('test_gl_pipeline', 'test_gl_pipeline.c',
-  include_directories : [inc, test_inc, render_internal_inc],
-  dependencies : [gl_dep, libm])
+  include_directories : [inc, test_inc],
+  dependencies : [dropref_dep, libm])
 test('gl_pipeline', test_gl_pipeline, args : [dropref_exe],
   suite : 'gl', timeout : 120, workdir : meson.current_build_dir())
 

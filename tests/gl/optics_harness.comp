@@ -35,10 +35,10 @@ void main()
         put(i, 0, c.cos_i); put(i, 1, c.cos_t); put(i, 2, c.chord);
         put3(i, 3, c.inside_dir); put3(i, 6, c.exit_normal); put3(i, 9, c.exit_dir);
     } else if (u_function == 3) { // (n, L, m, iterations) → entry solve
-        dr_entry_path_t p[4];
+        dr_entry_path_t p[DR_ENTRY_MAX_PATHS];
         int count = dr_entry_solve(arg(i, 0), arg3(i, 1), arg3(i, 4), int(arg(i, 7)), p);
         put(i, 0, float(count));
-        for (int k = 0; k < 4; k++) {
+        for (int k = 0; k < DR_ENTRY_MAX_PATHS; k++) {
             int o = 1 + 14 * k;
             put(i, o + 0, p[k].t); put(i, o + 1, p[k].phi); put(i, o + 2, p[k].beta);
             put3(i, o + 3, p[k].entry_normal); put3(i, o + 6, p[k].chord_dir);
@@ -64,14 +64,16 @@ void main()
         dr_hemisphere_frame(arg3(i, 3), tx, ty);
         vec2 uv = dr_hemisphere_uv(o, arg(i, 2));
         put3(i, 0, o); put3(i, 3, tx); put3(i, 6, ty); put(i, 9, uv.x); put(i, 10, uv.y);
-    } else if (u_function == 8) { // (R, d, w, h, sx, sy, dp, ortho) → LOD
-        bool below;
-        float alpha = dr_lod_alpha(arg(i, 0), arg(i, 1), vec2(arg(i, 2), arg(i, 3)),
-                                   vec2(arg(i, 4), arg(i, 5)), arg(i, 6), arg(i, 7) != 0.0,
-                                   below);
-        put(i, 0, alpha); put(i, 1, below ? 1.0 : 0.0);
-        put(i, 2, float(dr_lod_sectors(alpha)));
-        put(i, 3, float(dr_lod_bound_keeping_level(alpha)));
+    } else if (u_function == 8) { // (R, d, w, h, sx, sy, dp, ortho, cap) → LOD
+        dr_lod_t lod = dr_lod_compute(arg(i, 0), arg(i, 1), vec2(arg(i, 2), arg(i, 3)),
+                                      vec2(arg(i, 4), arg(i, 5)), arg(i, 6), arg(i, 7) != 0.0,
+                                      int(arg(i, 8)));
+        put(i, 0, lod.alpha); put(i, 1, lod.below_tolerance ? 1.0 : 0.0);
+        put(i, 2, float(lod.sectors));
+        put(i, 3, float(lod.edge_level));
+        put(i, 4, float(lod.paper_level));
+        put(i, 5, float(lod.level));
+        put(i, 6, lod.bound_holds ? 1.0 : 0.0);
     } else if (u_function == 9) { // (level, alpha, x) → ring sector, level, inverse trig
         put(i, 0, dr_lod_ring_max_sector(int(arg(i, 0))));
         put(i, 1, float(dr_lod_bound_keeping_level(arg(i, 1))));

@@ -152,16 +152,19 @@ static int nearest_point_hidden(const dr_scene_data *s, const dr_tracer *tracer,
 static dr_render_result *gl_render(const dr_scene *scene, int no_cull, int no_cascade, dr_gl_stats *st,
                                    unsigned char *mask)
 {
-    dr_gl_render_desc d = {0};
+    dr_render_desc d = {0};
+    dr_gl_options o = {0};
+    d.backend = DR_BACKEND_GL;
+    d.gl = &o;
     d.scene = scene;
     d.spp = 1;
-    d.no_cull = no_cull;
-    d.no_cascade = no_cascade;
-    d.stats = st;
-    d.kept_mask = mask;
+    o.no_cull = no_cull;
+    o.no_cascade = no_cascade;
+    o.stats = st;
+    o.kept_mask = mask;
     dr_error err = {0};
     dr_render_result *r = NULL;
-    dr_status status = dr_gl_render(&d, &r, &err);
+    dr_status status = dr_render(&d, &r, &err);
     if (status == DR_ERR_UNSUPPORTED) {
         printf("SKIP test_gl_culling: %s\n", err.message);
         exit(77);

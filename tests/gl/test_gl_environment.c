@@ -236,13 +236,16 @@ static dr_render_result *render_oracle(const dr_scene *scene)
 
 static dr_render_result *render_gl(const dr_scene *scene, temp_dir *dir)
 {
-    dr_gl_render_desc d = {0};
+    dr_render_desc d = {0};
+    dr_gl_options o = {0};
+    d.backend = DR_BACKEND_GL;
+    d.gl = &o;
     d.scene = scene;
     d.spp = 1;
-    d.exact_normal = 1;
+    o.exact_normal = 1;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    dr_status st = dr_gl_render(&d, &r, &err);
+    dr_status st = dr_render(&d, &r, &err);
     if (st == DR_ERR_UNSUPPORTED) {
         printf("SKIP test_gl_environment: %s\n", err.message);
         temp_dir_remove(dir);

@@ -823,6 +823,7 @@ static void test_lod(GLuint program)
     batch b = {0};
     static const int viewports[][2] = {{1280, 720}, {64, 48}, {1, 1}};
     static const double dps[] = {0.25, 0.5, 1.0, 2.0};
+    static const int caps[] = {0, 16, 64};
     for (int vi = 0; vi < 3; vi++)
         for (int di = 0; di < 4; di++)
             for (int ortho = 0; ortho <= 1; ortho++)
@@ -837,6 +838,7 @@ static void test_lod(GLuint program)
                         r[5] = fl(1.0 / tan(0.5 * 0.9));
                         r[6] = fl(dps[di]);
                         r[7] = (float)ortho;
+                        r[8] = (float)caps[(ri + dd) % 3];
                     }
     batch lv = {0};
     for (int k = 0; k <= 4096; k++) {
@@ -852,7 +854,7 @@ static void test_lod(GLuint program)
     }
     STAT(al, "LOD alpha");
     long below_mismatch = 0, sectors_mismatch = 0, sectors_band = 0, level_mismatch = 0;
-    long level_band = 0;
+    long level_band = 0, derived_mismatch = 0;
     for (int i = 0; i < b.count; i++) {
         const float *in = rec_in(&b, i), *out = rec_out(&b, i);
         dr_lod_desc d = {0};
@@ -864,6 +866,7 @@ static void test_lod(GLuint program)
         d.sy = in[5];
         d.dp = in[6];
         d.ortho = in[7] != 0.0f;
+        d.cap = (int)in[8];
         dr_lod lod;
         if (dr_lod_compute(&d, &lod, NULL) != DR_OK) {
             th_check(0, "dr_lod_compute rejected record %d", i);
@@ -880,13 +883,21 @@ static void test_lod(GLuint program)
             else
                 sectors_mismatch++;
         }
+        int at_boundary = near_level_boundary(lod.alpha, lod.edge_level) ||
+                          near_level_boundary(lod.alpha, (int)out[3]);
         if ((int)out[3] != lod.edge_level) {
-            if (near_level_boundary(lod.alpha, lod.edge_level) ||
-                near_level_boundary(lod.alpha, (int)out[3]))
+            if (at_boundary)
                 level_band++;
             else
                 level_mismatch++;
         }
+        /* The rest follows from the sectors and the edge level as in C; a
+         * flipped sector count or edge level at a boundary carries over. */
+        int sectors_ok = (int)out[2] == lod.sectors, edge_ok = (int)out[3] == lod.edge_level;
+        if (sectors_ok && (int)out[4] != lod.paper_level)
+            derived_mismatch++;
+        if (edge_ok && ((int)out[5] != lod.level || (out[6] != 0.0f) != (lod.bound_holds != 0)))
+            derived_mismatch++;
     }
     stat_report(&al, 0.0, 2e-6);
     printf("  %d LOD cases; sectors differing at a boundary: %ld; levels differing at a "
@@ -894,6 +905,8 @@ static void test_lod(GLuint program)
     th_measure_le("LOD below_tolerance mismatches", (double)below_mismatch, 0.0);
     th_measure_le("LOD sector-count mismatches off a boundary", (double)sectors_mismatch, 0.0);
     th_measure_le("LOD bound-keeping level mismatches off a boundary", (double)level_mismatch,
+                  0.0);
+    th_measure_le("LOD paper level, capped level, bound_holds mismatches", (double)derived_mismatch,
                   0.0);
 
     STAT(rs, "outer-ring sector");
@@ -938,13 +951,15 @@ int main(void)
     gl_stage_source stage = {0};
     stage.stage = GL_COMPUTE_SHADER;
     stage.name = "optics_harness.comp";
-    stage.part_count = 3;
-    stage.parts[0].name = "common.glsl";
-    stage.parts[0].text = gl_src_common;
-    stage.parts[1].name = "optics.glsl";
-    stage.parts[1].text = gl_src_optics;
-    stage.parts[2].name = "optics_harness.comp";
-    stage.parts[2].text = harness;
+    stage.part_count = 4;
+    stage.parts[0].name = "tables.glsl";
+    stage.parts[0].text = gl_src_tables;
+    stage.parts[1].name = "common.glsl";
+    stage.parts[1].text = gl_src_common;
+    stage.parts[2].name = "optics.glsl";
+    stage.parts[2].text = gl_src_optics;
+    stage.parts[3].name = "optics_harness.comp";
+    stage.parts[3].text = harness;
     GLuint program = 0;
     dr_error err = {0};
     if (!th_check(gl_program_build(&stage, 1, NULL, 0, &program, &err) == DR_OK,

@@ -60,14 +60,17 @@ static dr_scene *load(const char *json)
 
 static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, dr_gl_stats *st)
 {
-    dr_gl_render_desc d = {0};
+    dr_render_desc d = {0};
+    dr_gl_options o = {0};
+    d.backend = DR_BACKEND_GL;
+    d.gl = &o;
     d.scene = scene;
     d.spp = spp;
-    d.no_cascade = no_cascade;
-    d.stats = st;
+    o.no_cascade = no_cascade;
+    o.stats = st;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    if (!th_check(dr_gl_render(&d, &r, &err) == DR_OK, "GL render: %s", err.message))
+    if (!th_check(dr_render(&d, &r, &err) == DR_OK, "GL render: %s", err.message))
         return NULL;
     return r;
 }
@@ -152,11 +155,14 @@ static void check_size_limit(GLint max_texture_size)
     free(json);
     if (!scene)
         return;
-    dr_gl_render_desc d = {0};
+    dr_render_desc d = {0};
+    dr_gl_options o = {0};
+    d.backend = DR_BACKEND_GL;
+    d.gl = &o;
     d.scene = scene;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    dr_status st = dr_gl_render(&d, &r, &err);
+    dr_status st = dr_render(&d, &r, &err);
     printf("a %dx1 image: status %d, \"%s\"\n", width, (int)st, err.message);
     th_check(st == DR_ERR_UNSUPPORTED, "a %dx1 image: status %d, want DR_ERR_UNSUPPORTED", width, (int)st);
     char size[64], limit[32];

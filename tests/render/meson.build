@@ -5,7 +5,7 @@ foreach name : ['analytic', 'effects', 'golden']
   if fs.exists(src)
     exe = executable('test_render_' + name, src,
       include_directories : [inc, test_inc],
-      dependencies : [render_dep, libm],
+      dependencies : [dropref_dep, libm],
       c_args : ['-DDROPREF_SOURCE_ROOT="' + meson.project_source_root() + '"'])
     test('render_' + name, exe, suite : 'render', timeout : 300,
       workdir : meson.current_build_dir())

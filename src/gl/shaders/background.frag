@@ -6,7 +6,7 @@ layout(location = 1) out vec4 o_normal; // world normal (0 here), unused
 void main()
 {
     vec3 origin, dir;
-    pl_camera_ray(gl_FragCoord.xy, origin, dir);
-    o_color = vec4(env_radiance(dir), u_far);
+    dr_camera_ray(pl_image_point(gl_FragCoord.xy), origin, dir);
+    o_color = vec4(dr_environment_lookup(dir), u_far);
     o_normal = vec4(0.0);
 }

@@ -27,7 +27,7 @@ flat out uint cull_id;
 
 uniform sampler2D u_opaque_depth; // window depth of the opaque pass
 uniform sampler2D u_layer_depth;  // PL_CASCADE: window depth of the last peel
-uniform sampler2D u_layer_id;     // PL_CASCADE: the last peel's target 4 (.a = droplet index)
+uniform sampler2D u_layer_id;     // PL_CASCADE: the last peel's target PL_ALPHA_DROPLET_INDEX
 uniform vec4 u_frustum[6];        // planes (n, d), n·p + d ≥ 0 inside, |n| = 1
 uniform int u_footprint_limit;    // PL_CASCADE: larger footprints are kept
 
@@ -73,16 +73,7 @@ bool pl_nearest_point_visible(vec4 s)
 
 bool pl_below_tolerance(vec4 s)
 {
-#if PL_CAMERA_ORTHO
-    float d = 1.0;
-    bool ortho = true;
-#else
-    float d = length(s.xyz - u_eye);
-    bool ortho = false;
-#endif
-    bool below;
-    dr_lod_alpha(s.w, d, u_viewport, u_proj_scale, u_lod_dp, ortho, below);
-    return below;
+    return dr_droplet_lod(s).below_tolerance;
 }
 
 #if PL_CASCADE
@@ -118,9 +109,9 @@ bool pl_may_reach_next_layer(vec4 s, uint id)
             if (texelFetch(u_layer_id, q, 0).a == float(id))
                 continue; // its own fragment: done here
             vec3 origin, dir;
-            pl_camera_ray(vec2(q) + 0.5, origin, dir);
-            float t = pl_sphere_front_t(origin, dir, s.xyz, s.w);
-            if (t < 0.0)
+            dr_camera_ray(pl_image_point(vec2(q) + 0.5), origin, dir);
+            float t;
+            if (!dr_sphere_front_t(origin, dir, s.xyz, s.w, t))
                 continue;
             // The far side: t_far = 2 (closest approach) − t_near.
             float t_far = 2.0 * dot(s.xyz - origin, dir) - t;

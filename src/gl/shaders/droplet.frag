@@ -1,13 +1,11 @@
-// droplet.frag — one droplet layer of docs/model.md §8 (the mirror of
-// src/render/droplet_model.c), written to seven RGBA32F targets:
-//   0..5  the six terms (front_diffuse, front_specular, back_diffuse,
-//         back_specular, env_reflection, env_refraction) in .rgb;
-//   .a:   τ.r, τ.g, τ.b (targets 0..2), view depth (3), droplet index (4),
-//         1 = covered (5);
-//   6     the world outer normal, 1.
-// The view ray is the oracle's ray of this pass's sample. The normal is the
-// normalised interpolated hemisphere offset (the paper's), or with
-// PL_EXACT_NORMAL the outer normal where that ray enters the sphere.
+// droplet.frag — one droplet layer of docs/model.md §8 (C: dr_droplet_layer
+// in src/model/droplet_layer.c), written to the targets of
+// DR_GL_TARGET_TABLE (include/dropref/dr_tables.h): target PL_TARGET_<T>
+// holds term <T> in .rgb (PL_TARGET_NORMAL the world outer normal), and its
+// .a what the table says: τ.r, τ.g, τ.b, the view depth, the droplet index,
+// 1 = covered, 1. The view ray is the model's ray of this pass's sample. The
+// normal is the normalised interpolated hemisphere offset (the paper's), or
+// with PL_EXACT_NORMAL the outer normal where that ray enters the sphere.
 // @libraries: pipeline.glsl environment.glsl
 uniform float u_n;             // relative index
 uniform vec3 u_absorption;     // χ per world unit
@@ -25,13 +23,14 @@ in vec3 pl_offset;
 flat in vec4 pl_sphere;
 flat in uint pl_id;
 
-layout(location = 0) out vec4 o_t0;
-layout(location = 1) out vec4 o_t1;
-layout(location = 2) out vec4 o_t2;
-layout(location = 3) out vec4 o_t3;
-layout(location = 4) out vec4 o_t4;
-layout(location = 5) out vec4 o_t5;
-layout(location = 6) out vec4 o_normal;
+// Target t at location t; the term targets sit at their term index.
+layout(location = 0) out vec4 o_target[PL_TARGET_COUNT];
+
+// The six terms and τ of one droplet layer (C: droplet_shading).
+struct dr_droplet_shading_t {
+    vec3 term[DR_TERM_BACKGROUND]; // DR_TERM_FRONT_DIFFUSE .. DR_TERM_ENV_REFRACTION
+    vec3 transmittance;            // τ = T · T · B
+};
 
 // Transmittance from outside at cosine c, or 1 with Fresnel off.
 float pl_transmit(float c)
@@ -71,7 +70,7 @@ void pl_shade_point(int surface, float radius, vec3 m, vec3 to_viewer, float t_v
         return;
     }
 #if DR_EFFECT_LIGHT_REFRACTION
-    dr_entry_path_t paths[4];
+    dr_entry_path_t paths[DR_ENTRY_MAX_PATHS];
     int count = dr_entry_solve(u_n, u_light_dir, m, u_entry_iterations, paths);
     for (int i = 0; i < count; i++) {
 #if DR_EFFECT_FRESNEL
@@ -94,34 +93,13 @@ void pl_shade_point(int surface, float radius, vec3 m, vec3 to_viewer, float t_v
 #endif
 }
 
-void main()
+// **Droplet layer** (docs/model.md §8): the front hit of a view ray (unit
+// direction dir) on a droplet of radius `radius` with outer normal `normal`.
+dr_droplet_shading_t dr_droplet_layer(float radius, vec3 normal, vec3 dir)
 {
-#if PL_PEEL
-    if (gl_FragCoord.z <= texelFetch(u_prev_depth, ivec2(gl_FragCoord.xy), 0).r)
-        discard;
-#endif
-#if PL_COUNT_ONLY
-    o_t0 = vec4(0.0);
-    o_t1 = vec4(0.0);
-    o_t2 = vec4(0.0);
-    o_t3 = vec4(0.0);
-    o_t4 = vec4(0.0, 0.0, 0.0, float(pl_id));
-    o_t5 = vec4(0.0, 0.0, 0.0, 1.0);
-    o_normal = vec4(0.0);
-#else
-    vec3 origin, dir;
-    pl_camera_ray(gl_FragCoord.xy, origin, dir);
-    float radius = pl_sphere.w;
-#if PL_EXACT_NORMAL
-    float t = pl_sphere_front_t(origin, dir, pl_sphere.xyz, radius);
-    // A fragment of the inscribed polygon always meets the sphere, up to
-    // rounding at the rim: there the closest approach stands in.
-    vec3 f = origin - pl_sphere.xyz;
-    vec3 hit = t >= 0.0 ? f + t * dir : f - dot(f, dir) * dir;
-    vec3 normal = normalize(hit);
-#else
-    vec3 normal = normalize(pl_offset);
-#endif
+    dr_droplet_shading_t out_;
+    for (int q = 0; q < DR_TERM_BACKGROUND; q++)
+        out_.term[q] = vec3(0.0);
     dr_view_chord_t chord = dr_view_refract(u_n, dir, normal);
     float t_view = pl_transmit(chord.cos_i);
 #if DR_EFFECT_ABSORPTION
@@ -129,44 +107,72 @@ void main()
 #else
     vec3 beer_view = vec3(1.0);
 #endif
-    vec3 tau = beer_view * (t_view * t_view);
-
-    vec3 front_d = vec3(0.0), front_s = vec3(0.0);
+    out_.transmittance = beer_view * (t_view * t_view);
 #if DR_EFFECT_FRONT_DIFFUSE || DR_EFFECT_FRONT_SPECULAR
     pl_shade_point(0, radius, normal, -dir, t_view, DR_EFFECT_FRONT_DIFFUSE != 0,
-                   DR_EFFECT_FRONT_SPECULAR != 0, front_d, front_s);
+                   DR_EFFECT_FRONT_SPECULAR != 0, out_.term[DR_TERM_FRONT_DIFFUSE],
+                   out_.term[DR_TERM_FRONT_SPECULAR]);
 #endif
-    vec3 back_d = vec3(0.0), back_s = vec3(0.0);
 #if DR_EFFECT_BACK_DIFFUSE || DR_EFFECT_BACK_SPECULAR
+    vec3 back_d = vec3(0.0), back_s = vec3(0.0);
     pl_shade_point(1, radius, chord.exit_normal, -chord.inside_dir, t_view,
                    DR_EFFECT_BACK_DIFFUSE != 0, DR_EFFECT_BACK_SPECULAR != 0, back_d, back_s);
-    back_d *= beer_view;
-    back_s *= beer_view;
+    // Seen through the liquid along the view chord.
+    out_.term[DR_TERM_BACK_DIFFUSE] = back_d * beer_view;
+    out_.term[DR_TERM_BACK_SPECULAR] = back_s * beer_view;
 #endif
-    vec3 env_refl = vec3(0.0);
 #if DR_EFFECT_ENV_REFLECTION
 #if DR_EFFECT_FRESNEL
     float r_view = 1.0 - t_view;
 #else
     float r_view = 1.0;
 #endif
-    env_refl = env_radiance(reflect(dir, normal)) * r_view;
+    out_.term[DR_TERM_ENV_REFLECTION] = dr_environment_lookup(reflect(dir, normal)) * r_view;
 #endif
-    vec3 env_refr = vec3(0.0);
 #if DR_EFFECT_ENV_REFRACTION
-    env_refr = env_radiance(chord.exit_dir) * tau;
+    out_.term[DR_TERM_ENV_REFRACTION] = dr_environment_lookup(chord.exit_dir) * out_.transmittance;
 #endif
+    return out_;
+}
+
+void main()
+{
+#if PL_PEEL
+    if (gl_FragCoord.z <= texelFetch(u_prev_depth, ivec2(gl_FragCoord.xy), 0).r)
+        discard;
+#endif
+    for (int k = 0; k < PL_TARGET_COUNT; k++)
+        o_target[k] = vec4(0.0);
+#if PL_COUNT_ONLY
+    o_target[PL_ALPHA_DROPLET_INDEX].a = float(pl_id);
+    o_target[PL_ALPHA_COVERED].a = 1.0;
+#else
+    vec3 origin, dir;
+    dr_camera_ray(pl_image_point(gl_FragCoord.xy), origin, dir);
+    float radius = pl_sphere.w;
 #if PL_EXACT_NORMAL
+    float t;
+    bool met = dr_sphere_front_t(origin, dir, pl_sphere.xyz, radius, t);
+    // A fragment of the inscribed polygon always meets the sphere, up to
+    // rounding at the rim: there the closest approach stands in.
+    vec3 f = origin - pl_sphere.xyz;
+    vec3 hit = met ? f + t * dir : f - dot(f, dir) * dir;
+    vec3 normal = normalize(hit);
     float depth = pl_view_depth(pl_sphere.xyz + hit);
 #else
+    vec3 normal = normalize(pl_offset);
     float depth = pl_view_depth(pl_sphere.xyz + pl_offset);
 #endif
-    o_t0 = vec4(front_d, tau.r);
-    o_t1 = vec4(front_s, tau.g);
-    o_t2 = vec4(back_d, tau.b);
-    o_t3 = vec4(back_s, depth);
-    o_t4 = vec4(env_refl, float(pl_id));
-    o_t5 = vec4(env_refr, 1.0);
-    o_normal = vec4(normal, 1.0);
+    dr_droplet_shading_t sh = dr_droplet_layer(radius, normal, dir);
+    for (int q = 0; q < DR_TERM_BACKGROUND; q++)
+        o_target[q].rgb = sh.term[q];
+    o_target[PL_TARGET_NORMAL].rgb = normal;
+    o_target[PL_ALPHA_TAU_R].a = sh.transmittance.r;
+    o_target[PL_ALPHA_TAU_G].a = sh.transmittance.g;
+    o_target[PL_ALPHA_TAU_B].a = sh.transmittance.b;
+    o_target[PL_ALPHA_VIEW_DEPTH].a = depth;
+    o_target[PL_ALPHA_DROPLET_INDEX].a = float(pl_id);
+    o_target[PL_ALPHA_COVERED].a = 1.0;
+    o_target[PL_ALPHA_ONE].a = 1.0;
 #endif
 }

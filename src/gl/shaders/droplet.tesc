@@ -21,8 +21,7 @@ void main()
     tc_pole = pole;
     tc_tx = tx;
     tc_ty = ty;
-    bool bound_holds, below;
-    float level = float(pl_lod_level(vs_sphere[0], bound_holds, below));
+    float level = float(dr_droplet_lod(vs_sphere[0]).level);
     gl_TessLevelOuter[0] = level;
     gl_TessLevelOuter[1] = level;
     gl_TessLevelOuter[2] = level;

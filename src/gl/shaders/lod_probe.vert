@@ -8,7 +8,7 @@ flat out int probe_level;
 flat out int probe_bound_holds;
 void main()
 {
-    bool bound_holds, below;
-    probe_level = pl_lod_level(a_sphere, bound_holds, below);
-    probe_bound_holds = bound_holds ? 1 : 0;
+    dr_lod_t lod = dr_droplet_lod(a_sphere);
+    probe_level = lod.level;
+    probe_bound_holds = lod.bound_holds ? 1 : 0;
 }

@@ -13,7 +13,7 @@
 //  - asin/acos/atan come from dr_asin/dr_acos/dr_atan below: GLSL leaves
 //    their precision to the implementation (Mesa's are polynomials with
 //    errors near 1e-4), these are within a few ulp;
-//  - dr_lod_alpha takes 2 acos(1 - q) as 4 asin(sqrt(q / 2)) (the same
+//  - dr_lod_compute takes 2 acos(1 - q) as 4 asin(sqrt(q / 2)) (the same
 //    angle), which does not lose the digits of a small q to the 1 - q;
 //  - the entry solve's tolerances are float's (2 and 4 ulp for convergence,
 //    |Δa| <= 1e-6 for "the same path"), exact mode takes at most 32 steps.
@@ -78,32 +78,6 @@ float dr_sign_bit_one(float x)
 // Level of detail — model.md §2
 // ---------------------------------------------------------------------------
 
-// The LOD sector formula: the largest sector angle α keeping the silhouette
-// error ≤ dp pixels. viewport = (width, height) in pixels, sxsy = (P[0][0],
-// P[1][1]); distance is ignored when ortho. below_tolerance: the projected
-// diameter is ≤ dp (the arccos argument reached −1), α = 2π.
-float dr_lod_alpha(float radius, float distance, vec2 viewport, vec2 sxsy, float dp,
-                   bool ortho, out bool below_tolerance)
-{
-    float d = ortho ? 1.0 : distance;
-    float s = max(sxsy.x, sxsy.y);
-    float p = max(viewport.x, viewport.y);
-    // arg = 1 − q; α = 2 acos(1 − q) = 4 asin(sqrt(q/2)).
-    float q = 2.0 * dp * d / (radius * s * p);
-    if (q >= 2.0) {
-        below_tolerance = true;
-        return DR_TWO_PI;
-    }
-    below_tolerance = false;
-    return 4.0 * dr_asin(sqrt(0.5 * q));
-}
-
-// N = ceil(2π / α), the number of sectors.
-int dr_lod_sectors(float alpha)
-{
-    return int(ceil(DR_TWO_PI / alpha));
-}
-
 // The widest central angle between consecutive vertices of the outer ring of
 // a quad with `level` segments per edge (model.md §2 "outer-ring sector").
 float dr_lod_ring_max_sector(int level)
@@ -134,6 +108,48 @@ int dr_lod_bound_keeping_level(float alpha)
     for (int i = 0; i < 64 && dr_lod_ring_max_sector(level) > alpha; i++)
         level++;
     return level;
+}
+
+// The LOD sector formula (C: dr_lod_compute, dr_lod): α the largest sector
+// angle keeping the silhouette error ≤ dp pixels, N = ceil(2π / α) sectors,
+// the paper's level ceil(N / 4), the bound-keeping edge level and the level
+// a TCS emits (capped; bound_holds = the uncapped level fits the cap, always
+// with cap 0). viewport = (width, height) in pixels, sxsy = (P[0][0],
+// P[1][1]); distance is ignored when ortho. below_tolerance: the projected
+// diameter is ≤ dp (the arccos argument reached −1), α = 2π.
+struct dr_lod_t {
+    float alpha;
+    int sectors;
+    bool below_tolerance;
+    int paper_level;
+    int edge_level;
+    int level;
+    bool bound_holds;
+};
+
+dr_lod_t dr_lod_compute(float radius, float distance, vec2 viewport, vec2 sxsy, float dp,
+                        bool ortho, int cap)
+{
+    dr_lod_t r;
+    float d = ortho ? 1.0 : distance;
+    float s = max(sxsy.x, sxsy.y);
+    float p = max(viewport.x, viewport.y);
+    // arg = 1 − q; α = 2 acos(1 − q) = 4 asin(sqrt(q/2)).
+    float q = 2.0 * dp * d / (radius * s * p);
+    if (q >= 2.0) {
+        r.below_tolerance = true;
+        r.alpha = DR_TWO_PI;
+    } else {
+        r.below_tolerance = false;
+        r.alpha = 4.0 * dr_asin(sqrt(0.5 * q));
+    }
+    float n = ceil(DR_TWO_PI / r.alpha);
+    r.sectors = n < float(1 << 30) ? int(n) : (1 << 30);
+    r.paper_level = (r.sectors + 3) / 4;
+    r.edge_level = dr_lod_bound_keeping_level(r.alpha);
+    r.bound_holds = cap == 0 || r.edge_level <= cap;
+    r.level = cap > 0 && r.edge_level > cap ? cap : r.edge_level;
+    return r;
 }
 
 // ---------------------------------------------------------------------------
@@ -462,7 +478,7 @@ dr_entry_path_t dr_entry_make_path(float n, vec3 light, vec3 x_axis, int side, f
 // (0..3), or −1 when the point is lit directly ((L, m) < 0). iterations ≥ 0:
 // Newton steps on the quartic per root; DR_ENTRY_EXACT: exact.
 int dr_entry_solve(float n, vec3 light, vec3 normal, int iterations,
-                   out dr_entry_path_t paths[4])
+                   out dr_entry_path_t paths[DR_ENTRY_MAX_PATHS])
 {
     for (int i = 0; i < 4; i++)
         paths[i] = dr_entry_path_t(0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), 0.0, 0.0, 0, 0, 0.0);

@@ -1,16 +1,12 @@
-/* droplet_model.c — docs/model.md §8. Every formula comes from src/optics;
- * this file only decides which terms run and how they are weighted. */
-#include "droplet_model.h"
+/* droplet_layer.c — docs/model.md §8 "droplet layer". Every formula comes
+ * from src/optics; this file only decides which terms run and how they are
+ * weighted. */
+#include "droplet_layer.h"
 
 #include <string.h>
 
 #include "dropref/dr_optics.h"
-#include "rgb.h"
-
-const char *const render_term_names[TERM_COUNT] = {
-    "front_diffuse", "front_specular", "back_diffuse", "back_specular",
-    "env_reflection", "env_refraction", "background",
-};
+#include "render_rgb.h"
 
 static dr_vec3 neg(dr_vec3 a)
 {
@@ -89,8 +85,8 @@ static dr_vec3 reflect(dr_vec3 d, dr_vec3 n)
     return r;
 }
 
-void droplet_model_shade(const droplet_model *m, double radius, dr_vec3 normal,
-                         dr_vec3 view_dir, droplet_shading *out)
+void dr_droplet_layer(const droplet_model *m, double radius, dr_vec3 normal,
+                      dr_vec3 view_dir, droplet_shading *out)
 {
     memset(out, 0, sizeof *out);
     const dr_liquid *liq = m->liquid;
@@ -104,23 +100,23 @@ void droplet_model_shade(const droplet_model *m, double radius, dr_vec3 normal,
     int fd = on(m, DR_EFFECT_FRONT_DIFFUSE), fs = on(m, DR_EFFECT_FRONT_SPECULAR);
     if (fd || fs)
         shade_point(m, DR_SURFACE_FRONT, radius, normal, neg(view_dir), t_view, fd, fs,
-                    &out->term[TERM_FRONT_DIFFUSE], &out->term[TERM_FRONT_SPECULAR]);
+                    &out->term[DR_TERM_FRONT_DIFFUSE], &out->term[DR_TERM_FRONT_SPECULAR]);
 
     int bd = on(m, DR_EFFECT_BACK_DIFFUSE), bs = on(m, DR_EFFECT_BACK_SPECULAR);
     if (bd || bs) {
         shade_point(m, DR_SURFACE_BACK, radius, chord.exit_normal, neg(chord.inside_dir), t_view,
-                    bd, bs, &out->term[TERM_BACK_DIFFUSE], &out->term[TERM_BACK_SPECULAR]);
+                    bd, bs, &out->term[DR_TERM_BACK_DIFFUSE], &out->term[DR_TERM_BACK_SPECULAR]);
         /* Seen through the liquid along the view chord. */
-        out->term[TERM_BACK_DIFFUSE] = rgb_mul(out->term[TERM_BACK_DIFFUSE], beer_view);
-        out->term[TERM_BACK_SPECULAR] = rgb_mul(out->term[TERM_BACK_SPECULAR], beer_view);
+        out->term[DR_TERM_BACK_DIFFUSE] = rgb_mul(out->term[DR_TERM_BACK_DIFFUSE], beer_view);
+        out->term[DR_TERM_BACK_SPECULAR] = rgb_mul(out->term[DR_TERM_BACK_SPECULAR], beer_view);
     }
 
     if (on(m, DR_EFFECT_ENV_REFLECTION)) {
         double r_view = on(m, DR_EFFECT_FRESNEL) ? 1.0 - t_view : 1.0;
-        out->term[TERM_ENV_REFLECTION] =
-            rgb_scale(render_env_eval(m->env, reflect(view_dir, normal)), r_view);
+        out->term[DR_TERM_ENV_REFLECTION] =
+            rgb_scale(dr_environment_lookup(m->env, reflect(view_dir, normal)), r_view);
     }
     if (on(m, DR_EFFECT_ENV_REFRACTION))
-        out->term[TERM_ENV_REFRACTION] =
-            rgb_mul(render_env_eval(m->env, chord.exit_dir), out->transmittance);
+        out->term[DR_TERM_ENV_REFRACTION] =
+            rgb_mul(dr_environment_lookup(m->env, chord.exit_dir), out->transmittance);
 }

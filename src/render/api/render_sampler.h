@@ -1,4 +1,4 @@
-/* sampler.h — counter-based sample positions (docs/model.md §11): a sample
+/* render_sampler.h — counter-based sample positions (docs/model.md §11): a sample
  * is a pure function of (pixel, sample index, seed), never of a thread. */
 #ifndef DROPREF_RENDER_SAMPLER_H
 #define DROPREF_RENDER_SAMPLER_H

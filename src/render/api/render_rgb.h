@@ -1,4 +1,4 @@
-/* rgb.h — per-channel arithmetic on dr_rgb (internal to the renderer). */
+/* render_rgb.h — per-channel arithmetic on dr_rgb (the backends'). */
 #ifndef DROPREF_RENDER_RGB_H
 #define DROPREF_RENDER_RGB_H
 

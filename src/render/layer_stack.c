@@ -1,9 +1,9 @@
-/* layer_composite.c — docs/model.md §9. */
-#include "layer_composite.h"
+/* layer_stack.c — docs/model.md §9. */
+#include "layer_stack.h"
 
 #include <string.h>
 
-#include "rgb.h"
+#include "render_rgb.h"
 
 void layer_stack_begin(layer_stack *s, int refract_env)
 {
@@ -12,9 +12,9 @@ void layer_stack_begin(layer_stack *s, int refract_env)
     s->refract_env = refract_env;
 }
 
-void layer_stack_add(layer_stack *s, const dr_rgb term[TERM_COUNT], dr_rgb transmittance)
+void layer_stack_add(layer_stack *s, const dr_rgb term[DR_TERM_COUNT], dr_rgb transmittance)
 {
-    for (int t = 0; t < TERM_BACKGROUND; t++)
+    for (int t = 0; t < DR_TERM_BACKGROUND; t++)
         s->term[t] = rgb_add(s->term[t], rgb_mul(s->weight, term[t]));
     /* τ' = 0 with env_refraction on (the refracted environment stands in for
      * everything behind), τ' = τ otherwise. */
@@ -28,5 +28,5 @@ int layer_stack_opaque(const layer_stack *s)
 
 void layer_stack_end(layer_stack *s, dr_rgb background)
 {
-    s->term[TERM_BACKGROUND] = rgb_mul(s->weight, background);
+    s->term[DR_TERM_BACKGROUND] = rgb_mul(s->weight, background);
 }

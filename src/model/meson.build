@@ -1,0 +1,14 @@
+# The model backend: the double-precision reference of docs/model.md §8–§11
+# (droplets traced as Embree user geometry in double, every term in its
+# own layer).
+model_inc = include_directories('.')
+model_lib = static_library('dropref_model',
+  'droplet_layer.c',
+  'opaque_shading.c',
+  'view_ray.c',
+  'model_render.c',
+  include_directories : inc,
+  dependencies : [render_dep, trace_dep])
+model_dep = declare_dependency(link_with : model_lib,
+  include_directories : [inc, model_inc],
+  dependencies : [render_dep, trace_dep])

@@ -1,0 +1,24 @@
+/* render_rows.h — the rows of an image rendered on worker threads.
+ *
+ * Rows are handed out by an atomic counter, and a row's pixels depend only
+ * on the scene and their coordinates, so any number of threads gives the
+ * same bits. The calling thread reports progress (about ten times a second)
+ * while the workers run.
+ */
+#ifndef DROPREF_RENDER_ROWS_H
+#define DROPREF_RENDER_ROWS_H
+
+#include <stdint.h>
+
+#include "dropref/dr_error.h"
+#include "render_plan.h"
+
+/* Renders one row j of the image; `user` is render_rows_run's. */
+typedef void (*render_row_fn)(void *user, uint32_t j);
+
+/* Runs row(user, j) for every j in [0, height) on plan->threads threads.
+ * Fails only when no thread can be started. */
+dr_status render_rows_run(const render_plan *plan, uint32_t height, render_row_fn row,
+                          void *user, dr_error *err);
+
+#endif
