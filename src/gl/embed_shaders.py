@@ -27,8 +27,8 @@ for GLSL, and checks the shaders.
       permutations come from the tables: every effect and switch on (a
       multi-valued permutation once with each of its values, so every value
       is checked), and every one off. Every other .glsl library is also
-      checked on its own (common + optics + library + an empty main, as a
-      fragment shader). A failure prints glslang's messages with the part
+      checked on its own (the core, the libraries its own @libraries line
+      names, the library and an empty main, as a fragment shader). A failure prints glslang's messages with the part
       numbers mapped back to file names and exits 1; success writes STAMP.
 
 Standard library only: the build runs it with the system python3.
@@ -278,8 +278,11 @@ def check(args):
             parts.append((name, texts[name]))
             jobs.append((name, STAGE_SUFFIXES[ext], parts))
         elif ext == ".glsl" and name not in CORE_LIBRARIES:
+            # A library names the libraries it builds on the same way; a
+            # stage using it names those too, before it.
+            deps = [(lib, texts[lib]) for lib in stage_libraries(texts[name])]
             stub = ("<empty main for %s>" % name, "void main() {}\n")
-            jobs.append((name + " (alone)", "frag", core + [(name, texts[name]), stub]))
+            jobs.append((name + " (alone)", "frag", core + deps + [(name, texts[name]), stub]))
         elif ext != ".glsl":
             sys.exit("embed_shaders.py check: %s: unknown shader suffix %s"
                      % (by_name[name], ext))

@@ -19,6 +19,8 @@ gl_pipeline_sources = [
 gl_pipeline_shaders = [
   'pipeline.glsl',
   'environment.glsl',
+  'droplet_layer.glsl',
+  'opaque_shading.glsl',
   'background.vert',
   'background.frag',
   'opaque.vert',

@@ -9,6 +9,16 @@ foreach name : ['optics', 'images', 'culling', 'environment']
     workdir : meson.current_build_dir())
 endforeach
 
+# The pipeline's named formulas in GLSL (camera ray, sphere front hit,
+# droplet LOD level, sky radiance, environment lookup, opaque shading,
+# droplet layer) against their C functions, in a compute shader.
+test_gl_pipeline_functions = executable('test_gl_pipeline_functions',
+  'test_gl_pipeline_functions.c',
+  include_directories : [inc, test_inc, include_directories('../../src/trace')],
+  c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
+  dependencies : [dropref_dep, libm])
+test('gl_pipeline_functions', test_gl_pipeline_functions, suite : 'gl', timeout : 120)
+
 # Peeling's early stop, the image size limit, the term sums at spp > 1 and
 # the CLI's refusal of options the GL path lacks (argv[1]: dropref).
 test_gl_pipeline = executable('test_gl_pipeline', 'test_gl_pipeline.c',

@@ -19,6 +19,10 @@ uniform vec2 u_proj_scale;    // projection m[0], m[5]
 uniform float u_near;
 uniform float u_far;
 
+// The scene's directional light (opaque and droplet shading).
+uniform vec3 u_light_dir; // L, propagation direction, unit
+uniform vec3 u_light_rgb; // E
+
 // The image point (pixel (i, j) covers [i, i+1] × [j, j+1], row 0 at the
 // top) of this pass's sample in the GL pixel that holds frag_xy (GL window
 // coordinates, y up; image row j = height − 1 − GL row).
