@@ -9,7 +9,8 @@
 #   model  — the model backend: the double-precision reference
 #   compare — image comparison (metrics, masks, z-test, heatmaps)
 #   gl     — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
-#   backends — dr_render: the backend table
+#   library — dr_render's backend table; libdropref (shared, static), its
+#            headers and dropref.pc
 #   cli    — the dropref command
 subdir('base')
 subdir('optics')
@@ -20,5 +21,5 @@ subdir('render')
 subdir('model')
 subdir('compare')
 subdir('gl')
-subdir('backends')
+subdir('library')
 subdir('cli')

@@ -16,7 +16,9 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "cli_json.h"
+#include "dropref/dr_camera.h"
 #include "dropref/dr_optics.h"
+#include "dropref/dr_scene.h"
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
 
@@ -298,6 +300,58 @@ static int run_entry(const cli_args *args, json_t *result, dr_error *err)
     return finish(st);
 }
 
+/* ---- droplet-lod ---------------------------------------------------------- */
+
+static const cli_option droplet_lod_options[] = {
+    {"--scene", CLI_OPTION_VALUE, "SCENE.json", "a dropref-scene/1 file (required)"},
+    {"--droplet", CLI_OPTION_VALUE, "I",
+     "index of the droplet in the scene's droplet list;\n"
+     "integer >= 0 (required)"},
+    {"--cap", CLI_OPTION_VALUE, "LEVEL",
+     "tessellation level cap (GL_MAX_TESS_GEN_LEVEL, 64 on\n"
+     "llvmpipe); integer >= 0, 0 = no cap (default)"},
+};
+
+/* The LOD of one droplet of a scene as the GL path's TCS computes it: the
+ * scene's camera and Δp (render.lod_dp), dr_droplet_lod. */
+static int run_droplet_lod(const cli_args *args, json_t *result, dr_error *err)
+{
+    const char *path = cli_args_text(args, "--scene");
+    if (!path)
+        return dr_error_set(err, DR_ERR_INVALID, "--scene: required"), CLI_EXIT_USAGE;
+    int index = 0, cap = 0;
+    READ(cli_args_int(args, "--droplet", 0, INT_MAX, &index, err));
+    READ(cli_args_int_or(args, "--cap", 0, INT_MAX, 0, &cap, err));
+    dr_scene *scene = NULL;
+    if (dr_scene_load(path, NULL, &scene, err) != DR_OK)
+        return CLI_EXIT_FAILURE;
+    const dr_scene_data *s = dr_scene_get(scene);
+    if ((size_t)index >= s->droplet_count) {
+        dr_error_set(err, DR_ERR_INVALID, "--droplet: %d is not a droplet of %s (it has %zu)",
+                     index, path, s->droplet_count);
+        dr_scene_destroy(scene);
+        return CLI_EXIT_USAGE;
+    }
+    dr_lod lod;
+    dr_status st = dr_droplet_lod(&s->camera, &s->droplets[index], s->render.lod_dp, cap, &lod,
+                                  err);
+    if (st != DR_OK) {
+        dr_error_prefix(err, "%s: droplet %d", path, index);
+        dr_scene_destroy(scene);
+        return CLI_EXIT_FAILURE;
+    }
+    st = cli_json_put_real(result, "dp", s->render.lod_dp, st, err);
+    st = cli_json_put_real(result, "alpha", lod.alpha, st, err);
+    st = cli_json_put_int(result, "sectors", lod.sectors, st, err);
+    st = cli_json_put_bool(result, "bound_holds", lod.bound_holds, st, err);
+    st = cli_json_put_bool(result, "below_tolerance", lod.below_tolerance, st, err);
+    st = cli_json_put_int(result, "paper_level", lod.paper_level, st, err);
+    st = cli_json_put_int(result, "edge_level", lod.edge_level, st, err);
+    st = cli_json_put_int(result, "level", lod.level, st, err);
+    dr_scene_destroy(scene);
+    return finish(st);
+}
+
 /* ---- the table and the command ------------------------------------------ */
 
 static const optics_subcommand subcommands[] = {
@@ -327,6 +381,17 @@ static const optics_subcommand subcommands[] = {
      "                   the error <= DP\n"
      "  level            integer: edge_level clamped to the cap\n",
      run_lod},
+    {"droplet-lod", "--scene SCENE.json --droplet I [--cap LEVEL]",
+     "droplet LOD level: one droplet of a scene seen by its camera",
+     droplet_lod_options, COUNT(droplet_lod_options),
+     "  dp               the scene's render.lod_dp\n"
+     "  alpha, sectors, bound_holds, below_tolerance, paper_level,\n"
+     "  edge_level, level  as 'dropref optics lod' gives them for the\n"
+     "                   droplet's radius, its distance from the eye (1 for\n"
+     "                   an orthographic camera) and the camera's image size\n"
+     "                   and projection: what the GL path's tessellation\n"
+     "                   control shader emits for it\n",
+     run_droplet_lod},
     {"hemisphere", "--u U --v V --radius R",
      "hemisphere parametrisation: (u, v) -> vertex offset",
      hemisphere_options, COUNT(hemisphere_options),

@@ -1,5 +1,5 @@
 /* gl_backend.h — the GL backend's entry, for the backend table
- * (src/backends/backends.c). */
+ * (src/library/backends.c). */
 #ifndef DROPREF_GL_BACKEND_H
 #define DROPREF_GL_BACKEND_H
 

@@ -1,5 +1,5 @@
 /* model_backend.h — the model backend's entry, for the backend table
- * (src/backends/backends.c). */
+ * (src/library/backends.c). */
 #ifndef DROPREF_MODEL_BACKEND_H
 #define DROPREF_MODEL_BACKEND_H
 

@@ -391,16 +391,26 @@ int main(void)
                      out.sectors, q, nref);
         th_check(out.sectors >= 1, "sectors < 1");
 
-        /* the levels */
-        th_check(out.paper_level == (out.sectors + 3) / 4,
-                 "seed %llu: paper_level %d, ceil(%d/4) = %d", seed, out.paper_level, out.sectors,
-                 (out.sectors + 3) / 4);
-        int scan = scan_level(g, out.alpha);
-        if (scan > 0)
-            th_check(out.edge_level == scan, "seed %llu: edge_level %d, scan gives %d", seed,
-                     out.edge_level, scan);
-        th_check(out.edge_level == dr_lod_bound_keeping_level(out.alpha),
-                 "seed %llu: edge_level != bound_keeping_level(alpha)", seed);
+        /* the levels, from the reference: the paper's level is the fewest
+         * segments per edge whose four edges hold N_ref sectors; the
+         * bound-keeping level is the first ring whose widest sector fits the
+         * reference α (a scan of the ring table), unless α_ref lies within
+         * its error of a ring's sector (then either neighbour is honest). */
+        if (!at_boundary) {
+            int paper_ref = 1;
+            while (4 * paper_ref < nref)
+                paper_ref++;
+            th_check(out.paper_level == paper_ref, "seed %llu: paper_level %d, reference %d",
+                     seed, out.paper_level, paper_ref);
+        }
+        int edge_ref = scan_level(g, (double)ref.alpha);
+        int edge_ambiguous =
+            edge_ref > 0 && (fabs(g[edge_ref] - (double)ref.alpha) <= 2 * ref.alpha_err ||
+                             (edge_ref > 1 && fabs(g[edge_ref - 1] - (double)ref.alpha) <=
+                                                  2 * ref.alpha_err));
+        if (edge_ref > 0 && !edge_ambiguous)
+            th_check(out.edge_level == edge_ref, "seed %llu: edge_level %d, reference scan %d",
+                     seed, out.edge_level, edge_ref);
         int want_level = d.cap > 0 && out.edge_level > d.cap ? d.cap : out.edge_level;
         th_check(out.level == want_level, "seed %llu: level %d, want %d (edge %d cap %d)", seed,
                  out.level, want_level, out.edge_level, d.cap);

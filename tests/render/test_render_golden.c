@@ -66,8 +66,14 @@ static void check_scene(const char *name)
     dr_exr_image *ref;
     if (th_check(dr_exr_read(ref_path, &ref, &err) == DR_OK, "%s", err.message)) {
         int w = dr_render_result_width(r), h = dr_render_result_height(r);
-        th_check(dr_exr_image_width(ref) == w && dr_exr_image_height(ref) == h,
-                 "%s: size differs from the reference", name);
+        if (!th_check(dr_exr_image_width(ref) == w && dr_exr_image_height(ref) == h,
+                      "%s: the render is %dx%d, the reference %dx%d: nothing more to compare",
+                      name, w, h, dr_exr_image_width(ref), dr_exr_image_height(ref))) {
+            dr_exr_image_destroy(ref);
+            dr_render_result_destroy(r);
+            dr_scene_destroy(scene);
+            return;
+        }
         double worst = 0;
         const char *worst_channel = "";
         for (size_t c = 0; c < dr_render_result_channel_count(r); c++) {

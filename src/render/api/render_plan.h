@@ -1,6 +1,6 @@
 /* render_plan.h — the one render set-up every backend goes through.
  *
- * dr_render (src/backends) fills the zero fields of a dr_render_desc with
+ * dr_render (src/library/backends.c) fills the zero fields of a dr_render_desc with
  * their defaults and works out, once, what every backend must agree on: the
  * samples per pixel and seed (with the sampler's strata), the silhouette and
  * hemisphere pole, the K layers and how many of them are shaded, the worker
