@@ -1,6 +1,7 @@
 # One folder per layer; each builds a static library the next layer links.
 #   base   — status codes and error messages (libc only)
 #   optics — the analytic formulas of docs/model.md (libm only)
+#   vof    — VoF fields from CFD output and the droplet rules (zlib, libm)
 #   scene  — JSON scenes, droplet sources, meshes (jansson, assimp)
 #   io     — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
 #   trace  — Embree scene: droplets as double-precision user geometry
@@ -9,6 +10,7 @@
 #   cli    — the dropref command
 subdir('base')
 subdir('optics')
+subdir('vof')
 subdir('scene')
 subdir('io')
 subdir('trace')

@@ -62,4 +62,8 @@ dr_status cli_write_json_file(const json_t *root, const char *path,
 int cli_validate_run(int argc, char **argv);
 void cli_validate_print_overview(FILE *out);
 
+/* `dropref extract INPUT -o OUT.csv|OUT.f32` (cli_extract.c). */
+int cli_extract_run(int argc, char **argv);
+void cli_extract_print_overview(FILE *out);
+
 #endif

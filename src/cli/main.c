@@ -20,6 +20,8 @@ static const cli_command commands[] = {
      cli_compare_run, cli_compare_print_overview},
     {"validate", "render a suite with two backends and compare them",
      cli_validate_run, cli_validate_print_overview},
+    {"extract", "turn a VoF field (OpenFOAM case, VTK file) into droplets",
+     cli_extract_run, cli_extract_print_overview},
 };
 
 void cli_print_conventions(FILE *out)

@@ -9,8 +9,9 @@ cli_sources = files(
   'cli_render.c',
   'cli_compare.c',
   'cli_validate.c',
+  'cli_extract.c',
 )
-cli_deps = [optics_dep, render_dep, gl_dep, compare_dep, dependency('jansson')]
+cli_deps = [optics_dep, render_dep, gl_dep, compare_dep, vof_dep, dependency('jansson')]
 
 dropref_exe = executable('dropref',
   cli_sources,
