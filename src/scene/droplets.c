@@ -1,5 +1,5 @@
 /* droplets.c — the "droplets" section: an inline array, a file (CSV or
- * float32 records) or the splash generator. Every source checks the count
+ * float32 records), the splash generator or a VoF field (droplets_vof.c). Every source checks the count
  * against the limits before it allocates. */
 #include "scene_internal.h"
 
@@ -112,8 +112,10 @@ dr_status sc_parse_droplets(sc_ctx *ctx, const json_t *v, const sc_path *path,
             return parse_file(ctx, v, path, out, count);
         if (json_object_get(v, "generator"))
             return sc_droplets_splash(ctx, v, path, out, count);
+        if (json_object_get(v, "vof"))
+            return sc_droplets_vof(ctx, v, path, out, count);
     }
     return sc_fail(ctx, DR_ERR_INVALID, path,
-                   "must be an array of [x, y, z, r], {\"file\": ...} or {\"generator\": "
-                   "\"splash\", ...}");
+                   "must be an array of [x, y, z, r], {\"file\": ...}, {\"generator\": "
+                   "\"splash\", ...} or {\"vof\": ...}");
 }

@@ -12,12 +12,13 @@ scene_lib = static_library('dropref_scene',
   'mesh_import.c',
   'droplets.c',
   'droplet_files.c',
+  'droplets_vof.c',
   'splash.c',
   'hash.c',
   'scene.c',
   'demo.c',
   include_directories : inc,
-  dependencies : [jansson_dep, assimp_dep, libm],
+  dependencies : [jansson_dep, assimp_dep, libm, vof_dep],
   link_with : base_lib)
 scene_dep = declare_dependency(link_with : [scene_lib, base_lib],
-  include_directories : inc, dependencies : [jansson_dep, assimp_dep, libm])
+  include_directories : inc, dependencies : [jansson_dep, assimp_dep, libm, vof_dep])

@@ -138,6 +138,9 @@ dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
                           dr_droplet **out, size_t *count);
 dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
                              dr_droplet **out, size_t *count);
+/* {"vof": PATH, ...}: droplets extracted from a VoF field (droplets_vof.c). */
+dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_droplet **out,
+                          size_t *count);
 /* Checks n against max_droplets and the memory budget (n = 0 is an error),
  * reserves it, then allocates the n droplets (*out NULL on failure). */
 dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out);
