@@ -188,7 +188,10 @@ dr_status foam_open(foam_file *f, const char *name, const void *bytes, size_t si
         f->data[size] = '\0';
         f->size = size;
     }
-    return parse_header(f);
+    dr_status s = parse_header(f);
+    if (s)
+        foam_close(f); /* the caller only closes what opened */
+    return s;
 }
 
 void foam_close(foam_file *f)
