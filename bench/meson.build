@@ -3,3 +3,4 @@
 subdir('optics')
 subdir('trace')
 subdir('gl')
+subdir('vof')

@@ -6,6 +6,7 @@
  * line scanner). argv[1] = tests/vof/data. */
 #include <math.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,6 +26,15 @@ static double *read_foam_values(const char *path, int comps, size_t *n)
     while (fgets(line, sizeof line, f))
         if (strncmp(line, "internalField", 13) == 0)
             break;
+    double u;
+    if (!strstr(line, "nonuniform") && sscanf(line, "internalField uniform %lf", &u) == 1) {
+        /* "uniform V": *n = SIZE_MAX says every cell has v[0]. */
+        fclose(f);
+        v = malloc(sizeof *v);
+        v[0] = u;
+        *n = SIZE_MAX;
+        return v;
+    }
     if (fgets(line, sizeof line, f) && sscanf(line, "%zu", n) == 1 && fgets(line, sizeof line, f)) {
         v = malloc(*n * (size_t)comps * sizeof *v);
         for (size_t i = 0; i < *n && fgets(line, sizeof line, f); i++)
@@ -80,14 +90,15 @@ static void check_case(const char *root, const char *name, size_t want_drops, do
             double *c = read_foam_values(path, 3, &nc);
             snprintf(path, sizeof path, "%s/%s/0/V", root, name);
             double *v = read_foam_values(path, 1, &nv);
-            if (th_check(c && v && nc == info.cell_count && nv == nc, "%s: C/V unreadable", name)) {
+            if (th_check(c && v && nc == info.cell_count && (nv == nc || nv == SIZE_MAX),
+                         "%s: C/V unreadable", name)) {
                 double worst = 0;
                 for (size_t i = 0; i < nc; i++) {
                     dr_vec3 x;
                     double vol;
                     dr_vof_field_cell(f, i, &x, &vol, NULL, NULL);
                     double e = fabs(x.x - c[3 * i]) + fabs(x.y - c[3 * i + 1]) + fabs(x.z - c[3 * i + 2]) +
-                               fabs(vol - v[i]) / v[i];
+                               fabs(vol - v[nv == SIZE_MAX ? 0 : i]) / v[nv == SIZE_MAX ? 0 : i];
                     worst = e > worst ? e : worst;
                 }
                 snprintf(label, sizeof label, "%s: centres and volumes vs OpenFOAM's C, V", name);
