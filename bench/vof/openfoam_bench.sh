@@ -33,7 +33,12 @@ echo "## setFields case: 24^3 cells, 5 spheres (h = 1/24)"
 "$dropref" extract "$c" -o "$out/spheres.csv" | tee "$out/spheres-extract.txt"
 vtu="$(find "$c/VTK" -name '*.vtu' | head -1)"
 "$dropref" extract "$vtu" -o "$out/spheres-vtu.csv" > "$out/spheres-vtu-extract.txt"
-cmp <(tail -n +2 "$out/spheres.csv" | sort) <(tail -n +2 "$out/spheres-vtu.csv" | sort) && echo "case directory and foamToVTK .vtu give the same droplets"
+python3 - "$out/spheres.csv" "$out/spheres-vtu.csv" <<'PY'
+import sys
+a, b = ([list(map(float, l.split(','))) for l in open(f).read().splitlines()[1:]] for f in sys.argv[1:3])
+d = max(abs(x - y) for p, q in zip(sorted(a), sorted(b)) for x, y in zip(p, q)) if len(a) == len(b) else float('inf')
+print(f"case directory vs foamToVTK .vtu (float32 points and alpha): {len(a)} vs {len(b)} droplets, max difference {d:.3g}")
+PY
 echo "| placed centre | r | extracted centre | r (volume-equivalent) | |dc|/h | dr/h |"
 echo "|---|---|---|---|---|---|"
 python3 - "$out/spheres.csv" <<PY
