@@ -9,6 +9,7 @@ cli_sources = files(
   'cli_render.c',
   'cli_compare.c',
   'cli_validate.c',
+  'cli_extract.c',
 )
 cli_deps = [dropref_dep, dependency('jansson')]
 

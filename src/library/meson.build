@@ -9,7 +9,7 @@ backends_lib = static_library('dropref_backends',
   dependencies : [model_dep, gl_dep])
 dropref_dep = declare_dependency(link_with : backends_lib,
   include_directories : inc,
-  dependencies : [model_dep, gl_dep, compare_dep])
+  dependencies : [model_dep, gl_dep, compare_dep, vof_dep])
 
 public_headers = files(
   '../../include/dropref/dr_atomic_file.h',
@@ -24,6 +24,7 @@ public_headers = files(
   '../../include/dropref/dr_tables.h',
   '../../include/dropref/dr_trace.h',
   '../../include/dropref/dr_types.h',
+  '../../include/dropref/dr_vof.h',
 )
 install_headers(public_headers, subdir : 'dropref')
 
@@ -34,14 +35,14 @@ version_script = custom_target('dropref_version_script',
   command : [python3, symbols_script, '--out', '@OUTPUT@', '@INPUT@'],
   depend_files : symbols_script)
 
-dropref_layers = [base_lib, optics_lib, scene_lib, io_lib, trace_lib, render_lib, model_lib,
+dropref_layers = [base_lib, optics_lib, vof_lib, scene_lib, io_lib, trace_lib, render_lib, model_lib,
                   compare_lib, gl_lib, backends_lib]
 dropref_lib = both_libraries('dropref',
   link_whole : dropref_layers,
   link_args : ['-Wl,--version-script=' + version_script.full_path()],
   link_depends : version_script,
   dependencies : [libm, threads_dep, dl_dep, embree, openexr_dep, jansson_dep, assimp_dep,
-                  epoxy_dep, egl_dep],
+                  epoxy_dep, egl_dep, zlib_dep],
   version : meson.project_version(),
   install : true)
 
@@ -54,6 +55,6 @@ pkg.generate(
   description : 'Reference renderer for liquid droplets drawn as spheres',
   version : meson.project_version(),
   libraries : ['-L${libdir}', '-ldropref'],
-  requires_private : ['jansson', 'assimp', 'epoxy', 'egl'],
+  requires_private : ['jansson', 'assimp', 'epoxy', 'egl', 'zlib'],
   libraries_private : ['-lOpenEXRCore', '-lembree3', '-ldl', '-lm', '-pthread'],
   filebase : 'dropref')
