@@ -152,6 +152,13 @@ typedef struct dr_scene_data {
      * mesh (doubles / floats / indices as little-endian bytes). */
     uint64_t hash;
     char hash_hex[17]; /* the same, 16 lower-case hex digits */
+    /* Frames (docs/scene.md "Frames"): has_frame and frame as loaded
+     * (dr_scene_load_desc); frame_dependent: some key of the scene depends
+     * on the frame (a pattern in a droplet path, a VoF time series, the
+     * splash's frame_time). */
+    int has_frame;
+    int64_t frame;
+    int frame_dependent;
 } dr_scene_data;
 
 typedef struct dr_scene dr_scene;
@@ -161,6 +168,11 @@ typedef struct dr_scene_load_desc {
     size_t max_droplets;      /* default DR_SCENE_DEFAULT_MAX_DROPLETS */
     size_t max_memory_bytes;  /* droplets + meshes; default DR_SCENE_DEFAULT_MAX_MEMORY */
     uint64_t max_pixel_layers; /* width * height * layers; default DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS */
+    /* Nonzero: load the scene for frame `frame` (0..DR_FRAME_MAX, dr_frames.h) of
+     * its time series (docs/scene.md "Frames"). Zero: a scene with a
+     * frame-dependent key is an error naming that key. */
+    int has_frame;
+    int64_t frame;
 } dr_scene_load_desc;
 
 #define DR_SCENE_DEFAULT_MAX_DROPLETS ((size_t)100000000)

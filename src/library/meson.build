@@ -16,6 +16,7 @@ public_headers = files(
   '../../include/dropref/dr_camera.h',
   '../../include/dropref/dr_compare.h',
   '../../include/dropref/dr_error.h',
+  '../../include/dropref/dr_frames.h',
   '../../include/dropref/dr_gl.h',
   '../../include/dropref/dr_image.h',
   '../../include/dropref/dr_optics.h',

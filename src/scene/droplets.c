@@ -91,11 +91,20 @@ static dr_status parse_file(sc_ctx *ctx, const json_t *v, const sc_path *path,
                            "\"format\": \"csv\" or \"f32\"",
                            rel);
     }
-    char *full = NULL;
-    if ((s = sc_resolve_file(ctx, &pf, rel, &full)))
+    /* "drops.%04d.f32": one file per frame (docs/scene.md "Frames"); the
+     * errors about that file name the frame. */
+    char *name = NULL, *full = NULL;
+    int pattern = 0;
+    if ((s = sc_frame_text(ctx, &pf, rel, &name, &pattern)))
         return s;
-    s = format == 0 ? sc_droplets_csv(ctx, &pf, full, out, count)
-                    : sc_droplets_f32(ctx, &pf, full, out, count);
+    sc_path where = pattern ? sc_path_frame(&pf, ctx->frame) : pf;
+    if ((s = sc_resolve_file(ctx, &where, name, &full))) {
+        free(name);
+        return s;
+    }
+    free(name);
+    s = format == 0 ? sc_droplets_csv(ctx, &where, full, out, count)
+                    : sc_droplets_f32(ctx, &where, full, out, count);
     free(full);
     return s;
 }

@@ -4,6 +4,7 @@
  * scene's memory budget; the droplets are checked and reserved like every
  * other source's. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,47 @@
 
 #include "dropref/dr_vof.h"
 #include "scene_internal.h"
+
+/* The time directory's name: a number, a string (a frame pattern
+ * allowed), or {"start": T0, "step": DT}, which is T0 + frame·DT written with
+ * 12 significant digits, so 0 + 3·0.1 finds the directory 0.3 (the reader
+ * matches names by numeric value). *framed: the name depends on the frame. */
+static dr_status vof_time(sc_ctx *ctx, const json_t *time, const sc_path *path, char *text,
+                          size_t size, int *framed)
+{
+    static const char *const keys[] = {"start", "step", NULL};
+    dr_status s;
+    *framed = 0;
+    if (json_is_number(time)) {
+        snprintf(text, size, "%.17g", json_number_value(time));
+        return DR_OK;
+    }
+    if (json_is_string(time)) {
+        char *name = NULL;
+        if ((s = sc_frame_text(ctx, path, json_string_value(time), &name, framed)))
+            return s;
+        snprintf(text, size, "%s", name);
+        free(name);
+        return DR_OK;
+    }
+    if (!json_is_object(time))
+        return sc_fail(ctx, DR_ERR_INVALID, path,
+                       "must be a number, a string or a time series {\"start\", \"step\"}");
+    double start = 0.0, step = 0.0;
+    sc_path pst = sc_path_key(path, "step");
+    if ((s = sc_check_keys(ctx, time, path, keys)) ||
+        (s = sc_number_member(ctx, time, path, "start", 1, &start, NULL)) ||
+        (s = sc_number_member(ctx, time, path, "step", 1, &step, NULL)) ||
+        (s = sc_check_gt(ctx, &pst, step, 0.0)) || (s = sc_frame_need(ctx, path)))
+        return s;
+    double t = start + (double)ctx->frame * step;
+    if (!isfinite(t))
+        return sc_fail(ctx, DR_ERR_INVALID, path, "the time of frame %lld is not finite",
+                       (long long)ctx->frame);
+    snprintf(text, size, "%.12g", t);
+    *framed = 1;
+    return DR_OK;
+}
 
 dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_droplet **out,
                           size_t *count)
@@ -43,26 +85,33 @@ dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
         sc_path pm = sc_path_key(path, "max_cells");
         return sc_fail(ctx, DR_ERR_INVALID, &pm, "applies to \"rule\": \"components\" only");
     }
-    /* "time": a number or a string naming the time directory. */
+    /* "time": a number, a string naming the time directory (a frame
+     * pattern allowed), or a time series {"start", "step"} (frames.c). */
     char time_text[64] = "";
+    int framed = 0;
     if (time) {
         sc_path ptm = sc_path_key(path, "time");
-        if (json_is_string(time))
-            snprintf(time_text, sizeof time_text, "%s", json_string_value(time));
-        else if (json_is_number(time))
-            snprintf(time_text, sizeof time_text, "%.17g", json_number_value(time));
-        else
-            return sc_fail(ctx, DR_ERR_INVALID, &ptm, "must be a number or a string");
+        if ((s = vof_time(ctx, time, &ptm, time_text, sizeof time_text, &framed)))
+            return s;
     }
     sc_path pv = sc_path_key(path, "vof");
-    size_t need = strlen(rel) + (ctx->base_dir ? strlen(ctx->base_dir) : 0) + 2;
+    char *name = NULL;
+    int pattern = 0;
+    if ((s = sc_frame_text(ctx, &pv, rel, &name, &pattern)))
+        return s;
+    if (pattern || framed)
+        pv = sc_path_frame(&pv, ctx->frame);
+    size_t need = strlen(name) + (ctx->base_dir ? strlen(ctx->base_dir) : 0) + 2;
     char *full = malloc(need);
-    if (!full)
+    if (!full) {
+        free(name);
         return sc_fail(ctx, DR_ERR_NOMEM, &pv, "out of memory");
-    if (rel[0] == '/' || !ctx->base_dir || !ctx->base_dir[0])
-        snprintf(full, need, "%s", rel);
+    }
+    if (name[0] == '/' || !ctx->base_dir || !ctx->base_dir[0])
+        snprintf(full, need, "%s", name);
     else
-        snprintf(full, need, "%s/%s", ctx->base_dir, rel);
+        snprintf(full, need, "%s/%s", ctx->base_dir, name);
+    free(name);
     struct stat st;
     if (stat(full, &st) != 0) {
         s = sc_fail(ctx, DR_ERR_IO, &pv, "cannot open \"%s\": %s", full, strerror(errno));

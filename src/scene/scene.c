@@ -3,6 +3,8 @@
  * section, then fill dr_scene_data and the hash. */
 #include "scene_internal.h"
 
+#include "dropref/dr_frames.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -150,6 +152,14 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
                                                            : DR_SCENE_DEFAULT_MAX_MEMORY;
     ctx.max_pixel_layers = desc && desc->max_pixel_layers ? desc->max_pixel_layers
                                                            : DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS;
+    if (desc && desc->has_frame) {
+        if (desc->frame < 0 || desc->frame > DR_FRAME_MAX)
+            return dr_error_set(err, DR_ERR_INVALID,
+                                "%s: dr_scene_load_desc.frame must be in [0, %lld] (got %lld)", name,
+                                (long long)DR_FRAME_MAX, (long long)desc->frame);
+        ctx.has_frame = 1;
+        ctx.frame = desc->frame;
+    }
 
     json_error_t jerr;
     json_t *root = json_loadb(text, len, JSON_REJECT_DUPLICATES, &jerr);
@@ -169,6 +179,9 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
     }
     sc->data.name = sc->name;
     sc->data.base_dir = sc->base_dir;
+    sc->data.has_frame = ctx.has_frame;
+    sc->data.frame = ctx.frame;
+    sc->data.frame_dependent = ctx.frame_uses > 0;
     droplet_bounds(&sc->data);
     sc->data.hash = hash_scene(text, len, sc);
     snprintf(sc->data.hash_hex, sizeof sc->data.hash_hex, "%016llx",

@@ -15,6 +15,9 @@ typedef struct sc_ctx {
     size_t max_memory_bytes;
     uint64_t max_pixel_layers;
     size_t memory_used; /* droplets + meshes allocated so far */
+    int has_frame;      /* loaded for a frame (dr_scene_load_desc.has_frame) */
+    int64_t frame;      /* that frame; 0 without one */
+    size_t frame_uses;  /* keys that depended on it (frames.c) */
 } sc_ctx;
 
 /* A JSON path such as "$.objects[2].albedo", built as the parser descends. */
@@ -146,6 +149,20 @@ dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
 dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out);
 /* A droplet is finite with radius > 0. */
 int sc_droplet_valid(const dr_droplet *d);
+
+/* --- frames (frames.c, docs/scene.md "Frames") ----------------------------- */
+
+/* A key's text that may be a frame pattern (dr_frames.h): *out (malloc'ed)
+ * is the text with the frame put in. A bad pattern, or a pattern in a scene
+ * loaded without a frame, is an error naming path. *is_pattern (may be
+ * NULL) tells whether it was one. */
+dr_status sc_frame_text(sc_ctx *ctx, const sc_path *path, const char *text, char **out,
+                        int *is_pattern);
+/* A frame-dependent key that is not a pattern (the splash's "frame_time", a
+ * VoF time series): an error naming path without a frame. */
+dr_status sc_frame_need(sc_ctx *ctx, const sc_path *path);
+/* path followed by " (frame N)", for the errors of what a pattern named. */
+sc_path sc_path_frame(const sc_path *path, int64_t frame);
 
 /* --- hashing --------------------------------------------------------------- */
 

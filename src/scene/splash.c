@@ -18,6 +18,7 @@ typedef struct splash_params {
     double speed, speed_jitter;
     double radius_median, radius_sigma, radius_min, radius_max;
     double time_min, time_max;
+    double time_offset; /* frame · frame_time: how far the clock has run */
     int has_floor;
     double floor_y;
 } splash_params;
@@ -76,7 +77,8 @@ static void make_droplet(const splash_params *p, dr_vec3 u_axis, dr_vec3 v_axis,
                cos(2.0 * pi * uniform(seed, i, STREAM_RADIUS_U2));
     double r = p->radius_median * exp(p->radius_sigma * z);
     r = fmin(fmax(r, p->radius_min), p->radius_max);
-    double t = p->time_min + (p->time_max - p->time_min) * uniform(seed, i, STREAM_TIME);
+    double t = p->time_min + (p->time_max - p->time_min) * uniform(seed, i, STREAM_TIME) +
+               p->time_offset;
     d->center.x = start.x + speed * dir.x * t + 0.5 * p->gravity.x * t * t;
     d->center.y = start.y + speed * dir.y * t + 0.5 * p->gravity.y * t * t;
     d->center.z = start.z + speed * dir.z * t + 0.5 * p->gravity.z * t * t;
@@ -121,7 +123,7 @@ static dr_status parse_params(sc_ctx *ctx, const json_t *v, const sc_path *path,
     static const char *const keys[] = {"generator", "seed", "count", "source", "source_extent",
                                        "direction", "spread_degrees", "speed", "speed_jitter",
                                        "radius", "time_min", "time_max", "gravity", "floor",
-                                       NULL};
+                                       "frame_time", NULL};
     static const char *const generators[] = {"splash", NULL};
     int gen = 0;
     dr_status s = sc_check_keys(ctx, v, path, keys);
@@ -170,6 +172,18 @@ static dr_status parse_params(sc_ctx *ctx, const json_t *v, const sc_path *path,
         (s = sc_check_ge(ctx, &pt0, p->time_min, 0.0)) ||
         (s = sc_check_ge(ctx, &pt1, p->time_max, p->time_min)))
         return s;
+    /* "frame_time": the clock of an animation (docs/scene.md "Frames"):
+     * frame f sees every droplet f·frame_time later on its path. */
+    double frame_time = 0.0;
+    int has_frame_time = 0;
+    sc_path pft = sc_path_key(path, "frame_time");
+    if ((s = sc_number_member(ctx, v, path, "frame_time", 0, &frame_time, &has_frame_time)))
+        return s;
+    if (has_frame_time) {
+        if ((s = sc_check_gt(ctx, &pft, frame_time, 0.0)) || (s = sc_frame_need(ctx, &pft)))
+            return s;
+        p->time_offset = (double)ctx->frame * frame_time;
+    }
     if ((unsigned long long)count > SIZE_MAX) {
         sc_path pc = sc_path_key(path, "count");
         return sc_fail(ctx, DR_ERR_NOMEM, &pc, "%lld droplets cannot be addressed", count);

@@ -6,3 +6,10 @@ foreach name : ['camera', 'parse', 'mesh', 'droplets', 'demo']
     dependencies : [scene_dep, libm])
   test('scene_' + name, exe, suite : 'scene', timeout : 60)
 endforeach
+
+# Time series (docs/scene.md "Frames"); writes its VoF inputs with the vof
+# tests' own writers.
+test_scene_frames = executable('test_scene_frames', 'test_frames.c',
+  include_directories : [inc, test_inc],
+  dependencies : [scene_dep, dependency('zlib'), libm])
+test('scene_frames', test_scene_frames, suite : 'scene', timeout : 60)

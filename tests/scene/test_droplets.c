@@ -215,7 +215,7 @@ static void check_limits(void)
     const char *json = "{\"generator\": \"splash\", \"count\": 1000000, \"source\": [0, 0, 0],"
                        " \"direction\": [0, 1, 0], \"speed\": 1, \"time_max\": 0.1,"
                        " \"radius\": {\"median\": 0.001}}";
-    dr_scene_load_desc small_memory = {0, 16000000, 0};
+    dr_scene_load_desc small_memory = {.max_memory_bytes = 16000000};
     dr_scene *sc = NULL;
     dr_error err;
     dr_status s = load_droplets(".", json, &small_memory, &sc, &err);
@@ -224,7 +224,7 @@ static void check_limits(void)
                  strstr(err.message, "$.droplets.count: 1000000 droplets need 32000000 bytes") &&
                  strstr(err.message, "max_memory_bytes"),
              "memory limit not enforced: %s", err.message);
-    dr_scene_load_desc few = {999999, 0, 0};
+    dr_scene_load_desc few = {.max_droplets = 999999};
     s = load_droplets(".", json, &few, &sc, &err);
     printf("max_droplets 999999: %s\n", err.message);
     th_check(s == DR_ERR_NOMEM && sc == NULL && strstr(err.message, "exceed the limit of 999999"),

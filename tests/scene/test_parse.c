@@ -305,7 +305,7 @@ static void check_bad_cases(tu_dir *dir)
                  c->objects ? c->objects : F_OBJECTS, c->droplets ? c->droplets : F_DROPLETS,
                  c->extra ? c->extra : "");
         tu_write_text(dir, "scene.json", text);
-        dr_scene_load_desc desc = {0, c->max_memory, 0};
+        dr_scene_load_desc desc = {.max_memory_bytes = c->max_memory};
         dr_scene *sc = NULL;
         dr_error err;
         dr_error_clear(&err);
