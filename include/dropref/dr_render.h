@@ -62,11 +62,46 @@ typedef enum dr_render_silhouette {
 /* The options only the GL backend has (dr_gl.h). */
 typedef struct dr_gl_options dr_gl_options;
 
+/* Tiles: a render spread over processes renders only the tiles a source
+ * hands it. A tile is a band of whole rows [first, first + count). A pixel's
+ * value depends only on the scene, its coordinates, the sample index and
+ * the seed (docs/model.md §11), never on the tile, process or thread that
+ * computes it, so the tiles of several processes put together are the
+ * single-process image bit for bit. The MPI layer (src/mpi/) is the source
+ * `mpirun dropref render` uses; docs/scale.md describes it. Only the
+ * backends that render rows on the CPU take a source (the model); the GL
+ * backend refuses one with DR_ERR_UNSUPPORTED.
+ *
+ * The render asks for a tile whenever it holds fewer than two that its
+ * workers have not finished, so the next one is at hand when a worker ends
+ * one. Every call comes from the thread that called dr_render, never from a
+ * worker, one at a time; a status other than DR_OK (with err filled) stops
+ * the render, which fails with it. With a source the render calls no
+ * progress callback: the source knows the whole. */
+typedef enum dr_tile_answer {
+    DR_TILE_END = 0,  /* no more tiles: the render ends when those in hand are done */
+    DR_TILE_NEXT = 1, /* render rows [*first, *first + *count) */
+    DR_TILE_WAIT = 2  /* none yet: the render asks again about a millisecond later */
+} dr_tile_answer;
+
+typedef struct dr_tile_source {
+    dr_status (*next)(void *user, dr_tile_answer *answer, uint32_t *first, uint32_t *count,
+                      dr_error *err);
+    /* Every row of the tile is rendered: its pixels in the result are final.
+     * May be NULL. */
+    dr_status (*done)(void *user, uint32_t first, uint32_t count, dr_error *err);
+    /* Called about every millisecond while the render runs, for the source's
+     * own work (rank 0 answers the other ranks here). May be NULL. */
+    dr_status (*poll)(void *user, dr_error *err);
+    void *user;
+} dr_tile_source;
+
 /* Zero fields mean "the scene's value" or the default named. */
 typedef struct dr_render_desc {
     const dr_scene *scene;         /* required; must outlive the call */
     dr_backend backend;            /* default: the model */
-    int threads;                   /* model: 0 = every online core, at most 256;
+    int threads;                   /* model: 0 = every core this process may run
+                                      on (its CPU affinity), at most 256;
                                       the GL backend renders on the GPU and
                                       ignores it */
     uint32_t spp;                  /* 0: the scene's */
@@ -82,6 +117,9 @@ typedef struct dr_render_desc {
     void (*progress)(void *user, double fraction);
     void *progress_user;
     const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
+    /* NULL: every row, in this process. Else only the tiles it hands out
+     * are rendered; the other pixels of the result stay zero. */
+    const dr_tile_source *tiles;
 } dr_render_desc;
 
 typedef struct dr_render_result dr_render_result;
@@ -115,8 +153,9 @@ const float *dr_render_result_channel(const dr_render_result *result, const char
 void dr_render_result_stats(const dr_render_result *result, dr_render_stats *stats);
 
 /* Writes every channel and the metadata (scene hash, spp, seed, version,
- * effects, silhouette, layers) to an OpenEXR file, through a temporary file
- * renamed on success. half: store 16-bit half floats. */
+ * effects, silhouette, layers; the frame of a time series) to an OpenEXR
+ * file, through a temporary file renamed on success. half: store 16-bit
+ * half floats. */
 dr_status dr_render_write_exr(const dr_render_result *result, const char *path, int half,
                               dr_error *err);
 

@@ -1,8 +1,11 @@
 /* render_plan.c — the one render set-up: a dr_render_desc's defaults filled
  * in one place, then every decision the backends share made once. */
+/* sched_getaffinity and CPU_COUNT are GNU extensions. */
+#define _GNU_SOURCE
 #include "render_plan.h"
 
 #include <math.h>
+#include <sched.h>
 #include <unistd.h>
 
 /* What each backend can draw (docs/model.md §3, §12): the model both
@@ -14,8 +17,21 @@ static const struct {
     [DR_BACKEND_GL] = {0, 1},
 };
 
+/* The backends whose pixels are rendered by render_rows_run, so a tile
+ * source (dr_tile_source) reaches them: the CPU backends. */
+static const int renders_rows[DR_BACKEND_COUNT] = {
+    [DR_BACKEND_MODEL] = 1,
+    [DR_BACKEND_GL] = 0,
+};
+
+/* The cores this process may run on: fewer than the machine has under
+ * taskset, a container's CPU set or mpirun's binding of one rank per core,
+ * where more threads would only take turns. */
 static int online_cores(void)
 {
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+        return CPU_COUNT(&set);
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     return n > 0 ? (int)n : 1;
 }
@@ -81,6 +97,13 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
         return dr_error_set(err, DR_ERR_INVALID, "render: unknown silhouette %d",
                             (int)desc->silhouette);
     const dr_scene_data *s = dr_scene_get(desc->scene);
+    if (desc->tiles && !renders_rows[desc->backend])
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: the %s backend renders the whole image at once; tiles spread over "
+                            "processes are for the CPU backends",
+                            s->name, dr_backend_name(desc->backend));
+    if (desc->tiles && !desc->tiles->next)
+        return dr_error_set(err, DR_ERR_INVALID, "render: the tile source has no next()");
     dr_render_desc d = with_defaults(desc, s);
 
     render_plan p = {0};
@@ -109,6 +132,7 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.threads = d.threads;
     p.progress = d.progress;
     p.progress_user = d.progress_user;
+    p.tiles = d.tiles;
     *out = p;
     return DR_OK;
 }

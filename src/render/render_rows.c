@@ -1,6 +1,7 @@
 /* render_rows.c — image rows on worker threads, handed out by an atomic
  * counter; progress from the calling thread. */
 #include "render_rows.h"
+#include "render_tiles.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
@@ -30,6 +31,8 @@ static void *rows_worker(void *arg)
 dr_status render_rows_run(const render_plan *plan, uint32_t height, render_row_fn row,
                           void *user, dr_error *err)
 {
+    if (plan->tiles)
+        return render_tiles_run(plan, height, row, user, err);
     rows_job job;
     job.row = row;
     job.user = user;

@@ -120,6 +120,10 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
     snprintf(buf, sizeof buf, "%d", plan->layers);
     ok = ok && add_attr(r, "dropref:layers", buf);
     ok = ok && add_attr(r, "dropref:scene", s->name);
+    if (s->has_frame) { /* a frame of a time series (docs/scene.md "Frames") */
+        snprintf(buf, sizeof buf, "%lld", (long long)s->frame);
+        ok = ok && add_attr(r, "dropref:frame", buf);
+    }
     return ok;
 }
 

@@ -1,6 +1,6 @@
 # Tests of the model integrator: analytic pixels, coverage, effect switches,
-# determinism, the golden images.
-foreach name : ['analytic', 'effects', 'golden']
+# determinism, the golden images, tiles (dr_tile_source).
+foreach name : ['analytic', 'effects', 'golden', 'tiles']
   src = 'test_render_' + name + '.c'
   if fs.exists(src)
     exe = executable('test_render_' + name, src,

@@ -31,6 +31,9 @@ typedef struct render_plan {
     dr_camera_rays rays;       /* the camera's ray set-up, done once */
     void (*progress)(void *user, double fraction);
     void *progress_user;
+    /* NULL: every row; else render_rows_run renders the tiles it hands out
+     * (dr_tile_source, render_tiles.c). */
+    const dr_tile_source *tiles;
 } render_plan;
 
 /* The plan of one render. Fails (DR_ERR_INVALID, DR_ERR_UNSUPPORTED) on a

@@ -4,7 +4,8 @@
  * order (beauty R G B A; variance.R/G/B when spp > 1; <term>.R/G/B for each
  * row of DR_TERM_TABLE; depth.Z; normal.X/Y/Z; id.id; layers.count) and the
  * same metadata (effects, scene hash, spp, seed, version, backend,
- * silhouette, hemisphere pole, layers, scene), both decided here from the
+ * silhouette, hemisphere pole, layers, scene; frame for a frame of a time
+ * series, docs/scene.md "Frames"), both decided here from the
  * plan; a backend may add attributes of its own after those.
  */
 #ifndef DROPREF_RENDER_RESULT_H

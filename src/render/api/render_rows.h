@@ -3,7 +3,7 @@
  * Rows are handed out by an atomic counter, and a row's pixels depend only
  * on the scene and their coordinates, so any number of threads gives the
  * same bits. The calling thread reports progress (about ten times a second)
- * while the workers run.
+ * while the workers run; with a tile source it serves the source instead.
  */
 #ifndef DROPREF_RENDER_ROWS_H
 #define DROPREF_RENDER_ROWS_H
@@ -16,8 +16,10 @@
 /* Renders one row j of the image; `user` is render_rows_run's. */
 typedef void (*render_row_fn)(void *user, uint32_t j);
 
-/* Runs row(user, j) for every j in [0, height) on plan->threads threads.
- * Fails only when no thread can be started. */
+/* Runs row(user, j) for every j in [0, height) on plan->threads threads;
+ * with a tile source (plan->tiles, dr_tile_source) only for the rows of the
+ * tiles it hands out (render_tiles.c). Fails when no thread can be started,
+ * or with the source's failure or a tile outside the image. */
 dr_status render_rows_run(const render_plan *plan, uint32_t height, render_row_fn row,
                           void *user, dr_error *err);
 
