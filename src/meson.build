@@ -12,6 +12,7 @@
 #   gl     — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
 #   library — dr_render's backend table; libdropref (shared, static), its
 #            headers and dropref.pc
+#   mpi    — one render's tiles over MPI ranks (only with -Dmpi=enabled)
 #   cli    — the dropref command
 subdir('base')
 subdir('optics')
@@ -24,4 +25,5 @@ subdir('model')
 subdir('compare')
 subdir('gl')
 subdir('library')
+subdir('mpi')
 subdir('cli')

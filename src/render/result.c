@@ -159,6 +159,11 @@ dr_status render_result_add_attr(dr_render_result *r, const char *name, const ch
                         name);
 }
 
+float *render_result_channel_data(dr_render_result *r, size_t index)
+{
+    return index < r->channel_count ? r->data[index] : NULL;
+}
+
 void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)
 {
     size_t image_bytes = r->stats.image_bytes;

@@ -31,6 +31,11 @@ dr_status render_result_create(const render_plan *plan, dr_render_result **out,
 dr_status render_result_add_attr(dr_render_result *result, const char *name, const char *value,
                                  dr_error *err);
 
+/* Channel `index`'s floats, writable (NULL when out of range): for the
+ * layers that put a result together from tiles rendered elsewhere (the MPI
+ * gather, src/mpi/). */
+float *render_result_channel_data(dr_render_result *result, size_t index);
+
 /* What the render cost; image_bytes is filled in by the result itself. */
 void render_result_set_stats(dr_render_result *result, const dr_render_stats *stats);
 
