@@ -10,3 +10,6 @@ subdir('gl')
 subdir('compare')
 subdir('vof')
 subdir('install')
+if mpi_dep.found()
+  subdir('mpi')
+endif

@@ -9,6 +9,8 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "cli_dist.h"
+#include "cli_frames.h"
 #include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
@@ -40,6 +42,18 @@ static const cli_option render_options[] = {
     {"--droplets", CLI_OPTION_VALUE, "N", "demo only: droplet count (default 200000)"},
     {"--width", CLI_OPTION_VALUE, "W", "demo only: image width (default 1280)"},
     {"--height", CLI_OPTION_VALUE, "H", "demo only: image height (default 720)"},
+    {"--frames", CLI_OPTION_VALUE, "A:B", "render frames A to B (both included) of a time series\n"
+                                         "(docs/scene.md \"Frames\"); -o and --preview then\n"
+                                         "need a frame pattern: out.%04d.exr"},
+    {"--frame-index-from-env", CLI_OPTION_VALUE, "VAR",
+     "render the one frame whose index is in the environment\n"
+     "variable VAR (a job array: SLURM_ARRAY_TASK_ID); with\n"
+     "--frames it must lie in A:B"},
+    {"--mpi", CLI_OPTION_FLAG, NULL, "spread the render over MPI ranks even when no MPI\n"
+                                     "launcher is seen (builds with -Dmpi=enabled;\n"
+                                     "docs/scale.md)"},
+    {"--tile-rows", CLI_OPTION_VALUE, "N", "over MPI ranks: rows per tile (default: about 16\n"
+                                           "tiles per rank)"},
 };
 
 void cli_render_print_overview(FILE *out)
@@ -47,7 +61,9 @@ void cli_render_print_overview(FILE *out)
     fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
           "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
           "                 [--backend model|gl] [--no-cull] [--no-cascade] [--exact-normal]\n"
-          "             dropref render --demo -o OUT.exr [...]\n",
+          "             dropref render --demo -o OUT.exr [...]\n"
+          "             dropref render SCENE.json --frames A:B -o OUT.%04d.exr [...]\n"
+          "             mpirun -np N dropref render SCENE.json -o OUT.exr [...]\n",
           out);
 }
 
@@ -65,6 +81,12 @@ static void print_render_help(FILE *out)
           "depth.Z; normal.*; id.id; layers.count. Files are written to a temporary name and\n"
           "renamed, so an interrupted run leaves no half image. A progress bar\n"
           "shows on a terminal; a summary is printed at the end.\n"
+          "\n"
+          "A time series (docs/scene.md \"Frames\") renders one image per frame:\n"
+          "--frames A:B, or --frame-index-from-env VAR for one frame of a job\n"
+          "array. Under mpirun (a build with -Dmpi=enabled) every rank loads\n"
+          "the scene, renders the tiles rank 0 hands out, and rank 0 writes the\n"
+          "image, bit for bit the single-process one (docs/scale.md).\n"
           "\nOptions:\n",
           out);
     cli_args_print_help(out, render_options, COUNT(render_options));
@@ -102,10 +124,14 @@ static int parse_u64(const char *text, uint64_t *out)
     return 1;
 }
 
-static void print_summary(const dr_render_result *r, const char *out_path)
+/* wall >= 0: the render's wall time over MPI ranks, which replaces rank
+ * 0's own (the rays are the whole image's either way). */
+static void print_summary(const dr_render_result *r, const char *out_path, double wall)
 {
     dr_render_stats st;
     dr_render_result_stats(r, &st);
+    if (wall >= 0.0)
+        st.seconds = wall;
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     printf("wrote %s: %dx%d, %u spp, %d threads\n", out_path, dr_render_result_width(r),
@@ -153,11 +179,16 @@ static void rewrite_short_output(int argc, char **argv)
             argv[i] = long_name;
 }
 
-static dr_status load_scene(const cli_args *args, const char *scene_path, dr_scene **scene,
-                            dr_error *err)
+/* frame >= 0: the scene's frame of a time series (docs/scene.md "Frames"). */
+static dr_status load_scene(const cli_args *args, const char *scene_path, int64_t frame,
+                            dr_scene **scene, dr_error *err)
 {
-    if (!cli_args_given(args, "--demo"))
-        return dr_scene_load(scene_path, NULL, scene, err);
+    if (!cli_args_given(args, "--demo")) {
+        dr_scene_load_desc load = {0};
+        load.has_frame = frame >= 0;
+        load.frame = frame >= 0 ? frame : 0;
+        return dr_scene_load(scene_path, &load, scene, err);
+    }
     dr_scene_demo_desc demo = {0};
     int value;
     if (cli_args_given(args, "--droplets")) {
@@ -207,6 +238,89 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
         desc->silhouette = value == 0 ? DR_RENDER_SILHOUETTE_EXACT : DR_RENDER_SILHOUETTE_HEMISPHERE;
     }
     return DR_OK;
+}
+
+/* What every frame of one `dropref render` shares. */
+typedef struct render_run {
+    const cli_args *args;
+    const char *scene_path;
+    const char *out_pattern, *preview_pattern; /* frame patterns when frames */
+    double exposure;
+    int frames;
+    dr_render_desc desc; /* everything but the scene */
+    dr_gl_options gl;
+    dr_gl_stats gl_stats;
+    cli_dist *dist;
+    uint32_t tile_rows;
+} render_run;
+
+/* The outputs of one render: written on rank 0 (or here), then every rank
+ * agrees on the outcome. */
+static dr_status write_outputs(render_run *run, const dr_render_result *result, int64_t frame,
+                               char **out_path, dr_error *err)
+{
+    dr_status st = DR_OK;
+    char *preview = NULL;
+    if (run->frames) {
+        st = cli_frames_output(run->out_pattern, frame, out_path, err);
+        if (st == DR_OK && run->preview_pattern)
+            st = cli_frames_output(run->preview_pattern, frame, &preview, err);
+    } else if (!(*out_path = strdup(run->out_pattern)) ||
+               (run->preview_pattern && !(preview = strdup(run->preview_pattern)))) {
+        st = dr_error_set(err, DR_ERR_NOMEM, "out of memory");
+    }
+    if (st == DR_OK)
+        st = dr_render_write_exr(result, *out_path, cli_args_given(run->args, "--half"), err);
+    if (st == DR_OK && preview)
+        st = dr_render_write_preview(result, preview, run->exposure, err);
+    free(preview);
+    return st;
+}
+
+/* One image: frame >= 0 is a frame of a time series, -1 a plain scene. */
+static int render_frame(render_run *run, int64_t frame)
+{
+    int root = cli_dist_is_root(run->dist);
+    int demo = cli_args_given(run->args, "--demo");
+    dr_error err;
+    dr_error_clear(&err);
+    dr_scene *scene = NULL;
+    dr_status st = load_scene(run->args, run->scene_path, frame, &scene, &err);
+    if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
+        return usage_error(err.message); /* the same on every rank */
+    if (st == DR_OK && frame >= 0 && !dr_scene_get(scene)->frame_dependent)
+        st = dr_error_set(&err, DR_ERR_INVALID,
+                          "%s: no key of the scene depends on the frame (docs/scene.md \"Frames\"): "
+                          "every frame would be the same image",
+                          run->scene_path);
+    st = cli_dist_agree(run->dist, st, &err);
+    dr_render_result *result = NULL;
+    char *out_path = NULL;
+    if (st == DR_OK) {
+        run->desc.scene = scene;
+        void (*progress)(void *, double) = root && isatty(STDERR_FILENO) ? progress_bar : NULL;
+        st = cli_dist_render(run->dist, &run->desc, run->tile_rows, progress, &result, &err);
+        if (st == DR_OK && root)
+            st = write_outputs(run, result, frame, &out_path, &err);
+        st = cli_dist_agree(run->dist, st, &err);
+    }
+    if (st == DR_OK && root && run->desc.gl) {
+        printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
+               dr_render_result_height(result),
+               run->gl_stats.passes > 1 ? run->gl_stats.passes - 1 : 1);
+        print_gl_summary(&run->gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
+    } else if (st == DR_OK && root) {
+        print_summary(result, out_path, cli_dist_wall_seconds(run->dist));
+        cli_dist_print_summary(run->dist, stdout);
+    } else if (st != DR_OK && root && frame >= 0) {
+        fprintf(stderr, "dropref render: frame %lld: %s\n", (long long)frame, err.message);
+    } else if (st != DR_OK && root) {
+        fprintf(stderr, "dropref render: %s\n", err.message);
+    }
+    free(out_path);
+    dr_render_result_destroy(result);
+    dr_scene_destroy(scene);
+    return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
 }
 
 int cli_render_run(int argc, char **argv)
@@ -282,42 +396,61 @@ int cli_render_run(int argc, char **argv)
         return usage_error("--silhouette exact applies to --backend model only (the GL path draws "
                            "tessellated hemispheres)");
 
-    dr_scene *scene = NULL;
-    dr_status st = load_scene(&args, scene_path, &scene, &err);
-    if (st != DR_OK) {
-        if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
-            return usage_error(err.message);
+    cli_frames frames;
+    if (cli_frames_read(&args, &frames, &err) != DR_OK)
+        return usage_error(err.message);
+    if (frames.active && demo)
+        return usage_error("--frames and --frame-index-from-env need a SCENE.json whose droplets "
+                           "change with the frame (docs/scene.md \"Frames\"); the demo has none");
+    if (frames.active && (cli_frames_check_output("-o", out_path, &err) != DR_OK ||
+                          (preview && cli_frames_check_output("--preview", preview, &err) != DR_OK)))
+        return usage_error(err.message);
+    int tile_rows = 0;
+    if (cli_args_given(&args, "--tile-rows") &&
+        cli_args_int(&args, "--tile-rows", 1, 65536, &tile_rows, &err) != DR_OK)
+        return usage_error(err.message);
+
+    render_run run;
+    memset(&run, 0, sizeof run);
+    run.args = &args;
+    run.scene_path = scene_path;
+    run.out_pattern = out_path;
+    run.preview_pattern = preview;
+    run.exposure = exposure;
+    run.frames = frames.active;
+    run.desc = desc;
+    run.desc.backend = (dr_backend)backend;
+    run.gl.no_cull = cli_args_given(&args, "--no-cull");
+    run.gl.no_cascade = cli_args_given(&args, "--no-cascade");
+    run.gl.exact_normal = cli_args_given(&args, "--exact-normal");
+    run.gl.stats = &run.gl_stats;
+    if (use_gl)
+        run.desc.gl = &run.gl;
+    run.tile_rows = (uint32_t)tile_rows;
+    if (cli_dist_start(cli_args_given(&args, "--mpi"), &run.dist, &err) != DR_OK) {
         fprintf(stderr, "dropref render: %s\n", err.message);
+        cli_dist_finish(run.dist);
         return CLI_EXIT_FAILURE;
     }
-    desc.scene = scene;
-    desc.backend = (dr_backend)backend;
-    if (isatty(STDERR_FILENO))
-        desc.progress = progress_bar;
-    dr_render_result *result = NULL;
-    dr_gl_stats gl_stats;
-    dr_gl_options gl = {0};
-    gl.no_cull = cli_args_given(&args, "--no-cull");
-    gl.no_cascade = cli_args_given(&args, "--no-cascade");
-    gl.exact_normal = cli_args_given(&args, "--exact-normal");
-    gl.stats = &gl_stats;
-    if (use_gl)
-        desc.gl = &gl;
-    st = dr_render(&desc, &result, &err);
-    if (st == DR_OK)
-        st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
-    if (st == DR_OK && preview)
-        st = dr_render_write_preview(result, preview, exposure, &err);
-    if (st == DR_OK && use_gl) {
-        printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
-               dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1);
-        print_gl_summary(&gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
-    } else if (st == DR_OK) {
-        print_summary(result, out_path);
+    if (tile_rows && !cli_dist_active(run.dist)) {
+        cli_dist_finish(run.dist);
+        return usage_error("--tile-rows applies to a render over MPI ranks (mpirun, or --mpi)");
     }
-    else
-        fprintf(stderr, "dropref render: %s\n", err.message);
-    dr_render_result_destroy(result);
-    dr_scene_destroy(scene);
-    return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    int code = CLI_EXIT_OK;
+    int64_t frame = frames.active ? frames.first : -1;
+    for (;; frame++) {
+        code = render_frame(&run, frame);
+        if (code != CLI_EXIT_OK || !frames.active || frame == frames.last)
+            break;
+    }
+    if (frames.active && frames.last > frames.first && cli_dist_is_root(run.dist)) {
+        if (code == CLI_EXIT_OK)
+            printf("frames %lld..%lld: %lld images written\n", (long long)frames.first,
+                   (long long)frames.last, (long long)(frames.last - frames.first + 1));
+        else if (frame > frames.first)
+            fprintf(stderr, "dropref render: stopped at frame %lld; frames %lld..%lld were "
+                    "written\n", (long long)frame, (long long)frames.first, (long long)frame - 1);
+    }
+    cli_dist_finish(run.dist);
+    return code;
 }

@@ -10,8 +10,17 @@ cli_sources = files(
   'cli_compare.c',
   'cli_validate.c',
   'cli_extract.c',
+  'cli_frames.c',
 )
 cli_deps = [dropref_dep, dependency('jansson')]
+# `dropref render` over MPI ranks (cli_dist.h): the MPI layer when it is
+# built, else a stand-in that refuses a launch of several processes.
+if mpi_dep.found()
+  cli_sources += files('cli_dist_mpi.c')
+  cli_deps += dropref_mpi_dep
+else
+  cli_sources += files('cli_dist_local.c')
+endif
 
 dropref_exe = executable('dropref',
   cli_sources,

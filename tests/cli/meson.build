@@ -13,3 +13,10 @@ test('cli_render', test_cli_render,
   args : [dropref_exe, meson.project_source_root()],
   suite : 'cli', timeout : 60,
   workdir : meson.current_build_dir())
+
+test_cli_frames = executable('test_cli_frames', 'test_cli_frames.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('cli_frames', test_cli_frames,
+  args : [dropref_exe, mpi_dep.found() ? 'mpi' : 'no-mpi'],
+  suite : 'cli', timeout : 60)
