@@ -4,3 +4,6 @@ subdir('optics')
 subdir('trace')
 subdir('gl')
 subdir('vof')
+if mpi_dep.found()
+  subdir('scale')
+endif

@@ -99,9 +99,9 @@ void cli_dist_print_summary(const cli_dist *d, FILE *out)
             s->ranks, s->tiles, s->tile_rows, s->tiles_seconds, s->gather_seconds,
             (double)s->gather_bytes / (1 << 20));
     for (int r = 0; s->per_rank && r < s->ranks; r++)
-        fprintf(out, "    rank %d on %s: %u tiles, %u rows, render %.3f s\n", r,
+        fprintf(out, "    rank %d on %s: %u tiles, %u rows, render %.3f s (set-up %.3f s)\n", r,
                 s->per_rank[r].host, s->per_rank[r].tiles, s->per_rank[r].rows,
-                s->per_rank[r].render_seconds);
+                s->per_rank[r].render_seconds, s->per_rank[r].setup_seconds);
 }
 
 double cli_dist_wall_seconds(const cli_dist *d)

@@ -18,8 +18,8 @@ enum {
 
 /* Waits for `req` to complete. OpenMPI's blocking calls spin at full speed;
  * a rank that waits for another would take a core from the ranks still
- * rendering on the same node, so this polls with growing sleeps (a few
- * microseconds at first, at most a millisecond). */
+ * rendering on the same node, so this tests a few times, then polls with
+ * growing sleeps (a few microseconds at first, at most a millisecond). */
 void mt_wait(MPI_Request *req, MPI_Status *status);
 
 /* Seconds on a monotonic clock. */

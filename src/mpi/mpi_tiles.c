@@ -39,7 +39,7 @@ typedef struct mt_key {
 typedef struct mt_end_report {
     int32_t status;
     uint32_t tiles, rows, channels;
-    double render_seconds;
+    double render_seconds, setup_seconds;
     char host[64];
     char message[DR_ERROR_MESSAGE_SIZE];
 } mt_end_report;
@@ -62,6 +62,7 @@ typedef struct mt_ctx {
     int ended; /* other ranks that sent END */
     int failed_rank;
     double started, last_progress, last_done, own_last_done;
+    double first_ask; /* this rank's render asked for its first tile: its set-up is done */
     double *own_seconds;
     uint32_t *own_first, *own_count, own_done;
     /* the other ranks: the ASK in flight, and the tiles received in order */
@@ -262,6 +263,8 @@ static dr_status root_next(void *user, dr_tile_answer *answer, uint32_t *first, 
                            dr_error *err)
 {
     mt_ctx *c = user;
+    if (c->first_ask == 0.0)
+        c->first_ask = mt_now();
     dr_status st = serve(c, err);
     if (st != DR_OK)
         return st;
@@ -282,7 +285,7 @@ static dr_status root_done(void *user, uint32_t first, uint32_t count, dr_error 
     (void)err;
     mt_ctx *c = user;
     double t = mt_now();
-    double since = c->own_done ? c->own_last_done : c->started;
+    double since = c->own_done ? c->own_last_done : c->first_ask;
     if (c->own_seconds && c->own_done < c->tile_total) {
         c->own_seconds[c->own_done] = t - since;
         c->own_first[c->own_done] = first;
@@ -337,13 +340,15 @@ static size_t tiles_rows_of(const mt_ctx *c, int owner)
     return rows;
 }
 
+/* Rank 0 receives with MPI's own blocking wait: the gather comes after
+ * every rank has rendered, rank 0 is its bottleneck, and a sleeping wait
+ * would stretch each protocol step to a scheduler tick. The senders wait
+ * sleeping, so a node's idle senders leave its cores to rank 0. */
 static void recv_bytes(MPI_Comm comm, int from, unsigned char *buf, size_t bytes)
 {
     for (size_t at = 0; at < bytes; at += MT_CHUNK_BYTES) {
         size_t n = bytes - at < MT_CHUNK_BYTES ? bytes - at : MT_CHUNK_BYTES;
-        MPI_Request req;
-        MPI_Irecv(buf + at, (int)n, MPI_BYTE, from, MT_TAG_PIXELS, comm, &req);
-        mt_wait(&req, NULL);
+        MPI_Recv(buf + at, (int)n, MPI_BYTE, from, MT_TAG_PIXELS, comm, MPI_STATUS_IGNORE);
     }
 }
 
@@ -439,6 +444,8 @@ static dr_status worker_next(void *user, dr_tile_answer *answer, uint32_t *first
                              uint32_t *count, dr_error *err)
 {
     mt_ctx *c = user;
+    if (c->first_ask == 0.0)
+        c->first_ask = mt_now();
     if (c->end_seen) {
         *answer = DR_TILE_END;
         return DR_OK;
@@ -565,6 +572,8 @@ static void fill_stats(const mt_ctx *c, double tiles_s, double gather_s, size_t 
     if (stats->per_rank) {
         mpi_host_name(stats->per_rank[0].host, sizeof stats->per_rank[0].host);
         stats->per_rank[0].render_seconds = own_render_s;
+        stats->per_rank[0].setup_seconds =
+            c->first_ask > 0.0 ? c->first_ask - c->started : own_render_s;
         for (uint32_t k = 0; k < c->next_tile; k++)
             if (c->tiles[k].owner >= 0) {
                 stats->per_rank[c->tiles[k].owner].tiles++;
@@ -574,6 +583,7 @@ static void fill_stats(const mt_ctx *c, double tiles_s, double gather_s, size_t 
             snprintf(stats->per_rank[w].host, sizeof stats->per_rank[w].host, "%s",
                      c->reports[w].host);
             stats->per_rank[w].render_seconds = c->reports[w].render_seconds;
+            stats->per_rank[w].setup_seconds = c->reports[w].setup_seconds;
         }
     }
     uint32_t n = c->own_done < c->tile_total ? c->own_done : c->tile_total;
@@ -659,6 +669,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
         r.tiles = c.done_tiles;
         r.rows = c.done_rows;
         r.render_seconds = render_s;
+        r.setup_seconds = c.first_ask > 0.0 ? c.first_ask - c.started : render_s;
         mpi_host_name(r.host, sizeof r.host);
         if (st != DR_OK)
             snprintf(r.message, sizeof r.message, "%s", err->message);
@@ -676,7 +687,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
         if (st != DR_OK)
             record_failure(&c, 0);
         dr_status drained = drain(&c, err);
-        double tiles_s = mt_now() - c.started;
+        double tiles_s = mt_now() - (c.first_ask > 0.0 ? c.first_ask : c.started);
         size_t channels = result ? dr_render_result_channel_count(result) : 0;
         if (st == DR_OK)
             st = drained != DR_OK ? drained : verdict(&c, st, channels, err);

@@ -31,6 +31,7 @@ typedef struct mpi_rank_stats {
     char host[64];
     uint32_t tiles, rows;  /* rendered by that rank */
     double render_seconds; /* its dr_render */
+    double setup_seconds;  /* of which before its first tile: the BVH build, on every rank */
 } mpi_rank_stats;
 
 /* What a render over the ranks cost, filled on rank 0 (zeroed elsewhere).
@@ -38,13 +39,13 @@ typedef struct mpi_rank_stats {
 typedef struct mpi_tiles_stats {
     int ranks;
     uint32_t tile_rows, tiles;
-    double tiles_seconds;     /* from the first tile handed out to the last one done */
+    double tiles_seconds;     /* from rank 0's first tile to the last one done anywhere */
     double gather_seconds;    /* receiving the other ranks' tiles and placing them */
     size_t gather_bytes;      /* the pixels received */
     mpi_rank_stats *per_rank; /* ranks entries */
     /* Rank 0's own tiles in the order they were done: each one's time since
-     * the previous one was done (or since the render began), with all its
-     * threads: the measured per-tile cost. */
+     * the previous one was done (or since its first tile was asked for),
+     * with all its threads: the measured per-tile cost. */
     double *tile_seconds;
     uint32_t *tile_first, *tile_count;
     uint32_t own_tiles;

@@ -6,12 +6,16 @@
 
 void mt_wait(MPI_Request *req, MPI_Status *status)
 {
+    /* A few tests back to back first: an answer already on its way costs
+     * no sleep. */
     long sleep_ns = 2000;
-    for (;;) {
+    for (int spins = 0;; spins++) {
         int done = 0;
         MPI_Test(req, &done, status ? status : MPI_STATUS_IGNORE);
         if (done)
             return;
+        if (spins < 64)
+            continue;
         struct timespec pause = {0, sleep_ns};
         nanosleep(&pause, NULL);
         if (sleep_ns < 1000000L)
