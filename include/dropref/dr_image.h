@@ -72,7 +72,19 @@ typedef struct dr_exr_desc {
     size_t double_count;
     const dr_exr_int_attr *ints;
     size_t int_count;
+    /* Chunks are compressed on this many threads and written in order, so
+     * the file's bytes do not depend on it; 0: every online core. */
+    int threads;
+    /* zlib level of DR_EXR_COMPRESSION_ZIP, 1 (fastest) .. 9 (smallest);
+     * 0: DR_EXR_DEFAULT_ZIP_LEVEL. */
+    int zip_level;
 } dr_exr_desc;
+
+/* The zip level dropref writes with unless told otherwise: zlib's fastest
+ * useful level for float layers of mostly smooth or empty content (about
+ * four times the speed of zlib's default 6 for files a few per cent
+ * larger; bench/io measures it). */
+enum { DR_EXR_DEFAULT_ZIP_LEVEL = 1 };
 
 /* Writes a single-part scanline EXR (data window = display window =
  * [0,width-1]x[0,height-1], increasing-Y line order). */

@@ -4,9 +4,11 @@
 #include "dropref/dr_image.h"
 #include "exr_common.h"
 
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* EXR names are at most 31 bytes unless the "long names" flag is set, which
  * allows 255; we set it only when a name needs it, so ordinary files stay
@@ -111,6 +113,12 @@ static dr_status check_desc(const char *path, const dr_exr_desc *d,
         return dr_error_set(err, DR_ERR_INVALID,
                             "%s: unknown compression %d", path,
                             (int)d->compression);
+    if (d->threads < 0)
+        return dr_error_set(err, DR_ERR_INVALID, "%s: threads = %d (0 = every core)", path,
+                            d->threads);
+    if (d->zip_level < 0 || d->zip_level > 9)
+        return dr_error_set(err, DR_ERR_INVALID, "%s: zip_level = %d (1 .. 9, 0 = default)",
+                            path, d->zip_level);
     if (d->channel_count == 0 || !d->channels)
         return dr_error_set(err, DR_ERR_INVALID, "%s: no channels to write",
                             path);
@@ -152,6 +160,9 @@ static exr_result_t define_header(exr_context_t ctxt, const dr_exr_desc *d,
             ctxt, part, d->width, d->height,
             d->compression == DR_EXR_COMPRESSION_NONE ? EXR_COMPRESSION_NONE
                                                       : EXR_COMPRESSION_ZIP);
+    if (rv == EXR_ERR_SUCCESS && d->compression == DR_EXR_COMPRESSION_ZIP)
+        rv = exr_set_zip_compression_level(ctxt, part,
+                                           d->zip_level ? d->zip_level : DR_EXR_DEFAULT_ZIP_LEVEL);
     for (size_t i = 0; rv == EXR_ERR_SUCCESS && i < d->channel_count; i++)
         rv = exr_add_channel(ctxt, part, sorted[i]->name,
                              d->half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT,
@@ -180,8 +191,124 @@ static const dr_exr_channel *find_channel(const dr_exr_channel *const *sorted,
     return hit ? *hit : NULL;
 }
 
-/* Pixel data, one chunk (1 or 16 scanlines) at a time. The encoder converts
- * our float input to the stored type (half: round to nearest even). */
+/* Pixel data. Chunks (16 scanlines with zip) are packed and compressed on
+ * worker threads, each through its own encode pipeline, and handed to the
+ * calling thread, which writes them in increasing y: the file is the same
+ * for any number of threads. A worker may run at most `window` chunks ahead
+ * of the writer, so the compressed chunks held at once stay few. The
+ * encoder converts our float input to the stored type (half: round to
+ * nearest even). */
+
+typedef struct chunk_slot {
+    uint8_t *bytes; /* the chunk as stored (compressed, or packed) */
+    size_t size;
+    int ready;
+    exr_result_t rv;
+} chunk_slot;
+
+typedef struct chunk_job {
+    exr_context_t ctxt;
+    const dr_exr_desc *desc;
+    const dr_exr_channel *const *sorted;
+    int lines, chunk_count, window;
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+    int next_chunk; /* the next chunk a worker takes */
+    int written;    /* chunks the writer has written */
+    int failed;
+    chunk_slot *slots;
+} chunk_job;
+
+/* The encode pipeline's last step, replaced: keep the stored bytes for the
+ * writer instead of writing them from this thread. */
+static exr_result_t capture_chunk(exr_encode_pipeline_t *encoder)
+{
+    chunk_slot *slot = encoder->encoding_user_data;
+    slot->size = encoder->compressed_bytes;
+    slot->bytes = malloc(slot->size ? slot->size : 1);
+    if (!slot->bytes)
+        return EXR_ERR_OUT_OF_MEMORY;
+    memcpy(slot->bytes, encoder->compressed_buffer, slot->size);
+    return EXR_ERR_SUCCESS;
+}
+
+/* The pipeline's wait for its turn to write, replaced: this thread does
+ * not write (the writer takes the chunks in order). */
+static exr_result_t no_turn_to_wait(exr_encode_pipeline_t *encoder)
+{
+    (void)encoder;
+    return EXR_ERR_SUCCESS;
+}
+
+static exr_result_t encode_chunk(chunk_job *job, int index, exr_encode_pipeline_t *encoder,
+                                 int *initialized)
+{
+    const dr_exr_desc *d = job->desc;
+    exr_chunk_info_t chunk;
+    exr_result_t rv = exr_write_scanline_chunk_info(job->ctxt, 0, index * job->lines, &chunk);
+    if (rv != EXR_ERR_SUCCESS)
+        return rv;
+    rv = *initialized ? exr_encoding_update(job->ctxt, 0, &chunk, encoder)
+                      : exr_encoding_initialize(job->ctxt, 0, &chunk, encoder);
+    if (rv != EXR_ERR_SUCCESS)
+        return rv;
+    *initialized = 1;
+    for (int16_t c = 0; c < encoder->channel_count; c++) {
+        exr_coding_channel_info_t *info = &encoder->channels[c];
+        const dr_exr_channel *src = find_channel(job->sorted, d->channel_count, info->channel_name);
+        if (!src)
+            return EXR_ERR_INVALID_ARGUMENT; /* cannot happen: we named them */
+        info->encode_from_ptr =
+            (const uint8_t *)(src->data + (size_t)chunk.start_y * (size_t)d->width);
+        info->user_pixel_stride = (int32_t)sizeof(float);
+        info->user_line_stride = (int32_t)sizeof(float) * d->width;
+        info->user_bytes_per_element = (int16_t)sizeof(float);
+        info->user_data_type = EXR_PIXEL_FLOAT;
+    }
+    rv = exr_encoding_choose_default_routines(job->ctxt, 0, encoder);
+    if (rv != EXR_ERR_SUCCESS)
+        return rv;
+    encoder->yield_until_ready_fn = no_turn_to_wait;
+    encoder->write_fn = capture_chunk;
+    encoder->encoding_user_data = &job->slots[index];
+    return exr_encoding_run(job->ctxt, 0, encoder);
+}
+
+static void *chunk_worker(void *arg)
+{
+    chunk_job *job = arg;
+    exr_encode_pipeline_t encoder;
+    memset(&encoder, 0, sizeof encoder);
+    int initialized = 0;
+    for (;;) {
+        pthread_mutex_lock(&job->lock);
+        while (!job->failed && job->next_chunk < job->chunk_count &&
+               job->next_chunk >= job->written + job->window)
+            pthread_cond_wait(&job->changed, &job->lock);
+        int index = job->failed ? job->chunk_count : job->next_chunk++;
+        pthread_mutex_unlock(&job->lock);
+        if (index >= job->chunk_count)
+            break;
+        exr_result_t rv = encode_chunk(job, index, &encoder, &initialized);
+        pthread_mutex_lock(&job->lock);
+        job->slots[index].rv = rv;
+        job->slots[index].ready = 1;
+        pthread_cond_broadcast(&job->changed);
+        pthread_mutex_unlock(&job->lock);
+    }
+    if (initialized)
+        exr_encoding_destroy(job->ctxt, &encoder);
+    return NULL;
+}
+
+enum { MAX_WRITE_THREADS = 64 };
+
+static int write_threads(const dr_exr_desc *d)
+{
+    long n = d->threads > 0 ? d->threads : sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : (n > MAX_WRITE_THREADS ? MAX_WRITE_THREADS : (int)n);
+}
+
 static exr_result_t write_pixels(exr_context_t ctxt, const dr_exr_desc *d,
                                  const dr_exr_channel *const *sorted)
 {
@@ -191,42 +318,56 @@ static exr_result_t write_pixels(exr_context_t ctxt, const dr_exr_desc *d,
         return rv;
     if (lines <= 0)
         return EXR_ERR_INVALID_ARGUMENT;
-    exr_encode_pipeline_t encoder;
-    memset(&encoder, 0, sizeof encoder);
-    int initialized = 0;
-    for (int y = 0; rv == EXR_ERR_SUCCESS && y < d->height; y += lines) {
-        exr_chunk_info_t chunk;
-        rv = exr_write_scanline_chunk_info(ctxt, 0, y, &chunk);
+    chunk_job job;
+    memset(&job, 0, sizeof job);
+    job.ctxt = ctxt;
+    job.desc = d;
+    job.sorted = sorted;
+    job.lines = lines;
+    job.chunk_count = (d->height + lines - 1) / lines;
+    int threads = write_threads(d);
+    if (threads > job.chunk_count)
+        threads = job.chunk_count;
+    job.window = 4 * threads;
+    job.slots = calloc((size_t)job.chunk_count, sizeof *job.slots);
+    if (!job.slots)
+        return EXR_ERR_OUT_OF_MEMORY;
+    pthread_mutex_init(&job.lock, NULL);
+    pthread_cond_init(&job.changed, NULL);
+    pthread_t tid[MAX_WRITE_THREADS];
+    int started = 0;
+    for (; started < threads; started++)
+        if (pthread_create(&tid[started], NULL, chunk_worker, &job) != 0)
+            break;
+    if (started == 0)
+        rv = EXR_ERR_OUT_OF_MEMORY;
+    for (int c = 0; started > 0 && c < job.chunk_count; c++) {
+        pthread_mutex_lock(&job.lock);
+        while (!job.slots[c].ready)
+            pthread_cond_wait(&job.changed, &job.lock);
+        pthread_mutex_unlock(&job.lock);
+        chunk_slot *slot = &job.slots[c];
+        rv = slot->rv;
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_write_scanline_chunk(ctxt, 0, c * lines, slot->bytes, slot->size);
+        free(slot->bytes);
+        slot->bytes = NULL;
+        pthread_mutex_lock(&job.lock);
+        job.written = c + 1;
+        if (rv != EXR_ERR_SUCCESS)
+            job.failed = 1;
+        pthread_cond_broadcast(&job.changed);
+        pthread_mutex_unlock(&job.lock);
         if (rv != EXR_ERR_SUCCESS)
             break;
-        rv = initialized ? exr_encoding_update(ctxt, 0, &chunk, &encoder)
-                         : exr_encoding_initialize(ctxt, 0, &chunk, &encoder);
-        if (rv != EXR_ERR_SUCCESS)
-            break;
-        initialized = 1;
-        for (int16_t c = 0; c < encoder.channel_count; c++) {
-            exr_coding_channel_info_t *info = &encoder.channels[c];
-            const dr_exr_channel *src =
-                find_channel(sorted, d->channel_count, info->channel_name);
-            if (!src) {
-                rv = EXR_ERR_INVALID_ARGUMENT; /* cannot happen: we named them */
-                break;
-            }
-            info->encode_from_ptr =
-                (const uint8_t *)(src->data + (size_t)chunk.start_y *
-                                                  (size_t)d->width);
-            info->user_pixel_stride = (int32_t)sizeof(float);
-            info->user_line_stride = (int32_t)sizeof(float) * d->width;
-            info->user_bytes_per_element = (int16_t)sizeof(float);
-            info->user_data_type = EXR_PIXEL_FLOAT;
-        }
-        if (rv == EXR_ERR_SUCCESS)
-            rv = exr_encoding_choose_default_routines(ctxt, 0, &encoder);
-        if (rv == EXR_ERR_SUCCESS)
-            rv = exr_encoding_run(ctxt, 0, &encoder);
     }
-    if (initialized)
-        exr_encoding_destroy(ctxt, &encoder);
+    for (int t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    for (int c = 0; c < job.chunk_count; c++)
+        free(job.slots[c].bytes);
+    free(job.slots);
+    pthread_cond_destroy(&job.changed);
+    pthread_mutex_destroy(&job.lock);
     return rv;
 }
 

@@ -224,6 +224,110 @@ static void check_long_names(const char *dir)
              "256-byte channel name refused: %s", err.message);
 }
 
+/* The whole file as bytes (malloc'ed), or NULL. */
+static unsigned char *file_bytes(const char *path, long *size)
+{
+    FILE *f = fopen(path, "rb");
+    unsigned char *data = NULL;
+    *size = -1;
+    if (f && fseek(f, 0, SEEK_END) == 0 && (*size = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
+        (data = malloc((size_t)*size + 1)) && fread(data, 1, (size_t)*size, f) != (size_t)*size) {
+        free(data);
+        data = NULL;
+    }
+    if (f)
+        fclose(f);
+    return data;
+}
+
+/* Chunks are compressed on several threads and written in order: the file
+ * is byte for byte the same for any thread count, and every zip level
+ * decodes to the same floats. */
+static void check_threads_and_levels(const char *dir)
+{
+    enum { W = 61, H = 83, C = MAX_CHANNELS }; /* 6 chunks of 16 lines, the last partial */
+    float *planes[C];
+    dr_exr_channel channels[C];
+    th_rng rng = th_rng_seeded(4242);
+    for (int c = 0; c < C; c++) {
+        planes[c] = malloc((size_t)W * H * sizeof(float));
+        for (size_t i = 0; i < (size_t)W * H; i++)
+            planes[c][i] = (i / W) % 5 == 0 ? 0.0f : (float)(th_uniform(&rng) * (c + 1));
+        channels[c].name = channel_names[c];
+        channels[c].data = planes[c];
+    }
+    char path[4096], first_path[4096];
+    tu_join(first_path, sizeof first_path, dir, "threads_1.exr");
+    dr_error err;
+    for (int comp = 0; comp <= 1; comp++) {
+        long first_size = -1;
+        unsigned char *first = NULL;
+        static const int threads[] = {1, 2, 3, 8, 0};
+        for (size_t t = 0; t < sizeof threads / sizeof threads[0]; t++) {
+            dr_exr_desc d = {0};
+            d.width = W;
+            d.height = H;
+            d.channels = channels;
+            d.channel_count = C;
+            d.compression = (dr_exr_compression)comp;
+            d.threads = threads[t];
+            char name[64];
+            snprintf(name, sizeof name, "threads_%d.exr", threads[t]);
+            tu_join(path, sizeof path, dir, name);
+            if (!th_check(dr_exr_write(path, &d, &err) == DR_OK, "threads %d: %s", threads[t],
+                          err.message))
+                continue;
+            long size;
+            unsigned char *bytes = file_bytes(path, &size);
+            if (!first) {
+                first = bytes;
+                first_size = size;
+                continue;
+            }
+            th_check(bytes && size == first_size && memcmp(bytes, first, (size_t)size) == 0,
+                     "%s: %d threads write other bytes than 1 (%ld vs %ld bytes)",
+                     comp ? "zip" : "none", threads[t], size, first_size);
+            free(bytes);
+        }
+        free(first);
+    }
+    long sizes[3];
+    static const int levels[] = {1, 6, 9};
+    for (int l = 0; l < 3; l++) {
+        dr_exr_desc d = {0};
+        d.width = W;
+        d.height = H;
+        d.channels = channels;
+        d.channel_count = C;
+        d.zip_level = levels[l];
+        tu_join(path, sizeof path, dir, "level.exr");
+        dr_exr_image *img = NULL;
+        if (!th_check(dr_exr_write(path, &d, &err) == DR_OK && dr_exr_read(path, &img, &err) == DR_OK,
+                      "zip level %d: %s", levels[l], err.message))
+            continue;
+        free(file_bytes(path, &sizes[l]));
+        long wrong = 0;
+        for (int c = 0; c < C; c++) {
+            const float *back = dr_exr_image_channel(img, channel_names[c]);
+            for (size_t i = 0; i < (size_t)W * H; i++)
+                wrong += !back || tu_float_bits(back[i]) != tu_float_bits(planes[c][i]);
+        }
+        th_check(wrong == 0, "zip level %d: %ld values differ after reading back", levels[l], wrong);
+        dr_exr_image_destroy(img);
+    }
+    printf("zip levels 1, 6, 9: %ld, %ld, %ld bytes\n", sizes[0], sizes[1], sizes[2]);
+    dr_exr_desc bad = {0};
+    bad.width = W;
+    bad.height = H;
+    bad.channels = channels;
+    bad.channel_count = C;
+    bad.zip_level = 10;
+    th_check(dr_exr_write(path, &bad, &err) == DR_ERR_INVALID && strstr(err.message, "zip_level"),
+             "zip level 10 is refused naming the field (got: %s)", err.message);
+    for (int c = 0; c < C; c++)
+        free(planes[c]);
+}
+
 int main(void)
 {
     char dir[4096];
@@ -238,6 +342,7 @@ int main(void)
                          (dr_exr_compression)comp,
                          s == 0 ? 1 : MAX_CHANNELS, seed++);
     check_long_names(dir);
+    check_threads_and_levels(dir);
     tu_remove_dir(dir);
     return th_finish("test_exr_roundtrip");
 }
