@@ -77,6 +77,11 @@ typedef struct dr_render_desc {
      * coincide, docs/model.md §3) and refuses an explicit EXACT with
      * DR_ERR_UNSUPPORTED. */
     dr_render_silhouette silhouette;
+    /* The entry solve of refracted light (docs/model.md §6): 0 = exact
+     * (Newton on the residual to convergence, the reference's choice);
+     * K in 1..64 = the paper's K Newton steps on the quartic, as a shader
+     * with a fixed iteration count runs it. Both backends honour it. */
+    int entry_iterations;
     /* Called from the calling thread, about ten times a second, with the
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);

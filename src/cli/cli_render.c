@@ -27,6 +27,10 @@ static const cli_option render_options[] = {
      "droplet outline: the sphere, or the GL path's front\n"
      "hemisphere (default: the scene's); gl draws hemispheres\n"
      "only"},
+    {"--entry-iterations", CLI_OPTION_VALUE, "K|exact",
+     "the entry solve of refracted light: exact (default;\n"
+     "Newton on the residual to convergence) or K in 1..64\n"
+     "Newton steps on the paper's quartic"},
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
@@ -199,6 +203,17 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
             return dr_error_set(err, DR_ERR_INVALID,
                                 "--seed: expected an unsigned 64-bit integer, got '%s'", text);
         desc->override_seed = 1;
+    }
+    if (cli_args_given(args, "--entry-iterations")) {
+        const char *text = cli_args_text(args, "--entry-iterations");
+        if (strcmp(text, "exact") != 0) {
+            if (cli_args_int(args, "--entry-iterations", 1, 64, &value, err) != DR_OK)
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "--entry-iterations: expected 'exact' or an integer in "
+                                    "[1, 64], got '%s'",
+                                    text);
+            desc->entry_iterations = value;
+        }
     }
     static const char *const silhouettes[] = {"exact", "hemisphere"};
     if (cli_args_given(args, "--silhouette")) {

@@ -42,7 +42,7 @@ void pl_set_uniforms(const pl_frame *f, const pl_program *p)
     pl_set_rgb(p, PL_U_DIFFUSE, s->liquid.diffuse);
     glUniform1f(p->loc[PL_U_ROUGHNESS], (float)s->liquid.roughness);
     glUniform1f(p->loc[PL_U_SPECULAR_WEIGHT], (float)s->liquid.specular_weight);
-    glUniform1i(p->loc[PL_U_ENTRY_ITERATIONS], DR_ENTRY_EXACT);
+    glUniform1i(p->loc[PL_U_ENTRY_ITERATIONS], f->plan->entry_iterations);
     glUniform1f(p->loc[PL_U_LOD_DP], (float)s->render.lod_dp);
     glUniform1i(p->loc[PL_U_LOD_CAP], f->level_cap);
     glUniform4fv(p->loc[PL_U_FRUSTUM], 6, f->frustum);

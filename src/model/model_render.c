@@ -131,7 +131,7 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
     ctx.model.light_dir = s->light.direction;
     ctx.model.light_rgb = s->light.intensity;
     ctx.model.effects = s->effects;
-    ctx.model.entry_iterations = DR_ENTRY_EXACT;
+    ctx.model.entry_iterations = plan->entry_iterations;
     ctx.model.env = &ctx.env;
 
     dr_render_result *r = NULL;

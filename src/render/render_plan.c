@@ -3,6 +3,8 @@
 #include "render_plan.h"
 
 #include <math.h>
+
+#include "dropref/dr_optics.h"
 #include <unistd.h>
 
 /* What each backend can draw (docs/model.md §3, §12): the model both
@@ -75,6 +77,10 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     if (desc->threads < 0 || desc->threads > RENDER_MAX_THREADS)
         return dr_error_set(err, DR_ERR_INVALID, "render: threads must be in [0, %d] (got %d)",
                             RENDER_MAX_THREADS, desc->threads);
+    if (desc->entry_iterations < 0 || desc->entry_iterations > RENDER_MAX_ENTRY_ITERATIONS)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "render: entry_iterations must be 0 (exact) or 1..%d (got %d)",
+                            RENDER_MAX_ENTRY_ITERATIONS, desc->entry_iterations);
     if (desc->silhouette != DR_RENDER_SILHOUETTE_SCENE &&
         desc->silhouette != DR_RENDER_SILHOUETTE_EXACT &&
         desc->silhouette != DR_RENDER_SILHOUETTE_HEMISPHERE)
@@ -107,6 +113,7 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     p.shaded_layers = p.refract_env ? 1 : p.layers;
     p.threads = d.threads;
+    p.entry_iterations = d.entry_iterations ? d.entry_iterations : DR_ENTRY_EXACT;
     p.progress = d.progress;
     p.progress_user = d.progress_user;
     *out = p;

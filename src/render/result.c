@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "dropref/dr_image.h"
+#include "dropref/dr_optics.h"
 #include "render_result.h"
 
 enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
@@ -119,6 +120,11 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
                         plan->silhouette.pole == DR_POLE_EYE ? "eye" : "axis");
     snprintf(buf, sizeof buf, "%d", plan->layers);
     ok = ok && add_attr(r, "dropref:layers", buf);
+    if (plan->entry_iterations == DR_ENTRY_EXACT)
+        snprintf(buf, sizeof buf, "exact");
+    else
+        snprintf(buf, sizeof buf, "newton %d", plan->entry_iterations);
+    ok = ok && add_attr(r, "dropref:entry_solve", buf);
     ok = ok && add_attr(r, "dropref:scene", s->name);
     return ok;
 }

@@ -173,6 +173,57 @@ static void test_determinism(void)
     dr_render_result_destroy(again);
 }
 
+/* The paper's fixed Newton count for the entry solve (desc.entry_iterations
+ * K): the refracted-light terms move toward the exact solve's as K grows,
+ * the environment terms do not move at all, and K outside 0..64 is
+ * refused. */
+static void test_entry_iterations(void)
+{
+    char json[4096];
+    make_scene(json, sizeof json, "{}", 1);
+    dr_scene *scene = NULL;
+    dr_error err;
+    if (!th_check(dr_scene_from_string(json, "entry-scene", NULL, NULL, &scene, &err) == DR_OK,
+                  "%s", err.message))
+        return;
+    dr_render_desc desc = {0};
+    desc.scene = scene;
+    desc.threads = 2;
+    dr_render_result *exact = NULL;
+    if (!th_check(dr_render(&desc, &exact, &err) == DR_OK, "%s", err.message))
+        return;
+    static const int ks[] = {1, 2, 4, 8, 32};
+    double previous = INFINITY, scale = term_max(exact, "front_specular") + term_max(exact, "front_diffuse");
+    for (size_t i = 0; i < sizeof ks / sizeof ks[0]; i++) {
+        desc.entry_iterations = ks[i];
+        dr_render_result *k = NULL;
+        if (!th_check(dr_render(&desc, &k, &err) == DR_OK, "K = %d: %s", ks[i], err.message))
+            continue;
+        double e = 0.0;
+        for (int t = 0; t < 4; t++)
+            e = fmax(e, term_diff(k, exact, terms[t]));
+        printf("entry solve with %2d Newton steps: max |term - exact| = %.3g (terms up to %.3g)\n",
+               ks[i], e, scale);
+        th_check(term_diff(k, exact, "env_reflection") == 0.0 &&
+                     term_diff(k, exact, "env_refraction") == 0.0,
+                 "K = %d moves a term without refracted light", ks[i]);
+        th_check(e <= previous * 1.0000001 + 1e-12, "K = %d: error %.3g grew from %.3g", ks[i], e,
+                 previous);
+        previous = e;
+        if (ks[i] == 1)
+            th_check(e > 1e-3 * scale, "one Newton step is indistinguishable from exact (%.3g)", e);
+        dr_render_result_destroy(k);
+    }
+    th_measure_le("entry solve, 32 Newton steps: max |term - exact| / max term", previous / scale,
+                  1e-6);
+    desc.entry_iterations = 65;
+    dr_render_result *bad = NULL;
+    th_check(dr_render(&desc, &bad, &err) == DR_ERR_INVALID && strstr(err.message, "entry_iterations"),
+             "entry_iterations 65 is refused naming the field (%s)", err.message);
+    dr_render_result_destroy(exact);
+    dr_scene_destroy(scene);
+}
+
 static void test_smoke_1e5(void)
 {
     dr_scene_demo_desc demo = {0};
@@ -212,6 +263,7 @@ int main(void)
 {
     test_switches();
     test_determinism();
+    test_entry_iterations();
     test_smoke_1e5();
     return th_finish("render_effects");
 }

@@ -16,7 +16,7 @@
 #include "dropref/dr_trace.h"
 #include "render_sampler.h"
 
-enum { RENDER_MAX_THREADS = 256 };
+enum { RENDER_MAX_THREADS = 256, RENDER_MAX_ENTRY_ITERATIONS = 64 };
 
 typedef struct render_plan {
     const dr_scene_data *scene;
@@ -27,6 +27,7 @@ typedef struct render_plan {
     int shaded_layers;         /* 1 with env_refraction on (τ' = 0, §9), else K */
     int refract_env;           /* env_refraction is on */
     int threads;               /* CPU backends: worker threads, 1..RENDER_MAX_THREADS */
+    int entry_iterations;      /* DR_ENTRY_EXACT, or K Newton steps on the quartic */
     dr_vec3 forward;           /* the camera's unit view direction */
     dr_camera_rays rays;       /* the camera's ray set-up, done once */
     void (*progress)(void *user, double fraction);
