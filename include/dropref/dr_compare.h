@@ -66,6 +66,8 @@ typedef enum dr_compare_mask {
 
 /* "all", "background", "interior", "silhouette"; "?" out of range. */
 const char *dr_compare_mask_name(dr_compare_mask mask);
+/* The mask named `name`, or -1. */
+int dr_compare_mask_find(const char *name);
 
 /* The layers a comparison knows, beauty first: "beauty", the term layers
  * ("front_diffuse", ..., "background"), "depth", "normal". The names a

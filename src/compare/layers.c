@@ -71,3 +71,11 @@ const char *dr_compare_mask_name(dr_compare_mask mask)
     default: return "?";
     }
 }
+
+int dr_compare_mask_find(const char *name)
+{
+    for (int m = 0; name && m < DR_COMPARE_MASK_COUNT; m++)
+        if (strcmp(dr_compare_mask_name((dr_compare_mask)m), name) == 0)
+            return m;
+    return -1;
+}

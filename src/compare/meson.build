@@ -1,5 +1,6 @@
 # The comparison of a layered image with a reference: metrics per layer and
-# mask, silhouette deviation, z-test, heatmap (libm + io only).
+# mask, silhouette deviation, z-test, heatmap; the limits a comparison is
+# held to (limits.c, the one threshold engine) (libm + io only).
 compare_lib = static_library('dropref_compare',
   'layers.c',
   'masks.c',
@@ -9,6 +10,7 @@ compare_lib = static_library('dropref_compare',
   'compare.c',
   'heatmap_font.c',
   'heatmap.c',
+  'limits.c',
   include_directories : inc,
   dependencies : [io_dep, libm])
 compare_dep = declare_dependency(link_with : compare_lib,

@@ -10,3 +10,9 @@ test_cli_compare = executable('test_cli_compare', 'test_cli_compare.c',
 test('cli_compare', test_cli_compare,
   args : [dropref_exe, meson.project_source_root()],
   suite : 'compare', timeout : 120)
+
+# The threshold engine (dr_limits.h) on hand-worked synthetic reports.
+test_limits = executable('test_limits', 'test_limits.c',
+  include_directories : [inc, test_inc],
+  dependencies : [compare_dep, libm])
+test('limits', test_limits, suite : 'compare', timeout : 60)
