@@ -1,0 +1,109 @@
+/* dr_suite.h — validation suites: scenes rendered by two backends,
+ * compared (dr_compare.h) and held to the limits each case states
+ * (dr_limits.h). The file format, `dropref-suite/1`, is docs/suite.md.
+ *
+ *     dr_suite *suite;
+ *     if (dr_suite_load("golden/suite.json", &suite, err) != DR_OK) ...
+ *     for (size_t i = 0; i < dr_suite_case_count(suite); i++) {
+ *         dr_suite_result *r;
+ *         if (dr_suite_run_case(suite, i, &r, err) != DR_OK) ...
+ *         ... dr_suite_result_passed(r) ...
+ *         dr_suite_result_destroy(r);
+ *     }
+ *     dr_suite_destroy(suite);
+ *
+ * Backends (a case names two, [test, reference]):
+ *   "gl"               the GL path (dr_gl.h), hemisphere silhouette,
+ *                      interpolated normals as the paper;
+ *   "gl-exact-normal"  the GL path with the per-fragment sphere normal;
+ *   "model"            the oracle (dr_render.h) with the hemisphere
+ *                      silhouette, what the GL path approximates;
+ *   "model-exact"      the oracle with the exact sphere outline.
+ */
+#ifndef DROPREF_DR_SUITE_H
+#define DROPREF_DR_SUITE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dropref/dr_compare.h"
+#include "dropref/dr_error.h"
+#include "dropref/dr_limits.h"
+#include "dropref/dr_report.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The backends a suite may name, in the order listed above; NULL out of
+ * range. */
+size_t dr_suite_backend_count(void);
+const char *dr_suite_backend_name(size_t index);
+
+typedef struct dr_suite dr_suite;
+
+/* Reads and checks the whole suite (every case, before anything renders).
+ * Errors name the file and the place: "FILE: cannot read: REASON",
+ * "FILE:LINE:COLUMN: ..." for JSON syntax (a duplicate key included), and
+ * "FILE: $.cases[2].thresholds.beauty.interior.max_abs: must be >= 0 (got
+ * -1)" for the rest; DR_ERR_IO, DR_ERR_PARSE, DR_ERR_INVALID, DR_ERR_NOMEM.
+ * Scene files are not opened here: a missing scene fails its case. */
+dr_status dr_suite_load(const char *path, dr_suite **out, dr_error *err);
+void dr_suite_destroy(dr_suite *suite);
+
+/* The path the suite was loaded from. */
+const char *dr_suite_path(const dr_suite *suite);
+size_t dr_suite_case_count(const dr_suite *suite);
+/* Accessors of case `index` (< dr_suite_case_count); NULL / 0 out of range. */
+const char *dr_suite_case_name(const dr_suite *suite, size_t index);
+/* The scene path, resolved against the suite's directory. */
+const char *dr_suite_case_scene(const dr_suite *suite, size_t index);
+const char *dr_suite_case_test_backend(const dr_suite *suite, size_t index);
+const char *dr_suite_case_reference_backend(const dr_suite *suite, size_t index);
+/* Samples per pixel for both backends; 0: the scene's. */
+uint32_t dr_suite_case_spp(const dr_suite *suite, size_t index);
+/* 1 when the case must break every one of its thresholds ("expect":
+ * "fail", a negative control). */
+int dr_suite_case_expect_fail(const dr_suite *suite, size_t index);
+/* The limits the case is held to (NONFINITE first, then the thresholds in
+ * the file's order); the comparison's fail threshold is *fail_abs. */
+const dr_limit *dr_suite_case_limits(const dr_suite *suite, size_t index, size_t *count,
+                                     double *fail_abs);
+
+typedef struct dr_suite_result dr_suite_result;
+
+/* Renders the case with both backends, compares them and judges the
+ * limits. A case that cannot run (its scene cannot be loaded, a backend
+ * fails, e.g. no GL context) still gives DR_OK and a result that failed,
+ * with the reason in dr_suite_result_error(); a non-OK status means no
+ * result (bad arguments, out of memory for the result itself). */
+dr_status dr_suite_run_case(const dr_suite *suite, size_t index, dr_suite_result **out,
+                            dr_error *err);
+void dr_suite_result_destroy(dr_suite_result *result);
+
+const char *dr_suite_result_case_name(const dr_suite_result *result);
+/* "NAME [BACKEND]": how the two images are named in the report. */
+const char *dr_suite_result_test_label(const dr_suite_result *result);
+const char *dr_suite_result_reference_label(const dr_suite_result *result);
+/* Why the case could not run; "" when it ran. */
+const char *dr_suite_result_error(const dr_suite_result *result);
+/* NULL when the case could not run. */
+const dr_compare_report *dr_suite_result_report(const dr_suite_result *result);
+const dr_verdict *dr_suite_result_verdict(const dr_suite_result *result);
+/* A case passes when it ran and its verdict is not FAIL; with expect
+ * "fail", when it ran, has no NaN/Inf and every threshold is over its
+ * bound. */
+int dr_suite_result_passed(const dr_suite_result *result);
+/* The lines that say why the case failed (none when it passed): the
+ * breaches; for expect "fail", each threshold that held. */
+size_t dr_suite_result_note_count(const dr_suite_result *result);
+const char *dr_suite_result_note(const dr_suite_result *result, size_t index);
+
+/* Adds the result to a dropref-validate/1 document (dr_report.h). */
+dr_status dr_suite_result_add_to_report(const dr_suite_result *result,
+                                        dr_report_validate *doc, dr_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

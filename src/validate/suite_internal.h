@@ -1,0 +1,50 @@
+/* suite_internal.h — what the files of src/validate share (not installed). */
+#ifndef DROPREF_SUITE_INTERNAL_H
+#define DROPREF_SUITE_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dropref/dr_render.h"
+#include "dropref/dr_scene.h"
+#include "dropref/dr_suite.h"
+
+/* ---- backends (suite_backends.c) ----------------------------------------- */
+
+/* Renders `scene` at spp samples per pixel (0: the scene's). */
+typedef dr_status (*suite_render_fn)(const dr_scene *scene, uint32_t spp,
+                                     dr_render_result **out, dr_error *err);
+
+typedef struct suite_backend {
+    const char *name;
+    suite_render_fn render;
+} suite_backend;
+
+/* The backend named `name`, or NULL. */
+const suite_backend *suite_backend_find(const char *name);
+
+/* ---- a loaded suite (suite_parse.c) ---------------------------------------- */
+
+typedef struct suite_case {
+    char *name;
+    char *scene_path; /* resolved against the suite's directory */
+    const suite_backend *test, *reference;
+    uint32_t spp; /* 0: the scene's */
+    int expect_fail;
+    dr_limit *limits; /* layer names point to dr_compare_known_layer_name() */
+    size_t limit_count;
+    double fail_abs; /* the comparison's fail (and warn) threshold */
+} suite_case;
+
+struct dr_suite {
+    char *path;
+    suite_case *cases;
+    size_t case_count;
+};
+
+/* Parses the text of the suite file `path` into *suite (zeroed by the
+ * caller; on failure what was filled is for dr_suite_destroy). */
+dr_status suite_parse(const char *path, const char *text, size_t length, dr_suite *suite,
+                      dr_error *err);
+
+#endif
