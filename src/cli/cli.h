@@ -11,10 +11,6 @@
 
 #include <stdio.h>
 
-#include <jansson.h>
-
-#include "dropref/dr_compare.h"
-
 enum {
     CLI_EXIT_OK = 0,
     CLI_EXIT_FAILURE = 1, /* the work itself failed (output, internal error) */
@@ -44,19 +40,9 @@ void cli_optics_print_overview(FILE *out);
 int cli_render_run(int argc, char **argv);
 void cli_render_print_overview(FILE *out);
 
-/* `dropref compare A.exr B.exr ...` (cli_compare.c), and the pieces of its
- * report that `dropref validate` shares. */
+/* `dropref compare A.exr B.exr ...` (cli_compare.c). */
 int cli_compare_run(int argc, char **argv);
 void cli_compare_print_overview(FILE *out);
-void cli_compare_print_table(FILE *out, const dr_compare_report *report);
-/* The report as a JSON object (NULL when out of memory). */
-json_t *cli_compare_report_json(const dr_compare_report *report,
-                                const char *test_label,
-                                const char *reference_label);
-/* Writes JSON (indented, 17 significant digits) to a temporary file renamed
- * over path. */
-dr_status cli_write_json_file(const json_t *root, const char *path,
-                              dr_error *err);
 
 /* `dropref validate SUITE.json` (cli_validate.c). */
 int cli_validate_run(int argc, char **argv);

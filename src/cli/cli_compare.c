@@ -1,20 +1,17 @@
 /* cli_compare.c — `dropref compare A.exr B.exr [...]`: A against the
  * reference B, a table on the terminal, a JSON report, a heatmap, and an
  * exit status in the manner of OpenImageIO's idiff. */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-
-#include <jansson.h>
 
 #include "cli.h"
 #include "cli_args.h"
-#include "dropref/dr_atomic_file.h"
 #include "dropref/dr_compare.h"
 #include "dropref/dr_image.h"
+#include "dropref/dr_limits.h"
+#include "dropref/dr_report.h"
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
 
@@ -44,9 +41,6 @@ static const cli_option compare_options[] = {
      "variance.R/G/B (default 0.01)"},
     {"--no-ztest", CLI_OPTION_FLAG, NULL, "do not let the z-test decide the exit status"},
 };
-
-static const char *const mask_words[DR_COMPARE_MASK_COUNT] = {"all", "background", "interior",
-                                                              "silhouette"};
 
 void cli_compare_print_overview(FILE *out)
 {
@@ -82,148 +76,9 @@ static int usage_error(const char *message)
     return CLI_EXIT_USAGE;
 }
 
-/* ---- JSON -------------------------------------------------------------- */
-
-dr_status cli_write_json_file(const json_t *root, const char *path, dr_error *err)
-{
-    char *text = json_dumps(root, JSON_INDENT(2) | JSON_REAL_PRECISION(17));
-    if (!text)
-        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory formatting the JSON", path);
-    dr_atomic_file f;
-    if (dr_atomic_begin(path, &f, err) != DR_OK) {
-        free(text);
-        return err ? err->status : DR_ERR_IO;
-    }
-    const char *pieces[2] = {text, "\n"};
-    for (int i = 0; i < 2; i++) {
-        size_t length = strlen(pieces[i]), done = 0;
-        while (done < length) {
-            ssize_t n = write(f.fd, pieces[i] + done, length - done);
-            if (n > 0) {
-                done += (size_t)n;
-                continue;
-            }
-            if (n < 0 && errno == EINTR)
-                continue;
-            int saved = n < 0 ? errno : EIO;
-            free(text);
-            dr_atomic_abort(&f);
-            return dr_error_set(err, DR_ERR_IO, "%s: write failed: %s", path, strerror(saved));
-        }
-    }
-    free(text);
-    return dr_atomic_commit(&f, err);
-}
-
-/* Numbers that may be infinite (PSNR of identical images, the silhouette
- * deviation with outlines in one image only) are written as null. */
-static json_t *number(double value)
-{
-    return isfinite(value) ? json_real(value) : json_null();
-}
-
-static int set(json_t *object, const char *key, json_t *value)
-{
-    return value && json_object_set_new(object, key, value) == 0;
-}
-
-static json_t *stats_json(const dr_compare_stats *s)
-{
-    json_t *o = json_object();
-    int ok = o != NULL;
-    ok = ok && set(o, "pixels", json_integer((json_int_t)s->pixels));
-    ok = ok && set(o, "values", json_integer((json_int_t)s->values));
-    ok = ok && set(o, "max_abs", number(s->max_abs));
-    ok = ok && set(o, "max_at", json_pack("[ii]", s->max_x, s->max_y));
-    ok = ok && set(o, "max_channel", json_string(s->max_channel));
-    ok = ok && set(o, "mean_abs", number(s->mean_abs));
-    ok = ok && set(o, "rmse", number(s->rmse));
-    ok = ok && set(o, "psnr", number(s->psnr));
-    ok = ok && set(o, "peak", number(s->peak));
-    ok = ok && set(o, "mean_rel", number(s->mean_rel));
-    ok = ok && set(o, "over_fail", json_integer((json_int_t)s->over_fail));
-    ok = ok && set(o, "percent_over_fail", number(s->percent_over_fail));
-    ok = ok && set(o, "over_warn", json_integer((json_int_t)s->over_warn));
-    ok = ok && set(o, "percent_over_warn", number(s->percent_over_warn));
-    if (!ok) {
-        json_decref(o);
-        return NULL;
-    }
-    return o;
-}
-
-json_t *cli_compare_report_json(const dr_compare_report *r, const char *test_label,
-                                const char *reference_label)
-{
-    dr_compare_summary s;
-    dr_compare_report_summary(r, &s);
-    json_t *root = json_object(), *layers = json_object(), *missing = json_array();
-    int ok = root && layers && missing;
-    ok = ok && set(root, "format", json_string("dropref-compare/1"));
-    ok = ok && set(root, "test", json_string(test_label));
-    ok = ok && set(root, "reference", json_string(reference_label));
-    ok = ok && set(root, "width", json_integer(s.width));
-    ok = ok && set(root, "height", json_integer(s.height));
-    ok = ok && set(root, "settings",
-                   json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:s,s:s}", "fail_abs", s.fail_abs,
-                             "fail_relative", s.fail_relative, "warn_abs", s.warn_abs,
-                             "warn_relative", s.warn_relative, "epsilon", s.epsilon, "alpha",
-                             s.alpha, "psnr_peak", "max |reference| of the layer, all pixels",
-                             "relative_error", "|a - b| / max(|b|, epsilon)"));
-    ok = ok && set(root, "has_masks", json_boolean(s.has_masks));
-    for (size_t i = 0; ok && i < dr_compare_report_layer_count(r); i++) {
-        json_t *masks = json_object();
-        ok = set(layers, dr_compare_report_layer_name(r, i), masks);
-        for (int m = 0; ok && m < DR_COMPARE_MASK_COUNT; m++)
-            if (m == DR_COMPARE_MASK_ALL || s.has_masks)
-                ok = set(masks, mask_words[m],
-                         stats_json(dr_compare_report_stats(r, i, (dr_compare_mask)m)));
-    }
-    ok = ok && set(root, "layers", json_incref(layers));
-    for (size_t i = 0; ok && i < dr_compare_report_missing_count(r); i++) {
-        const char *in = NULL;
-        const char *name = dr_compare_report_missing_layer(r, i, &in);
-        ok = json_array_append_new(missing, json_pack("{s:s,s:s}", "layer", name,
-                                                      "present_in", in)) == 0;
-    }
-    ok = ok && set(root, "missing_layers", json_incref(missing));
-    json_t *first = s.nonfinite
-                        ? json_pack("{s:s,s:s,s:i,s:i}", "image", s.nonfinite_image,
-                                    "channel", s.nonfinite_channel, "x", s.nonfinite_x, "y",
-                                    s.nonfinite_y)
-                        : json_null();
-    ok = ok && set(root, "nonfinite",
-                   json_pack("{s:I,s:o}", "count", (json_int_t)s.nonfinite, "first", first));
-    json_t *sil = s.has_silhouette
-                      ? json_pack("{s:I,s:I,s:o,s:o,s:s}", "edge_pixels_test",
-                                  (json_int_t)s.edge_pixels_test, "edge_pixels_reference",
-                                  (json_int_t)s.edge_pixels_reference, "max_px",
-                                  number(s.silhouette_max_px), "mean_px",
-                                  number(s.silhouette_mean_px), "coverage", "A > 0.5")
-                      : json_null();
-    ok = ok && set(root, "silhouette", sil);
-    json_t *z = s.has_ztest
-                    ? json_pack("{s:f,s:f,s:b,s:I,s:I,s:I,s:f,s:f,s:[ii]}", "alpha", s.alpha,
-                                "alpha_value", s.alpha_value, "test_variance",
-                                s.ztest_test_variance, "values", (json_int_t)s.ztest_values,
-                                "rejected", (json_int_t)s.ztest_rejected, "pixels_passing",
-                                (json_int_t)s.ztest_pixels_passing, "fraction_passing",
-                                s.ztest_fraction_passing, "min_p", s.ztest_min_p, "worst_at",
-                                s.ztest_worst_x, s.ztest_worst_y)
-                    : json_null();
-    ok = ok && set(root, "ztest", z);
-    json_decref(layers);
-    json_decref(missing);
-    if (!ok) {
-        json_decref(root);
-        return NULL;
-    }
-    return root;
-}
-
 /* ---- terminal table ----------------------------------------------------- */
 
-void cli_compare_print_table(FILE *out, const dr_compare_report *r)
+static void print_table(FILE *out, const dr_compare_report *r)
 {
     dr_compare_summary s;
     dr_compare_report_summary(r, &s);
@@ -240,7 +95,8 @@ void cli_compare_print_table(FILE *out, const dr_compare_report *r)
             else
                 snprintf(psnr, sizeof psnr, "%9s", st->psnr > 0 ? "inf" : "-inf");
             fprintf(out, "%-15s %-10s %8zu %11.4g %11.4g %11.4g %s %11.4g %9.3f\n",
-                    m == 0 ? dr_compare_report_layer_name(r, i) : "", mask_words[m], st->pixels,
+                    m == 0 ? dr_compare_report_layer_name(r, i) : "",
+                    dr_compare_mask_name((dr_compare_mask)m), st->pixels,
                     st->max_abs, st->mean_abs, st->rmse, psnr, st->mean_rel,
                     st->percent_over_fail);
         }
@@ -333,10 +189,12 @@ static dr_status split_masks(const char *text, compare_settings *cs, dr_error *e
     while (1) {
         const char *comma = strchr(p, ',');
         size_t length = comma ? (size_t)(comma - p) : strlen(p);
-        int found = -1;
-        for (int m = 0; m < DR_COMPARE_MASK_COUNT; m++)
-            if (strlen(mask_words[m]) == length && strncmp(mask_words[m], p, length) == 0)
-                found = m;
+        char name[16] = "";
+        if (length < sizeof name) {
+            memcpy(name, p, length);
+            name[length] = '\0';
+        }
+        int found = dr_compare_mask_find(name);
         if (found < 0)
             return dr_error_set(err, DR_ERR_INVALID,
                                 "--mask: expected comma-separated names among all, background, "
@@ -391,45 +249,43 @@ static dr_status read_settings(const cli_args *args, dr_compare_desc *d, compare
     return st;
 }
 
-/* Holds every checked layer × mask to the percentages; prints each breach.
- * Returns 2 failed, 1 warned, 0 passed. */
-static int verdict(const dr_compare_report *r, const compare_settings *cs, FILE *out)
+/* The limits of the command line (dr_limits.h): per layer checked (in the
+ * report's order) × mask selected, the fail and warn percentages; NaN/Inf;
+ * the z-test unless --no-ztest. limits has room for every layer × mask + 2. */
+static size_t command_limits(const dr_compare_report *r, const compare_settings *cs,
+                             dr_limit *limits)
 {
-    dr_compare_summary s;
-    dr_compare_report_summary(r, &s);
-    int failed = 0, warned = 0;
+    size_t count = 0;
     for (size_t i = 0; i < dr_compare_report_layer_count(r); i++) {
         const char *name = dr_compare_report_layer_name(r, i);
         int checked = cs->all_layers;
         for (size_t k = 0; k < cs->layer_count; k++)
             checked |= strcmp(cs->layers[k], name) == 0;
-        if (!checked)
-            continue;
-        for (int m = 0; m < DR_COMPARE_MASK_COUNT; m++) {
-            if (!cs->masks[m])
-                continue;
-            const dr_compare_stats *st = dr_compare_report_stats(r, i, (dr_compare_mask)m);
-            if (st->percent_over_fail > cs->fail_percent) {
-                fprintf(out, "FAIL %s/%s: %.4g%% of %zu pixels over the fail threshold (> %.4g%%)\n",
-                        name, mask_words[m], st->percent_over_fail, st->pixels, cs->fail_percent);
-                failed = 1;
-            } else if (st->percent_over_warn > cs->warn_percent) {
-                fprintf(out, "WARN %s/%s: %.4g%% of %zu pixels over the warn threshold (> %.4g%%)\n",
-                        name, mask_words[m], st->percent_over_warn, st->pixels, cs->warn_percent);
-                warned = 1;
-            }
-        }
+        for (int m = 0; checked && m < DR_COMPARE_MASK_COUNT; m++)
+            if (cs->masks[m])
+                limits[count++] = (dr_limit){.kind = DR_LIMIT_PERCENT,
+                                             .layer = name,
+                                             .mask = (dr_compare_mask)m,
+                                             .max = cs->fail_percent,
+                                             .has_warn = 1,
+                                             .warn_max = cs->warn_percent};
     }
-    if (s.nonfinite) {
-        fprintf(out, "FAIL: NaN/Inf in the images (%zu values)\n", s.nonfinite);
-        failed = 1;
+    limits[count++] = (dr_limit){.kind = DR_LIMIT_NONFINITE};
+    if (cs->ztest_decides)
+        limits[count++] = (dr_limit){.kind = DR_LIMIT_ZTEST};
+    return count;
+}
+
+/* "FAIL beauty/all: ...", "FAIL: NaN/Inf: ...", then the outcome. */
+static void print_verdict(FILE *out, const dr_verdict *v)
+{
+    for (size_t i = 0; i < dr_verdict_breach_count(v); i++) {
+        const dr_limit_result *b = dr_verdict_breach(v, i);
+        fprintf(out, "%s%s%s\n", b->level == DR_VERDICT_WARN ? "WARN" : "FAIL",
+                b->layer ? " " : ": ", b->text);
     }
-    if (cs->ztest_decides && s.has_ztest && s.ztest_rejected) {
-        fprintf(out, "FAIL: the z-test rejects %zu values\n", s.ztest_rejected);
-        failed = 1;
-    }
-    fputs(failed ? "FAILURE\n" : warned ? "WARNING\n" : "PASS\n", out);
-    return failed ? 2 : warned;
+    static const char *const outcome[] = {"PASS\n", "WARNING\n", "FAILURE\n"};
+    fputs(outcome[dr_verdict_level_of(v)], out);
 }
 
 /* Every requested layer must be in both images (the library's error names
@@ -470,6 +326,8 @@ int cli_compare_run(int argc, char **argv)
 
     dr_exr_image *a = NULL, *b = NULL;
     dr_compare_report *report = NULL;
+    dr_limit *limits = NULL;
+    dr_verdict *verdict = NULL;
     int code = CLI_EXIT_FAILURE;
     if (dr_exr_read(path_a, &a, &err) != DR_OK || dr_exr_read(path_b, &b, &err) != DR_OK) {
         fprintf(stderr, "dropref compare: %s\n", err.message);
@@ -494,33 +352,35 @@ int cli_compare_run(int argc, char **argv)
         goto done;
     }
     printf("comparing %s (test) with %s (reference): %dx%d\n", path_a, path_b, s.width, s.height);
-    cli_compare_print_table(stdout, report);
-    int outcome = verdict(report, &cs, stdout);
+    print_table(stdout, report);
+    limits = calloc(dr_compare_report_layer_count(report) * DR_COMPARE_MASK_COUNT + 2,
+                    sizeof *limits);
+    if (!limits) {
+        fputs("dropref compare: out of memory\n", stderr);
+        goto done;
+    }
+    size_t limit_count = command_limits(report, &cs, limits);
+    if (dr_verdict_create(report, limits, limit_count, &verdict, &err) != DR_OK) {
+        fprintf(stderr, "dropref compare: %s\n", err.message);
+        goto done;
+    }
+    print_verdict(stdout, verdict);
     const char *json_path = cli_args_text(&args, "--json");
-    if (json_path) {
-        json_t *root = cli_compare_report_json(report, path_a, path_b);
-        dr_status st = root ? DR_OK : dr_error_set(&err, DR_ERR_NOMEM, "out of memory");
-        if (st == DR_OK)
-            st = json_object_set_new(root, "passed", json_boolean(outcome < 2)) == 0 &&
-                         json_object_set_new(root, "warned", json_boolean(outcome == 1)) == 0
-                     ? DR_OK
-                     : dr_error_set(&err, DR_ERR_NOMEM, "out of memory");
-        if (st == DR_OK)
-            st = cli_write_json_file(root, json_path, &err);
-        json_decref(root);
-        if (st != DR_OK) {
-            fprintf(stderr, "dropref compare: %s\n", err.message);
-            goto done;
-        }
+    if (json_path &&
+        dr_report_write_compare(json_path, report, path_a, path_b, verdict, &err) != DR_OK) {
+        fprintf(stderr, "dropref compare: %s\n", err.message);
+        goto done;
     }
     const char *heatmap = cli_args_text(&args, "--heatmap");
     if (heatmap && dr_compare_write_heatmap(report, heatmap, &err) != DR_OK) {
         fprintf(stderr, "dropref compare: %s\n", err.message);
         goto done;
     }
-    code = outcome == 2 ? CLI_EXIT_FAILURE : CLI_EXIT_OK;
+    code = dr_verdict_level_of(verdict) == DR_VERDICT_FAIL ? CLI_EXIT_FAILURE : CLI_EXIT_OK;
 done:
     fflush(stdout);
+    dr_verdict_destroy(verdict);
+    free(limits);
     dr_compare_report_destroy(report);
     dr_exr_image_destroy(a);
     dr_exr_image_destroy(b);

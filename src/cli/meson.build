@@ -10,7 +10,7 @@ cli_sources = files(
   'cli_compare.c',
   'cli_validate.c',
 )
-cli_deps = [optics_dep, render_dep, gl_dep, compare_dep, dependency('jansson')]
+cli_deps = [optics_dep, render_dep, gl_dep, compare_dep, validate_dep, dependency('jansson')]
 
 dropref_exe = executable('dropref',
   cli_sources,

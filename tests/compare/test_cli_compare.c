@@ -1,8 +1,11 @@
 /* test_cli_compare.c — `dropref compare` and `dropref validate` run as
  * child processes: exit codes (0 pass, 1 exceeded / failed, 2 bad command
  * line), the JSON report (parsed with jansson, values against the
- * differences written into the EXRs here), the heatmap PNG, a model-vs-
- * model suite that must give zero error and a suite with a missing scene.
+ * differences written into the EXRs here), the verdict lines (fail, warn,
+ * NaN), the heatmap PNG; a model-vs-model suite that must give zero error,
+ * a suite with a missing scene, one that cannot be read, a typo located by
+ * its JSON path, and two backends that differ: thresholds tighter than the
+ * difference fail with the measured values, a negative control passes.
  *
  * Usage: test_cli_compare PATH_TO_DROPREF SOURCE_ROOT
  */
@@ -119,7 +122,13 @@ static void test_compare(void)
     rc = run("compare", a, b, "--fail", "0.1", "--failpercent", "5", NULL);
     th_check(rc == 0, "--failpercent 5 > 4.17 %%: exit %d (0)", rc);
     rc = run("compare", a, b, "--fail", "0.1", "--failpercent", "4", NULL);
-    th_check(rc == 1, "--failpercent 4 < 4.17 %%: exit %d (1)", rc);
+    th_check(rc == 1 && strstr(out_text, "FAIL beauty/all: 4.167% of 48 pixels over the fail "
+                                         "threshold (> 4%)\nFAILURE\n"),
+             "--failpercent 4 < 4.17 %%: exit %d (1): %s", rc, out_text);
+    rc = run("compare", a, b, "--fail", "0.3", "--warn", "0.1", "--warnpercent", "4", NULL);
+    th_check(rc == 0 && strstr(out_text, "WARN beauty/all: 4.167% of 48 pixels over the warn "
+                                         "threshold (> 4%)\nWARNING\n"),
+             "--warnpercent 4 < 4.17 %%: exit %d (0), a warning: %s", rc, out_text);
     rc = run("compare", a, b, "--fail", "0.2", "--failrelative", "0.6", NULL);
     th_check(rc == 0, "--failrelative 0.6 above the 0.5 relative error: exit %d (0)", rc);
     rc = run("compare", a, b, "--fail", "abc", NULL);
@@ -156,7 +165,11 @@ static void test_compare(void)
     rc = run("compare", b, b, "--layer", "beauty", NULL);
     th_check(rc == 0, "--layer beauty on identical images: exit %d (0): %s", rc, err_text);
     rc = run("compare", n, b, "--fail", "1e9", NULL);
-    th_check(rc == 1 && strstr(out_text, "NaN"), "NaN with a huge --fail: exit %d (1)", rc);
+    char nan_line[400];
+    snprintf(nan_line, sizeof nan_line, "FAIL: NaN/Inf: 1 values, first in %s channel G at (0, 0)\n",
+             n);
+    th_check(rc == 1 && strstr(out_text, nan_line) && strstr(out_text, "FAILURE\n"),
+             "NaN with a huge --fail: exit %d (1), '%s' in: %s", rc, nan_line, out_text);
     rc = run("compare", b, n, "--fail", "1e9", NULL);
     th_check(rc == 1, "NaN in the reference: exit %d (1)", rc);
     char missing[300];
@@ -245,15 +258,72 @@ static void test_validate(const char *source_root)
     rc = run("validate", bad, NULL);
     th_check(rc == 1 && strstr(out_text, "missing_scene.json"),
              "missing scene: exit %d (1), output names the scene: %s", rc, out_text);
-    /* A typo in the thresholds is an error naming the JSON path. */
+    /* A typo in the thresholds is an error naming the file and the JSON path. */
     write_text(bad, "{\"format\": \"dropref-suite/1\", \"cases\": [{\"name\": \"t\", "
                     "\"scene\": \"x.json\", \"thresholds\": {\"beauty\": {\"interior\": "
                     "{\"maxabs\": 1}}}}]}");
     rc = run("validate", bad, NULL);
-    th_check(rc == 1 && strstr(err_text, "cases[0].thresholds.beauty.interior.maxabs"),
-             "unknown metric: exit %d (1), stderr: %s", rc, err_text);
+    char expected[700];
+    snprintf(expected, sizeof expected,
+             "dropref validate: %s: $.cases[0].thresholds.beauty.interior.maxabs: unknown "
+             "metric",
+             bad);
+    th_check(rc == 1 && strstr(err_text, expected), "unknown metric: exit %d (1), stderr: %s",
+             rc, err_text);
+    /* A suite that cannot be read says so and why (not "-1:-1"). */
+    char missing[300];
+    snprintf(missing, sizeof missing, "%s/missing.json", dir);
+    rc = run("validate", missing, NULL);
+    snprintf(expected, sizeof expected,
+             "dropref validate: %s: cannot read: No such file or directory\n", missing);
+    th_check(rc == 1 && strcmp(err_text, expected) == 0,
+             "missing suite: exit %d (1), stderr: %s", rc, err_text);
     rc = run("validate", NULL);
     th_check(rc == 2, "validate without a suite: exit %d (2)", rc);
+
+    /* Where the backends differ (docs/model.md §3: a view-axis hemisphere
+     * misses a crescent of an off-axis droplet), thresholds tighter than
+     * the difference fail with each breach under the case's row, and a
+     * negative control ("expect": "fail") on the same pair passes. */
+    snprintf(text, sizeof text,
+             "{\"format\": \"dropref-suite/1\", \"cases\": [\n"
+             " {\"name\": \"tight\", \"scene\": "
+             "\"%s/tests/validate/scenes/off_axis_view_axis.json\",\n"
+             "  \"backends\": [\"model-exact\", \"model\"], \"thresholds\": {\"beauty\": "
+             "{\"all\": {\"max_abs\": 0.001}}, \"silhouette_px\": 0.5}},\n"
+             " {\"name\": \"control\", \"scene\": "
+             "\"%s/tests/validate/scenes/off_axis_view_axis.json\", \"expect\": \"fail\",\n"
+             "  \"backends\": [\"model-exact\", \"model\"], \"thresholds\": {\"beauty\": "
+             "{\"all\": {\"max_abs\": 0.001}}, \"silhouette_px\": 0.5}}]}\n",
+             source_root, source_root);
+    write_text(suite, text);
+    rc = run("validate", suite, "--json", report, NULL);
+    printf("%s", out_text);
+    th_check(rc == 1 && strstr(out_text, "1 of 2 cases passed\n"), "tight fails: exit %d (1)",
+             rc);
+    root = json_load_file(report, 0, &jerr);
+    if (th_check(root != NULL, "validate report parses: %s", jerr.text)) {
+        json_t *cases = json_object_get(root, "cases");
+        json_t *c0 = json_array_get(cases, 0), *c1 = json_array_get(cases, 1);
+        /* The lines under the row carry the measured values of the report. */
+        double max_abs = json_number_value(json_object_get(
+            json_object_get(json_object_get(json_object_get(c0, "layers"), "beauty"), "all"),
+            "max_abs"));
+        double edge_px =
+            json_number_value(json_object_get(json_object_get(c0, "silhouette"), "max_px"));
+        char line[200];
+        snprintf(line, sizeof line, "  tight: beauty/all max_abs = %.6g > 0.001\n", max_abs);
+        th_check(max_abs > 0.001 && strstr(out_text, line), "stdout has '%s'", line);
+        snprintf(line, sizeof line, "  tight: silhouette deviation %.3f px > 0.500 px\n",
+                 edge_px);
+        th_check(edge_px > 0.5 && strstr(out_text, line), "stdout has '%s'", line);
+        th_check(json_is_false(json_object_get(json_array_get(cases, 0), "passed")) &&
+                     json_is_true(json_object_get(c1, "passed")) &&
+                     strcmp(json_string_value(json_object_get(c1, "expect")), "fail") == 0 &&
+                     json_is_false(json_object_get(root, "passed")),
+                 "report: tight failed, the control passed with \"expect\": \"fail\"");
+        json_decref(root);
+    }
 }
 
 int main(int argc, char **argv)
