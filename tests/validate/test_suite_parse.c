@@ -308,6 +308,11 @@ static void test_golden(const char *source_root)
     dr_error err;
     th_check(dr_suite_load(path, &suite, &err) == DR_OK && dr_suite_case_count(suite) >= 7,
              "golden/suite.json loads: %s", err.message);
+    /* It holds a negative control: a case that must break its limits. */
+    int negative = 0;
+    for (size_t i = 0; suite && i < dr_suite_case_count(suite); i++)
+        negative += dr_suite_case_expect_fail(suite, i);
+    th_check(negative >= 1, "golden/suite.json has an expect \"fail\" case (%d)", negative);
     dr_suite_destroy(suite);
 }
 
