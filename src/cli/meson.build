@@ -11,7 +11,7 @@ cli_sources = files(
   'cli_validate.c',
   'cli_extract.c',
 )
-cli_deps = [dropref_dep, dependency('jansson')]
+cli_deps = [dropref_dep, validate_dep, dependency('jansson')]
 
 dropref_exe = executable('dropref',
   cli_sources,
