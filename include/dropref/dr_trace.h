@@ -51,10 +51,10 @@ typedef struct dr_tracer_desc {
 
 /* Builds both scenes. The tracer copies what it needs: desc and the arrays it
  * points to may be freed afterwards. Fails with DR_ERR_INVALID (message names
- * "droplet <i>" or "mesh <m> ..." and what is wrong) on a non-finite centre,
- * a non-finite or non-positive radius, a radius too small to square in
- * double (< 1e-150), coordinates beyond Embree's float range (|c| + r >
- * 1e30), a non-finite mesh vertex or an out-of-range index; with
+ * "droplet <i>" or "mesh <m> ..." and what is wrong) on a droplet or vertex
+ * outside the rule of dr_geometry_limits.h (non-finite centre, non-finite or
+ * non-positive radius, radius < DR_RADIUS_MIN, |c| + r or |vertex| >
+ * DR_COORDINATE_MAX) or an out-of-range index; with
  * DR_ERR_BACKEND (Embree's message) when Embree fails; DR_ERR_NOMEM when an
  * allocation fails. *out is NULL on failure. */
 dr_status dr_tracer_create(const dr_tracer_desc *desc, dr_tracer **out,

@@ -3,42 +3,25 @@
  * Embree silently drops a user primitive whose bounds are invalid (NaN,
  * inverted): a droplet would vanish from every image without a word. So
  * every droplet is checked here, before Embree sees it, and a bad one fails
- * the whole tracer with its index.
+ * the whole tracer with its index (the scene loader applies the same rule
+ * at load time, so a loaded scene never fails here).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "dropref/dr_geometry_limits.h"
 #include "droplet_query.h"
+#include "embree_status.h"
 #include "tracer_internal.h"
 
-/* Beyond these the float boxes or the double squares of the solve would
- * overflow or underflow. */
-static const double max_coordinate = 1e30;
-static const double min_radius = 1e-150;
-
+/* The rule of dr_geometry_limits.h, the one the scene loader applies. */
 static dr_status check_droplet(const dr_droplet *d, size_t index, dr_error *err)
 {
-    if (!isfinite(d->center.x) || !isfinite(d->center.y) || !isfinite(d->center.z))
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: centre (%g, %g, %g) is not finite",
-                            index, d->center.x, d->center.y, d->center.z);
-    if (!isfinite(d->radius) || !(d->radius > 0.0))
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: radius %g is not a finite positive number",
-                            index, d->radius);
-    if (d->radius < min_radius)
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: radius %g is below %g (its square "
-                            "underflows double precision)",
-                            index, d->radius, min_radius);
-    double extent = fmax(fabs(d->center.x), fmax(fabs(d->center.y), fabs(d->center.z)));
-    if (extent + d->radius > max_coordinate)
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: |centre| + radius = %g exceeds %g "
-                            "(Embree's float boxes)",
-                            index, extent + d->radius, max_coordinate);
-    return DR_OK;
+    dr_status status = dr_droplet_check(d, NULL, err);
+    if (status != DR_OK)
+        dr_error_prefix(err, "droplet %zu", index);
+    return status;
 }
 
 dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,

@@ -12,10 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dropref/dr_geometry_limits.h"
+#include "embree_status.h"
 #include "frame.h"
 #include "tracer_internal.h"
-
-static const double max_coordinate = 1e30;
 
 static dr_status check_mesh(const dr_mesh *mesh, size_t m, dr_box *box,
                             dr_error *err)
@@ -35,12 +35,11 @@ static dr_status check_mesh(const dr_mesh *mesh, size_t m, dr_box *box,
                             mesh->triangle_count);
     for (size_t v = 0; v < mesh->vertex_count; v++) {
         const float *p = &mesh->positions[3 * v];
-        for (int k = 0; k < 3; k++)
-            if (!isfinite(p[k]) || fabs((double)p[k]) > max_coordinate)
-                return dr_error_set(err, DR_ERR_INVALID,
-                                    "mesh %zu: vertex %zu coordinate %d is %g "
-                                    "(must be finite, |x| <= %g)",
-                                    m, v, k, (double)p[k], max_coordinate);
+        dr_status status = dr_vertex_check(p, err);
+        if (status != DR_OK) {
+            dr_error_prefix(err, "mesh %zu: vertex %zu", m, v);
+            return status;
+        }
         dr_vec3 q = {p[0], p[1], p[2]};
         dr_box_add(box, q, q);
     }

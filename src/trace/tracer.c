@@ -1,9 +1,12 @@
-/* tracer.c — the dr_tracer object: Embree device, scenes, statistics. */
+/* tracer.c — the dr_tracer object: Embree device, scenes, statistics. The
+ * geometry files it calls (droplet_geometry.c, mesh_geometry.c) report
+ * Embree's errors through embree_status.c, never back through this file. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "embree_status.h"
 #include "tracer_internal.h"
 
 /* Embree reports every allocation (bytes > 0) and release (bytes < 0) here,
@@ -28,47 +31,6 @@ static void record_error(void *user, enum RTCError code, const char *message)
     log->error_code = (int)code;
     snprintf(log->error_message, sizeof log->error_message, "%s",
              message != NULL ? message : "(no message)");
-}
-
-static const char *embree_error_name(int code)
-{
-    switch (code) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_UNKNOWN: return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
-    default: return "error";
-    }
-}
-
-dr_status dr_trace_check_embree(dr_tracer *tracer, const char *what, dr_error *err)
-{
-    enum RTCError code = rtcGetDeviceError(tracer->device);
-    if (code == RTC_ERROR_NONE && !atomic_flag_test_and_set(&tracer->log.error_claimed)) {
-        atomic_flag_clear(&tracer->log.error_claimed);
-        return DR_OK;
-    }
-    /* The error callback's message is more specific than the code. */
-    if (tracer->log.error_message[0] != '\0')
-        return dr_error_set(err, DR_ERR_BACKEND, "%s: Embree %s: %s", what,
-                            embree_error_name(tracer->log.error_code),
-                            tracer->log.error_message);
-    return dr_error_set(err, DR_ERR_BACKEND, "%s: Embree %s", what,
-                        embree_error_name((int)code));
-}
-
-enum RTCBuildQuality dr_trace_build_quality(dr_build_quality quality)
-{
-    switch (quality) {
-    case DR_BUILD_QUALITY_LOW: return RTC_BUILD_QUALITY_LOW;
-    case DR_BUILD_QUALITY_HIGH: return RTC_BUILD_QUALITY_HIGH;
-    case DR_BUILD_QUALITY_DEFAULT:
-    case DR_BUILD_QUALITY_MEDIUM:
-    default: return RTC_BUILD_QUALITY_MEDIUM;
-    }
 }
 
 static double seconds_now(void)
@@ -100,7 +62,7 @@ static dr_status create_tracer(dr_tracer *tracer, const dr_tracer_desc *desc,
         return dr_error_set(err, DR_ERR_BACKEND,
                             "rtcNewDevice(\"%s\"): Embree %s",
                             desc->embree_config != NULL ? desc->embree_config : "",
-                            embree_error_name((int)code));
+                            dr_trace_embree_error_name((int)code));
     }
     rtcSetDeviceErrorFunction(tracer->device, record_error, &tracer->log);
     rtcSetDeviceMemoryMonitorFunction(tracer->device, monitor_memory, &tracer->log);

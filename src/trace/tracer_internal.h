@@ -51,9 +51,6 @@ struct dr_tracer {
     double build_seconds;
 };
 
-/* Embree's build quality for a desc value (DEFAULT = MEDIUM). */
-enum RTCBuildQuality dr_trace_build_quality(dr_build_quality quality);
-
 /* Checks and copies the droplets, builds their frame and attaches the user
  * geometry (geomID 0) to tracer->droplet_scene (not yet committed). */
 dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
@@ -65,10 +62,5 @@ void dr_trace_free_droplets(dr_droplet_set *set);
 dr_status dr_trace_add_meshes(dr_tracer *tracer, const dr_tracer_desc *desc,
                               dr_error *err);
 void dr_trace_free_meshes(dr_mesh_set *set);
-
-/* DR_ERR_BACKEND naming `what` and Embree's message when the device has an
- * error pending; DR_OK otherwise. */
-dr_status dr_trace_check_embree(dr_tracer *tracer, const char *what,
-                                dr_error *err);
 
 #endif

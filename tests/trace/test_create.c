@@ -35,22 +35,26 @@ static void check_invalid_droplets(void)
     dr_tracer_desc desc = {0};
     desc.droplets = drops;
     desc.droplet_count = N;
-    struct { size_t index; dr_droplet bad; const char *what; } cases[] = {
-        {7, {{NAN, 0, 0}, 1.0}, "NaN centre"},
-        {3, {{0, 0, 0}, 0.0}, "zero radius"},
-        {12, {{0, 0, 0}, -1.0}, "negative radius"},
-        {19, {{0, 0, 0}, INFINITY}, "infinite radius"},
-        {0, {{0, INFINITY, 0}, 1.0}, "infinite centre"},
-        {5, {{0, 0, 0}, NAN}, "NaN radius"},
-        {9, {{0, 0, 0}, 1e-200}, "radius 1e-200"},
-        {11, {{0, 0, 1e31}, 1.0}, "centre beyond float range"},
+    /* The rule text is dr_droplet_check's, the one the scene loader reports
+     * too (tests/scene/test_parse.c expects the same words). */
+    struct { size_t index; dr_droplet bad; const char *what, *rule; } cases[] = {
+        {7, {{NAN, 0, 0}, 1.0}, "NaN centre", "centre (nan, 0, 0) is not finite"},
+        {3, {{0, 0, 0}, 0.0}, "zero radius", "radius 0 is not a finite positive number"},
+        {12, {{0, 0, 0}, -1.0}, "negative radius", "radius -1 is not a finite positive number"},
+        {19, {{0, 0, 0}, INFINITY}, "infinite radius", "radius inf is not a finite positive"},
+        {0, {{0, INFINITY, 0}, 1.0}, "infinite centre", "centre (0, inf, 0) is not finite"},
+        {5, {{0, 0, 0}, NAN}, "NaN radius", "radius nan is not a finite positive number"},
+        {9, {{0, 0, 0}, 1e-200}, "radius 1e-200",
+         "radius 1e-200 is below 1e-150 (its square underflows double precision)"},
+        {11, {{0, 0, 1e31}, 1.0}, "centre beyond float range",
+         "|centre| + radius = 1e+31 exceeds 1e+30"},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         dr_droplet saved = drops[cases[c].index];
         drops[cases[c].index] = cases[c].bad;
         char needle[64];
         snprintf(needle, sizeof needle, "droplet %zu", cases[c].index);
-        expect_invalid(&desc, needle, NULL, cases[c].what);
+        expect_invalid(&desc, needle, cases[c].rule, cases[c].what);
         drops[cases[c].index] = saved;
     }
     desc.droplets = NULL;
