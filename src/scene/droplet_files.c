@@ -2,12 +2,14 @@
  * little-endian float32 records (x y z r, 16 bytes each). Both are read in
  * two passes or by size, so the count is checked before anything is
  * allocated. CSV errors name FILE:LINE:COLUMN (1-based character column);
- * binary errors name the record index. */
+ * binary errors name the record index. Values are checked with the tracer's
+ * own rule (dr_geometry_limits.h). */
 #include "scene_internal.h"
+
+#include "dropref/dr_geometry_limits.h"
 
 #include <ctype.h>
 #include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,8 +49,11 @@ static int header_ok(const char *line)
     return *p == '\0';
 }
 
-/* Parses one data line into d; on error fills msg and *column. */
-static int parse_line(char *line, dr_droplet *d, size_t *column, char *msg, size_t msg_size)
+/* Parses one data line into d (syntax only: four numbers); on error fills
+ * msg and *column. field_column[k] receives the 1-based column of field k,
+ * so the domain check can point at the offending number. */
+static int parse_line(char *line, dr_droplet *d, size_t *column, size_t field_column[4],
+                      char *msg, size_t msg_size)
 {
     double t[4];
     char *p = line;
@@ -56,6 +61,7 @@ static int parse_line(char *line, dr_droplet *d, size_t *column, char *msg, size
         while (*p == ' ' || *p == '\t')
             p++;
         *column = (size_t)(p - line) + 1;
+        field_column[k] = *column;
         if (*p == '\0') {
             snprintf(msg, msg_size, "expected 4 fields x,y,z,r, got %d", k);
             return 0;
@@ -81,17 +87,6 @@ static int parse_line(char *line, dr_droplet *d, size_t *column, char *msg, size
                      field_names[k], (int)(cell_len > 40 ? 40 : cell_len), p);
             return 0;
         }
-        if (!isfinite(t[k])) {
-            snprintf(msg, msg_size, "field %s: must be finite (got \"%.*s\")", field_names[k],
-                     (int)(end - p), p);
-            return 0;
-        }
-        if (k == 3 && !(t[3] > 0.0)) {
-            char got[32];
-            sc_format_double(t[3], got);
-            snprintf(msg, msg_size, "field r: radius must be > 0 (got %s)", got);
-            return 0;
-        }
         p = k < 3 ? after + 1 : after;
     }
     d->center.x = t[0];
@@ -99,6 +94,20 @@ static int parse_line(char *line, dr_droplet *d, size_t *column, char *msg, size
     d->center.z = t[2];
     d->radius = t[3];
     return 1;
+}
+
+/* The tracer's rule (dr_geometry_limits.h) on a parsed line; on error fills
+ * msg and points *column at the offending field. */
+static int check_line(const dr_droplet *d, const size_t field_column[4], size_t *column,
+                      char *msg, size_t msg_size)
+{
+    dr_droplet_part part = DR_DROPLET_RADIUS;
+    dr_error why;
+    if (dr_droplet_check(d, &part, &why) == DR_OK)
+        return 1;
+    *column = field_column[part];
+    snprintf(msg, msg_size, "field %s: %.400s", field_names[part], why.message);
+    return 0;
 }
 
 dr_status sc_droplets_csv(sc_ctx *ctx, const sc_path *path, const char *file,
@@ -149,10 +158,16 @@ dr_status sc_droplets_csv(sc_ctx *ctx, const sc_path *path, const char *file,
             s = sc_fail(ctx, DR_ERR_IO, path, "%s changed while being read", file);
             goto done;
         }
-        size_t column = 1;
-        char msg[256];
-        if (!parse_line(line, &d[i], &column, msg, sizeof msg)) {
-            s = sc_fail(ctx, DR_ERR_PARSE, path, "%s:%zu:%zu: %s", file, line_no, column, msg);
+        size_t column = 1, field_column[4];
+        char msg[DR_ERROR_MESSAGE_SIZE / 2];
+        /* Syntax is a parse error, a value outside the domain an invalid one. */
+        dr_status bad = !parse_line(line, &d[i], &column, field_column, msg, sizeof msg)
+                            ? DR_ERR_PARSE
+                        : !check_line(&d[i], field_column, &column, msg, sizeof msg)
+                            ? DR_ERR_INVALID
+                            : DR_OK;
+        if (bad) {
+            s = sc_fail(ctx, bad, path, "%s:%zu:%zu: %s", file, line_no, column, msg);
             goto done;
         }
         i++;
@@ -219,16 +234,12 @@ dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
             e->center.y = (double)le_float(r + 4);
             e->center.z = (double)le_float(r + 8);
             e->radius = (double)le_float(r + 12);
-            if (!sc_droplet_valid(e)) {
-                char gx[32], gy[32], gz[32], gr[32];
-                sc_format_double(e->center.x, gx);
-                sc_format_double(e->center.y, gy);
-                sc_format_double(e->center.z, gz);
-                sc_format_double(e->radius, gr);
+            dr_droplet_part part = DR_DROPLET_RADIUS;
+            dr_error why;
+            if (dr_droplet_check(e, &part, &why) != DR_OK) {
                 s = sc_fail(ctx, DR_ERR_INVALID, path,
-                            "%s: record %zu (byte offset %zu): values must be finite and "
-                            "r > 0 (got x=%s y=%s z=%s r=%s)",
-                            file, first + k, (first + k) * RECORD, gx, gy, gz, gr);
+                            "%s: record %zu (byte offset %zu), field %s: %s", file, first + k,
+                            (first + k) * RECORD, field_names[part], why.message);
                 goto done;
             }
         }

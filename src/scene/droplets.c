@@ -1,34 +1,13 @@
 /* droplets.c — the "droplets" section: an inline array, a file (CSV or
  * float32 records) or the splash generator. Every source checks the count
- * against the limits before it allocates. */
+ * against the limits before it allocates (droplet_alloc.c) and every droplet
+ * against the tracer's rule (dr_geometry_limits.h), naming its place. */
 #include "scene_internal.h"
 
-#include <math.h>
+#include "dropref/dr_geometry_limits.h"
+
 #include <stdlib.h>
 #include <string.h>
-
-int sc_droplet_valid(const dr_droplet *d)
-{
-    return isfinite(d->center.x) && isfinite(d->center.y) && isfinite(d->center.z) &&
-           isfinite(d->radius) && d->radius > 0.0;
-}
-
-dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out)
-{
-    *out = NULL;
-    if (n == 0)
-        return sc_fail(ctx, DR_ERR_INVALID, path, "must hold at least one droplet");
-    if (n > ctx->max_droplets)
-        return sc_fail(ctx, DR_ERR_NOMEM, path,
-                       "%zu droplets exceed the limit of %zu (dr_scene_load_desc.max_droplets)",
-                       n, ctx->max_droplets);
-    dr_status s = sc_reserve(ctx, path, n, sizeof(dr_droplet), "droplets");
-    if (s)
-        return s;
-    if (!(*out = malloc(n * sizeof **out)))
-        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
-    return DR_OK;
-}
 
 static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               dr_droplet **out, size_t *count)
@@ -53,16 +32,17 @@ static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
                 return s;
             }
         }
-        if (!(t[3] > 0.0)) {
-            sc_path pr = sc_path_index(&pi, 3);
-            s = sc_check_gt(ctx, &pr, t[3], 0.0);
-            free(d);
-            return s;
-        }
         d[i].center.x = t[0];
         d[i].center.y = t[1];
         d[i].center.z = t[2];
         d[i].radius = t[3];
+        dr_droplet_part part = DR_DROPLET_RADIUS;
+        dr_error why;
+        if (dr_droplet_check(&d[i], &part, &why) != DR_OK) {
+            free(d);
+            sc_path pk = sc_path_index(&pi, (size_t)part);
+            return sc_fail(ctx, why.status, &pk, "%s", why.message);
+        }
     }
     *out = d;
     *count = n;

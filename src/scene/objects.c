@@ -2,6 +2,8 @@
  * each turned into a dr_mesh with its albedo. */
 #include "scene_internal.h"
 
+#include "dropref/dr_geometry_limits.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -188,6 +190,19 @@ static dr_status parse_mesh(sc_ctx *ctx, const json_t *v, const sc_path *path, d
     return s;
 }
 
+/* The tracer's rule (dr_geometry_limits.h) on every vertex, here, where the
+ * message can name the object: a box of size 1e300 has float vertices at
+ * infinity, which the tracer would refuse only at render time. */
+static dr_status check_vertices(sc_ctx *ctx, const sc_path *path, const dr_mesh *m)
+{
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        dr_error why;
+        if (dr_vertex_check(&m->positions[3 * i], &why) != DR_OK)
+            return sc_fail(ctx, DR_ERR_INVALID, path, "vertex %zu: %s", i, why.message);
+    }
+    return DR_OK;
+}
+
 static dr_status parse_object(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               dr_object *o)
 {
@@ -208,7 +223,7 @@ static dr_status parse_object(sc_ctx *ctx, const json_t *v, const sc_path *path,
     default: s = parse_mesh(ctx, v, path, o); break;
     }
     o->mesh.albedo = albedo;
-    return s;
+    return s ? s : check_vertices(ctx, path, &o->mesh);
 }
 
 dr_status sc_parse_objects(sc_ctx *ctx, const json_t *v, const sc_path *path,

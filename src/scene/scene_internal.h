@@ -125,6 +125,10 @@ dr_status sc_mesh_box(sc_ctx *ctx, const sc_path *path, dr_vec3 lo, dr_vec3 hi,
 dr_status sc_mesh_torus(sc_ctx *ctx, const sc_path *path, dr_vec3 center, dr_vec3 axis,
                         double major_radius, double minor_radius, uint32_t major_segments,
                         uint32_t minor_segments, dr_mesh *out);
+/* Checks a mesh file's header and declared counts against its size before
+ * assimp sees it (mesh_precheck.c); bytes is the whole file. */
+dr_status sc_mesh_precheck(sc_ctx *ctx, const sc_path *path, const char *file,
+                           const unsigned char *bytes, size_t size);
 /* Imports OBJ/PLY/STL through assimp, then scales and translates. */
 dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_vec3 scale,
                          dr_vec3 translate, dr_mesh *out);
@@ -139,10 +143,10 @@ dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
 dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
                              dr_droplet **out, size_t *count);
 /* Checks n against max_droplets and the memory budget (n = 0 is an error),
- * reserves it, then allocates the n droplets (*out NULL on failure). */
+ * reserves it, then allocates the n droplets (*out NULL on failure);
+ * droplet_alloc.c. Each droplet is then checked with dr_droplet_check
+ * (dr_geometry_limits.h), the tracer's own rule. */
 dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out);
-/* A droplet is finite with radius > 0. */
-int sc_droplet_valid(const dr_droplet *d);
 
 /* --- hashing --------------------------------------------------------------- */
 

@@ -6,6 +6,8 @@
  * computes it, and the output is identical for any thread count. */
 #include "scene_internal.h"
 
+#include "dropref/dr_geometry_limits.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -203,10 +205,12 @@ dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
                  p.direction.x * u.y - p.direction.y * u.x};
     for (size_t i = 0; i < p.count; i++) {
         make_droplet(&p, u, w, (uint64_t)i, &d[i]);
-        if (!sc_droplet_valid(&d[i])) {
+        dr_error why;
+        if (dr_droplet_check(&d[i], NULL, &why) != DR_OK) {
             free(d);
             return sc_fail(ctx, DR_ERR_INVALID, path,
-                           "droplet %zu is not finite (parameters too large?)", i);
+                           "generated droplet %zu: %s (parameters too large or too small?)", i,
+                           why.message);
         }
     }
     *out = d;

@@ -183,9 +183,9 @@ static const bad_case cases[] = {
     {"duplicate key", 0, 0, "\"liquid\": {\"n\": 1.33, \"n\": 1.5}, ", 0, 0, 0, 0, 0,
      DR_ERR_PARSE, "duplicate", 0},
     {"radius zero", 0, 0, 0, 0, 0, 0, "\"droplets\": [[0, 0, 0, 1], [1, 2, 3, 0]]", 0,
-     DR_ERR_INVALID, "$.droplets[1][3]: must be > 0 (got 0)", 0},
+     DR_ERR_INVALID, "$.droplets[1][3]: radius 0 is not a finite positive number", 0},
     {"radius negative", 0, 0, 0, 0, 0, 0, "\"droplets\": [[0, 0, 0, -0.5]]", 0, DR_ERR_INVALID,
-     "$.droplets[0][3]: must be > 0 (got -0.5)", 0},
+     "$.droplets[0][3]: radius -0.5 is not a finite positive number", 0},
     {"n below 1", 0, 0, "\"liquid\": {\"n\": 0.9}, ", 0, 0, 0, 0, 0, DR_ERR_INVALID,
      "scene.json: $.liquid.n: must be >= 1 (got 0.9)", 0},
     {"zero width", 0,
@@ -239,7 +239,7 @@ static const bad_case cases[] = {
     {"CSV missing field", 0, 0, 0, 0, 0, 0, "\"droplets\": {\"file\": \"short.csv\"}", 0,
      DR_ERR_PARSE, "short.csv:2:6: expected 4 fields x,y,z,r, got 3", 0},
     {"CSV radius zero", 0, 0, 0, 0, 0, 0, "\"droplets\": {\"file\": \"zero.csv\"}", 0,
-     DR_ERR_PARSE, "zero.csv:2:7: field r: radius must be > 0 (got 0)", 0},
+     DR_ERR_INVALID, "zero.csv:2:7: field r: radius 0 is not a finite positive number", 0},
     {"truncated binary", 0, 0, 0, 0, 0, 0,
      "\"droplets\": {\"file\": \"trunc.bin\", \"format\": \"f32\"}", 0, DR_ERR_PARSE,
      "size 40 bytes is not a multiple of 16", 0},
@@ -271,6 +271,22 @@ static const bad_case cases[] = {
     {"box inverted", 0, 0, 0, 0, 0,
      "\"objects\": [{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, -1, 1], \"albedo\": [0, 0, 0]}], ",
      0, 0, DR_ERR_INVALID, "$.objects[0].max[1]: must be > 0 (got -1)", 0},
+    {"radius below the tracer's limit", 0, 0, 0, 0, 0, 0, "\"droplets\": [[0, 0, 0, 1e-200]]", 0,
+     DR_ERR_INVALID,
+     "$.droplets[0][3]: radius 1e-200 is below 1e-150 (its square underflows double precision)",
+     0},
+    {"centre beyond the tracer's float boxes", 0, 0, 0, 0, 0, 0,
+     "\"droplets\": [[0, 0, 0, 1], [0, -1e30, 0, 1e15]]", 0, DR_ERR_INVALID,
+     "$.droplets[1][1]: |centre| + radius = 1.000000000000001e+30 exceeds 1e+30", 0},
+    {"CSV radius below the tracer's limit", 0, 0, 0, 0, 0, 0,
+     "\"droplets\": {\"file\": \"tiny.csv\"}", 0, DR_ERR_INVALID,
+     "tiny.csv:3:10: field r: radius 1e-151 is below 1e-150", 0},
+    {"f32 centre beyond the tracer's float boxes", 0, 0, 0, 0, 0, 0,
+     "\"droplets\": {\"file\": \"far.bin\", \"format\": \"f32\"}", 0, DR_ERR_INVALID,
+     "far.bin: record 1 (byte offset 16), field z: |centre| + radius = ", 0},
+    {"box vertices beyond float range", 0, 0, 0, 0, 0,
+     "\"objects\": [{\"type\": \"box\", \"center\": [0, 0, 0], \"size\": [1, 1e300, 1], \"albedo\": [0, 0, 0]}], ",
+     0, 0, DR_ERR_INVALID, "$.objects[0]: vertex 0: coordinate 1 is -inf (must be finite", 0},
     {"inline droplets over memory limit", 0, 0, 0, 0, 0, 0,
      "\"droplets\": [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 1]]", 0, DR_ERR_NOMEM,
      "memory limit", 64},
@@ -283,6 +299,15 @@ static void check_bad_cases(tu_dir *dir)
     tu_write_text(dir, "header.csv", "x,y,r,z\n0,0,0,0.1\n");
     tu_write_text(dir, "short.csv", "x,y,z,r\n0,0,0\n");
     tu_write_text(dir, "zero.csv", "x,y,z,r\n0,0,0,0\n");
+    tu_write_text(dir, "tiny.csv", "x,y,z,r\n0,0,0,1\n0, 0, 0, 1e-151\n");
+    unsigned char far[32];
+    memset(far, 0, sizeof far);
+    far[14] = 0x80; /* record 0: radius 1 */
+    far[15] = 0x3f;
+    far[16 + 11] = 0x7f; /* record 1: z = 0x7f000000 = 1.7e38, radius 1 */
+    far[16 + 14] = 0x80;
+    far[16 + 15] = 0x3f;
+    tu_write_file(dir, "far.bin", far, sizeof far);
     unsigned char bin[48];
     memset(bin, 0, sizeof bin);
     for (int i = 0; i < 3; i++) { /* radius 1.0f = 0x3f800000, little-endian */
