@@ -1,16 +1,27 @@
 /* mesh_import.c — OBJ / PLY / STL meshes through assimp's C API, flattened
  * into one world-space dr_mesh (node transforms applied, then the scene's
- * scale and translate). */
+ * scale and translate).
+ *
+ * The file is read into memory once (its size checked against the memory
+ * budget), its header checked by mesh_precheck.c, and assimp reads it from
+ * that buffer through a file IO that opens nothing else: an OBJ's "mtllib"
+ * cannot make assimp read another file (a FIFO would block it for ever).
+ * aiProcess_ValidateDataStructure turns assimp's inconsistent results
+ * (face indices out of range, ...) into errors before its other steps run
+ * on them. */
 #include "scene_internal.h"
 
+#include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <math.h>
+#include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 typedef struct xform {
     double m[3][4]; /* row-major affine part of an aiMatrix4x4 */
@@ -64,7 +75,7 @@ typedef struct filler {
     size_t next_vertex;
     size_t next_triangle;
     dr_vec3 scale, translate;
-    int non_finite;
+    int bad_index; /* a face index past its mesh's vertices */
 } filler;
 
 static void fill_node(const struct aiScene *sc, const struct aiNode *node,
@@ -85,23 +96,153 @@ static void fill_node(const struct aiScene *sc, const struct aiNode *node,
             w[1] = w[1] * f->scale.y + f->translate.y;
             w[2] = w[2] * f->scale.z + f->translate.z;
             float *out = f->mesh->positions + 3 * f->next_vertex;
-            for (int i = 0; i < 3; i++) {
-                out[i] = (float)w[i];
-                if (!isfinite(out[i]))
-                    f->non_finite = 1;
-            }
+            for (int i = 0; i < 3; i++)
+                out[i] = (float)w[i]; /* objects.c checks the tracer's rule on them */
             f->next_vertex++;
         }
         for (unsigned t = 0; t < m->mNumFaces; t++) {
             const struct aiFace *face = &m->mFaces[t];
             uint32_t *out = f->mesh->indices + 3 * f->next_triangle;
-            for (int i = 0; i < 3; i++)
-                out[i] = (uint32_t)(base + face->mIndices[i]);
+            for (int i = 0; i < 3; i++) {
+                if (face->mIndices[i] >= m->mNumVertices)
+                    f->bad_index = 1;
+                out[i] = (uint32_t)(base + (face->mIndices[i] < m->mNumVertices
+                                                ? face->mIndices[i]
+                                                : 0u));
+            }
             f->next_triangle++;
         }
     }
     for (unsigned c = 0; c < node->mNumChildren; c++)
         fill_node(sc, node->mChildren[c], &world, f);
+}
+
+/* --- the one file assimp may open, served from memory --------------------- */
+
+typedef struct memory_file {
+    const char *name; /* the only name Open accepts */
+    const unsigned char *bytes;
+    size_t size;
+    size_t position;
+    struct aiFile handle;
+    int open;
+} memory_file;
+
+static memory_file *file_of(struct aiFile *f)
+{
+    return (memory_file *)(void *)f->UserData;
+}
+
+static size_t mem_read(struct aiFile *f, char *buffer, size_t size, size_t count)
+{
+    memory_file *m = file_of(f);
+    if (size == 0 || count == 0)
+        return 0;
+    size_t left = m->size - m->position, items = left / size;
+    if (items > count)
+        items = count;
+    memcpy(buffer, m->bytes + m->position, items * size);
+    m->position += items * size;
+    return items;
+}
+
+static size_t mem_write(struct aiFile *f, const char *buffer, size_t size, size_t count)
+{
+    (void)f;
+    (void)buffer;
+    (void)size;
+    (void)count;
+    return 0; /* read-only */
+}
+
+static size_t mem_tell(struct aiFile *f)
+{
+    return file_of(f)->position;
+}
+
+static size_t mem_size(struct aiFile *f)
+{
+    return file_of(f)->size;
+}
+
+static enum aiReturn mem_seek(struct aiFile *f, size_t offset, enum aiOrigin origin)
+{
+    memory_file *m = file_of(f);
+    size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? m->position : m->size;
+    if (offset > m->size - base)
+        return aiReturn_FAILURE;
+    m->position = base + offset;
+    return aiReturn_SUCCESS;
+}
+
+static void mem_flush(struct aiFile *f)
+{
+    (void)f;
+}
+
+static struct aiFile *mem_open(struct aiFileIO *io, const char *name, const char *mode)
+{
+    memory_file *m = (memory_file *)(void *)io->UserData;
+    if (m->open || strcmp(name, m->name) != 0 || strchr(mode, 'w') || strchr(mode, 'a'))
+        return NULL;
+    m->open = 1;
+    m->position = 0;
+    m->handle.ReadProc = mem_read;
+    m->handle.WriteProc = mem_write;
+    m->handle.TellProc = mem_tell;
+    m->handle.FileSizeProc = mem_size;
+    m->handle.SeekProc = mem_seek;
+    m->handle.FlushProc = mem_flush;
+    m->handle.UserData = (aiUserData)(void *)m;
+    return &m->handle;
+}
+
+static void mem_close(struct aiFileIO *io, struct aiFile *f)
+{
+    (void)f;
+    ((memory_file *)(void *)io->UserData)->open = 0;
+}
+
+/* Reads the whole file, refusing one larger than what is left of the memory
+ * budget (assimp's copy is at least as large). */
+static dr_status read_whole(sc_ctx *ctx, const sc_path *path, const char *file,
+                            unsigned char **out, size_t *size)
+{
+    FILE *f = fopen(file, "rb");
+    if (!f)
+        return sc_fail(ctx, DR_ERR_IO, path, "cannot open \"%s\": %s", file, strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fclose(f);
+        return sc_fail(ctx, DR_ERR_IO, path, "\"%s\" is not a readable file", file);
+    }
+    size_t n = (size_t)st.st_size;
+    size_t left = ctx->max_memory_bytes > ctx->memory_used
+                      ? ctx->max_memory_bytes - ctx->memory_used
+                      : 0;
+    if (n > left) {
+        fclose(f);
+        return sc_fail(ctx, DR_ERR_NOMEM, path,
+                       "\"%s\" is %zu bytes, more than the %zu bytes left of the memory limit "
+                       "(%zu bytes, dr_scene_load_desc.max_memory_bytes)",
+                       file, n, left, ctx->max_memory_bytes);
+    }
+    unsigned char *bytes = malloc(n ? n : 1);
+    if (!bytes) {
+        fclose(f);
+        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for \"%s\" (%zu bytes)", file,
+                       n);
+    }
+    size_t got = fread(bytes, 1, n, f);
+    fclose(f);
+    if (got != n) {
+        free(bytes);
+        return sc_fail(ctx, DR_ERR_IO, path, "\"%s\": short read (%zu of %zu bytes)", file, got,
+                       n);
+    }
+    *out = bytes;
+    *size = n;
+    return DR_OK;
 }
 
 static int supported_extension(const char *file)
@@ -118,14 +259,31 @@ dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_
     if (!supported_extension(file))
         return sc_fail(ctx, DR_ERR_UNSUPPORTED, path,
                        "\"%s\": only .obj, .ply and .stl meshes are supported", file);
-    const struct aiScene *sc =
-        aiImportFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-    if (!sc || !sc->mRootNode)
-        return sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": cannot import: %s", file,
-                       aiGetErrorString());
+    unsigned char *bytes = NULL;
+    size_t size = 0;
+    dr_status s = read_whole(ctx, path, file, &bytes, &size);
+    if (!s)
+        s = sc_mesh_precheck(ctx, path, file, bytes, size);
+    if (s) {
+        free(bytes);
+        return s;
+    }
+    memory_file mf = {file, bytes, size, 0, {0}, 0};
+    struct aiFileIO io = {mem_open, mem_close, (aiUserData)(void *)&mf};
+    const struct aiScene *sc = aiImportFileEx(
+        file,
+        aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+            aiProcess_JoinIdenticalVertices,
+        &io);
+    free(bytes);
+    if (!sc || !sc->mRootNode) {
+        s = sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": cannot import: %s", file,
+                    aiGetErrorString());
+        aiReleaseImport(sc);
+        return s;
+    }
     totals t = {0, 0, 0};
     count_node(sc, sc->mRootNode, &t);
-    dr_status s = DR_OK;
     if (t.other_primitives)
         s = sc_fail(ctx, DR_ERR_INVALID, path,
                     "\"%s\": %zu point or line primitives (only triangles are drawn)", file,
@@ -151,8 +309,8 @@ dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_
         xform identity = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
         filler f = {out, 0, 0, scale, translate, 0};
         fill_node(sc, sc->mRootNode, &identity, &f);
-        if (f.non_finite)
-            s = sc_fail(ctx, DR_ERR_INVALID, path, "\"%s\": a vertex is not finite", file);
+        if (f.bad_index) /* defensive: ValidateDataStructure refuses these */
+            s = sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": a face index is out of range", file);
     }
     aiReleaseImport(sc);
     if (s)

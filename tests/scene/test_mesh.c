@@ -8,8 +8,11 @@
 #include "scene_test_util.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static const double PI = 3.14159265358979323846;
 
@@ -155,6 +158,72 @@ static void check_imports(tu_dir *dir)
     dr_scene_destroy(sc);
 }
 
+/* A scene whose one object is `path` must fail with `status` and a message
+ * holding `expect`. */
+static void expect_refused(const tu_dir *dir, const char *path, dr_status status,
+                           const char *expect)
+{
+    char text[4096];
+    snprintf(text, sizeof text,
+             "%s[{\"type\": \"mesh\", \"path\": \"%s\", \"albedo\": [1, 1, 1]}]}",
+             SCENE_HEAD, path);
+    dr_scene *sc = NULL;
+    dr_error err;
+    dr_error_clear(&err);
+    dr_status s = dr_scene_from_string(text, "mesh-test", dir->path, NULL, &sc, &err);
+    printf("%-22s %s\n", path, err.message);
+    th_check(s == status && sc == NULL && strstr(err.message, expect) &&
+                 strstr(err.message, "$.objects[0].path"),
+             "%s: got %s \"%s\", want %s with \"%s\"", path, dr_status_name(s), err.message,
+             dr_status_name(status), expect);
+    dr_scene_destroy(sc);
+}
+
+/* Files that made assimp loop for ever, allocate gigabytes or read another
+ * file: refused (or confined) before assimp sees them. */
+static void check_hostile_files(tu_dir *dir)
+{
+    /* No end_header: assimp 5.2 loops for ever on it. */
+    tu_write_text(dir, "endless.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                  "property float y\nproperty float z\n0 0 0\n1 0 0\n0 1 0\n");
+    expect_refused(dir, "endless.ply", DR_ERR_PARSE, "no \"end_header\" line");
+    /* 10^9 vertices declared in a file of a few hundred bytes. */
+    char big[400];
+    int n = snprintf(big, sizeof big,
+                     "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                     "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                     "property list uchar int vertex_indices\nend_header\n");
+    memset(big + n, 0, sizeof big - (size_t)n);
+    tu_write_file(dir, "huge.ply", big, sizeof big);
+    expect_refused(dir, "huge.ply", DR_ERR_PARSE, "declares 1000000000 vertex, 1 face");
+    /* A binary STL whose 84 + 50 * count wraps around 2^32 to its size. */
+    unsigned char stl[184];
+    memset(stl, 0, sizeof stl);
+    uint32_t count = 0;
+    for (unsigned long long k = 1; k < 50 && !count; k++)
+        if ((k * 4294967296ull + sizeof stl - 84) % 50 == 0)
+            count = (uint32_t)((k * 4294967296ull + sizeof stl - 84) / 50);
+    for (int i = 0; i < 4; i++)
+        stl[80 + i] = (unsigned char)(count >> (8 * i));
+    th_check((uint32_t)(84u + 50u * count) == (uint32_t)sizeof stl, "STL wrap not set up");
+    tu_write_file(dir, "wrap.stl", stl, sizeof stl);
+    expect_refused(dir, "wrap.stl", DR_ERR_PARSE, "binary STL declares");
+    /* An OBJ naming a FIFO as its material library: assimp would block on
+     * it for ever; the mesh's own file is the only one it may open. */
+    char fifo[1024];
+    snprintf(fifo, sizeof fifo, "%s/pipe.mtl", dir->path);
+    if (th_check(mkfifo(fifo, 0600) == 0, "mkfifo %s failed", fifo)) {
+        tu_write_text(dir, "mtl.obj", "mtllib pipe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        dr_scene *sc = load_objects(
+            dir, "[{\"type\": \"mesh\", \"path\": \"mtl.obj\", \"albedo\": [1, 1, 1]}]");
+        th_check(sc && dr_scene_get(sc)->objects[0].mesh.triangle_count == 1,
+                 "OBJ with a FIFO mtllib: not one triangle");
+        dr_scene_destroy(sc);
+        unlink(fifo);
+    }
+}
+
 static void check_torus(void)
 {
     const double R = 0.25, r = 0.08, cx = 0.1, cy = 0.33, cz = -0.2;
@@ -257,6 +326,7 @@ int main(void)
         return 1;
     }
     check_imports(&dir);
+    check_hostile_files(&dir);
     check_torus();
     check_box_and_ground();
     tu_dir_remove(&dir);
