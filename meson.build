@@ -11,7 +11,6 @@ project('dropref', ['c', 'cpp'],
   ])
 
 cc = meson.get_compiler('c')
-fs = import('fs')
 
 # The oracle's results must not depend on the compiler's mood: no contraction
 # of a*b+c into fma, no fast-math anywhere.
@@ -26,7 +25,6 @@ add_project_arguments(
     '-Wcast-qual',
     '-Wwrite-strings',
     '-Wvla',
-    '-Wdouble-promotion',
     '-Wformat=2',
     '-Wundef',
   ]),
@@ -34,6 +32,20 @@ add_project_arguments(
   '-DDROPREF_VERSION="' + meson.project_version() + '"',
   language : 'c')
 add_project_arguments('-ffp-contract=off', language : 'cpp')
+# GCC's -Wdouble-promotion flags floats promoted inside arithmetic; clang's
+# also flags every exact widening in an initialisation, which the __float128
+# and long double references do on purpose: with clang it is left off.
+if cc.get_id() == 'gcc'
+  add_project_arguments('-Wdouble-promotion', language : 'c')
+endif
+
+# AddressSanitizer intercepts C++ exceptions only when libstdc++ is loaded at
+# start-up; the OpenImageIO module (C++, src/io/oiio_module.h) is opened
+# later, by dlopen, into C programs. So sanitized programs load it first.
+if get_option('b_sanitize').contains('address')
+  add_project_link_arguments('-Wl,--push-state,--no-as-needed', '-lstdc++',
+    '-Wl,--pop-state', language : 'c')
+endif
 
 libm = cc.find_library('m', required : true)
 inc = include_directories('include')

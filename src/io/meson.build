@@ -19,9 +19,16 @@ oiio_dep = dependency('OpenImageIO', include_type : 'system')
 
 # OpenImageIO lives in a module opened on first use (oiio_module.h says why):
 # it carries its own copies of the two small C files it needs.
+# The module is loaded into C executables, which do not carry UBSan's C++
+# runtime: clang's vptr check would leave it an undefined symbol.
+oiio_cpp_args = []
+if meson.get_compiler('cpp').get_id() == 'clang' and get_option('b_sanitize').contains('undefined')
+  oiio_cpp_args += '-fno-sanitize=vptr'
+endif
 oiio_module = shared_module('dropref_oiio',
   'oiio_bridge.cpp', 'atomic_file.c', '../base/error.c',
   name_prefix : '',
+  cpp_args : oiio_cpp_args,
   include_directories : inc,
   gnu_symbol_visibility : 'hidden',
   dependencies : [oiio_dep],

@@ -22,7 +22,7 @@
  */
 #include <float.h>
 #include <math.h>
-#include <quadmath.h>
+#include "quad_ref.h"
 #include <stdlib.h>
 #include <string.h>
 

@@ -13,7 +13,7 @@
  */
 #include <float.h>
 #include <math.h>
-#include <quadmath.h>
+#include "quad_ref.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,13 +1,10 @@
 # Tests of the model integrator: analytic pixels, coverage, effect switches,
 # determinism, the golden images.
 foreach name : ['analytic', 'effects', 'golden']
-  src = 'test_render_' + name + '.c'
-  if fs.exists(src)
-    exe = executable('test_render_' + name, src,
-      include_directories : [inc, test_inc],
-      dependencies : [render_dep, libm],
-      c_args : ['-DDROPREF_SOURCE_ROOT="' + meson.project_source_root() + '"'])
-    test('render_' + name, exe, suite : 'render', timeout : 300,
-      workdir : meson.current_build_dir())
-  endif
+  exe = executable('test_render_' + name, 'test_render_' + name + '.c',
+    include_directories : [inc, test_inc],
+    dependencies : [render_dep, libm],
+    c_args : ['-DDROPREF_SOURCE_ROOT="' + meson.project_source_root() + '"'])
+  test('render_' + name, exe, suite : 'render', timeout : 300,
+    workdir : meson.current_build_dir())
 endforeach

@@ -1,14 +1,15 @@
 # Tests of the trace layer, each against a brute-force reference written here
-# (__float128 / long double ray–sphere and ray–triangle solves).
-quadmath_trace = cc.find_library('quadmath', required : true)
+# (__float128 / long double ray–sphere and ray–triangle solves; see
+# tests/optics/meson.build for the __float128 guard).
 threads_trace = dependency('threads')
-fs_trace = import('fs')
 foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads']
-  src = 'test_' + name + '.c'
-  if fs_trace.exists(src)
-    exe = executable('test_trace_' + name, src,
+  if have_float128
+    exe = executable('test_trace_' + name, 'test_' + name + '.c',
       include_directories : [inc, test_inc],
-      dependencies : [trace_dep, quadmath_trace, threads_trace, libm])
+      dependencies : [trace_dep, quadmath_dep, threads_trace, libm])
     test('trace_' + name, exe, suite : 'trace', timeout : 120)
+  else
+    test('trace_' + name, skip_without_float128, args : skip_float128_args,
+      suite : 'trace')
   endif
 endforeach

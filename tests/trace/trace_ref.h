@@ -11,7 +11,7 @@
 
 #include <float.h>
 #include <math.h>
-#include <quadmath.h>
+#include "quad_ref.h"
 #include <stdlib.h>
 
 #include "dropref/dr_trace.h"
