@@ -23,6 +23,13 @@ extern "C" {
 /* The format string a scene file must carry in its "format" key. */
 #define DR_SCENE_FORMAT "dropref-scene/1"
 
+/* The largest radiance or irradiance a scene may give: light intensity,
+ * environment colours, sky and sun, environment image texels. With the
+ * model's largest gain (a sharp specular lobe seen at grazing incidence,
+ * about 1e5 at roughness 1e-3) and specular_weight <= 100, every output
+ * channel, and its square in the variance layer, stays finite in float. */
+#define DR_RADIANCE_MAX 1e9
+
 /* Which terms of the model are drawn (all on by default). */
 typedef enum dr_effect {
     DR_EFFECT_FRONT_DIFFUSE = 1u << 0,
@@ -47,17 +54,17 @@ void dr_effects_describe(uint32_t effects, char *buf, size_t size);
 
 /* The liquid all droplets are made of. */
 typedef struct dr_liquid {
-    double n;               /* relative refractive index, >= 1 */
+    double n;               /* relative refractive index, [1, 100] */
     dr_rgb absorption;      /* Beer coefficient chi per world unit, >= 0 */
     dr_rgb diffuse;         /* Lambert colour, each in [0, 1] */
-    double roughness;       /* Beckmann RMS slope m of Cook-Torrance, > 0 */
-    double specular_weight; /* scale of the Cook-Torrance term, >= 0 */
+    double roughness;       /* Beckmann RMS slope m of Cook-Torrance, [1e-3, 100] */
+    double specular_weight; /* scale of the Cook-Torrance term, [0, 100] */
 } dr_liquid;
 
 /* One directional light. */
 typedef struct dr_light {
     dr_vec3 direction; /* propagation direction (from the light), unit length */
-    dr_rgb intensity;  /* irradiance on a surface facing the light, >= 0 */
+    dr_rgb intensity;  /* irradiance on a surface facing the light, [0, DR_RADIANCE_MAX] */
 } dr_light;
 
 typedef enum dr_environment_type {
@@ -77,6 +84,10 @@ typedef enum dr_cube_face {
     DR_CUBE_NZ,
     DR_CUBE_FACE_COUNT
 } dr_cube_face;
+
+/* The scene key of cube face `face` ("px", "nx", "py", "ny", "pz", "nz",
+ * in dr_cube_face order), NULL past the last. */
+const char *dr_cube_face_key(int face);
 
 /* A procedural sky, world +y up (see dr_sky_radiance for the exact formula). */
 typedef struct dr_sky {
@@ -131,7 +142,7 @@ typedef struct dr_render_settings {
     uint32_t spp;       /* samples per pixel, >= 1 (default 4) */
     uint64_t seed;      /* sampling seed (default 0) */
     uint32_t layers;    /* depth-peeling layers K, >= 1 (default 4) */
-    double lod_dp;      /* allowed silhouette error in pixels, > 0 (default 0.5) */
+    double lod_dp;      /* allowed silhouette error in pixels, [1e-3, 1e3] (default 0.5) */
     dr_scene_silhouette silhouette;           /* default EXACT */
     dr_scene_pole hemisphere_pole; /* default EYE */
 } dr_render_settings;
@@ -152,6 +163,11 @@ typedef struct dr_scene_data {
     double droplet_radius_max;
     uint32_t effects; /* dr_effect bits */
     dr_render_settings render;
+    /* dr_scene_load_desc.max_memory_bytes (or its default), and the bytes
+     * the droplets and meshes took of it: a renderer holds its image to
+     * the rest before allocating it. */
+    size_t max_memory_bytes;
+    size_t memory_bytes;
     /* FNV-1a 64 of the scene text bytes, then of every droplet and every
      * mesh (doubles / floats / indices as little-endian bytes). */
     uint64_t hash;
@@ -163,7 +179,8 @@ typedef struct dr_scene dr_scene;
 /* Limits; zero fields mean the defaults below. */
 typedef struct dr_scene_load_desc {
     size_t max_droplets;      /* default DR_SCENE_DEFAULT_MAX_DROPLETS */
-    size_t max_memory_bytes;  /* droplets + meshes; default DR_SCENE_DEFAULT_MAX_MEMORY */
+    size_t max_memory_bytes;  /* droplets + meshes + a render's image planes;
+                                 default DR_SCENE_DEFAULT_MAX_MEMORY */
     uint64_t max_pixel_layers; /* width * height * layers; default DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS */
 } dr_scene_load_desc;
 

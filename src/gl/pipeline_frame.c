@@ -619,6 +619,17 @@ unsigned pl_layer_targets(int k, int shaded_layers, unsigned what)
     return need;
 }
 
+size_t pl_pass_output_planes(int layers, int shaded_layers)
+{
+    size_t planes = 8; /* opaque colour and normal, 4 floats each */
+    for (int k = 0; k < layers; k++) {
+        unsigned need = pl_layer_targets(k, shaded_layers, PL_PASS_TERMS | PL_PASS_AUX);
+        for (int t = 0; t < PL_LAYER_TARGETS; t++)
+            planes += (need & (1u << t)) ? 4 : 0;
+    }
+    return planes;
+}
+
 dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers,
                                int shaded_layers)
 {

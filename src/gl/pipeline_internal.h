@@ -179,6 +179,9 @@ void pl_frame_set_sample(pl_frame *f, double ox, double oy);
 dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats, unsigned what,
                             int want_stats, unsigned char *kept_mask, dr_error *err);
 
+/* The float planes (width x height floats each) pl_pass_output_alloc
+ * allocates, for the memory budget. */
+size_t pl_pass_output_planes(int layers, int shaded_layers);
 /* Allocates what pl_frame_run_pass may read for `layers` layers. */
 dr_status pl_pass_output_alloc(pl_pass_output *o, int width, int height, int layers,
                                int shaded_layers);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "image_budget.h"
 #include "layer_composite.h"
 #include "pipeline_internal.h"
 #include "result.h"
@@ -235,6 +236,7 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
 
     render_env env;
     if ((st = render_env_init(&env, &s->environment, err)) != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
         gl_context_destroy(ctx);
         return st;
     }
@@ -264,6 +266,13 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     }
     int w = frame.width, h = frame.height;
     size_t pixels = (size_t)w * (size_t)h;
+    /* Host memory: the result, the double sums below and the read-back
+     * targets, held to the scene's budget before they are allocated. */
+    size_t host_planes = result_plane_count(sampler.spp) + 6 +
+                         (sampler.spp > 1 ? 6 + 6 * (size_t)TERM_COUNT : 0) + 1 +
+                         pl_pass_output_planes(frame.layers, frame.shaded_layers);
+    if ((st = render_image_budget(s, host_planes, "GL", err)) != DR_OK)
+        goto done;
     r = calloc(1, sizeof *r);
     if (!r) {
         st = dr_error_set(err, DR_ERR_NOMEM, "GL render: no memory");

@@ -1,6 +1,7 @@
 /* environment.c — docs/model.md §10: constant, cubemap, lat-long and sky
  * environments, sampled as the GL path samples them. */
 #include "environment.h"
+#include "environment_check.h"
 
 #include <math.h>
 #include <string.h>
@@ -13,22 +14,26 @@ dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error 
     env->type = desc->type;
     env->color = desc->color;
     env->sky = desc->sky;
-    if (desc->type == DR_ENVIRONMENT_LATLONG)
-        return dr_image_read_linear(desc->path, &env->latlong, err);
+    /* Errors name the scene key of the image (the caller adds the scene). */
+    if (desc->type == DR_ENVIRONMENT_LATLONG) {
+        dr_status st = dr_image_read_linear(desc->path, &env->latlong, err);
+        if (st == DR_OK)
+            st = render_env_check_image(desc->path, &env->latlong, NULL, err);
+        if (st != DR_OK) {
+            render_env_release(env);
+            dr_error_prefix(err, "$.environment.path");
+        }
+        return st;
+    }
     if (desc->type == DR_ENVIRONMENT_CUBEMAP) {
         for (int f = 0; f < DR_CUBE_FACE_COUNT; f++) {
             dr_status st = dr_image_read_linear(desc->faces[f], &env->faces[f], err);
+            if (st == DR_OK)
+                st = render_env_check_image(desc->faces[f], &env->faces[f], &env->faces[0], err);
             if (st != DR_OK) {
                 render_env_release(env);
+                dr_error_prefix(err, "$.environment.faces.%s", dr_cube_face_key(f));
                 return st;
-            }
-            if (env->faces[f].width != env->faces[0].width ||
-                env->faces[f].height != env->faces[0].height) {
-                render_env_release(env);
-                return dr_error_set(err, DR_ERR_INVALID,
-                                    "%s: cube face is %dx%d, the first face is %dx%d: all faces must match",
-                                    desc->faces[f], env->faces[f].width, env->faces[f].height,
-                                    env->faces[0].width, env->faces[0].height);
             }
         }
     }

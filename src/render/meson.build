@@ -2,12 +2,15 @@
 threads_dep = dependency('threads')
 render_lib = static_library('dropref_render',
   'environment.c',
+  'environment_check.c',
+  'image_budget.c',
   'sampler.c',
   'droplet_model.c',
   'opaque.c',
   'layer_composite.c',
   'composite.c',
   'result.c',
+  'result_finite.c',
   'render.c',
   include_directories : inc,
   dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])

@@ -12,9 +12,11 @@
 #include <unistd.h>
 
 #include "dropref/dr_optics.h"
+#include "image_budget.h"
 #include "opaque.h"
 #include "render_internal.h"
 #include "result.h"
+#include "result_finite.h"
 #include "rgb.h"
 
 enum { MAX_THREADS = 256 };
@@ -230,22 +232,28 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     memset(&ctx, 0, sizeof ctx);
     init_context(&ctx, desc, s);
 
+    dr_status st = render_image_budget(s, result_plane_count(ctx.sampler.spp), "model", err);
+    if (st != DR_OK)
+        return st;
     dr_render_result *r = calloc(1, sizeof *r);
     if (!r)
         return dr_error_set(err, DR_ERR_NOMEM, "render: no memory");
     r->width = (int)s->camera.width;
     r->height = (int)s->camera.height;
     result_planes planes;
-    dr_status st = result_add_planes(r, ctx.sampler.spp, &planes);
+    st = result_add_planes(r, ctx.sampler.spp, &planes);
     if (st != DR_OK) {
+        /* The message reads the result: set it before the result goes. */
+        dr_error_set(err, st, "%s: no memory for a %dx%d image", s->name, r->width, r->height);
         dr_render_result_destroy(r);
-        return dr_error_set(err, st, "%s: no memory for a %dx%d image", s->name, r->width, r->height);
+        return st;
     }
     if ((st = add_metadata(r, s, &ctx)) != DR_OK) {
         dr_render_result_destroy(r);
         return dr_error_set(err, st, "%s: no memory for the image metadata", s->name);
     }
     if ((st = render_env_init(&ctx.env, &s->environment, err)) != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
         dr_render_result_destroy(r);
         return st;
     }
@@ -284,6 +292,8 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     r->stats.spp = ctx.sampler.spp;
     dr_tracer_destroy(tracer);
     render_env_release(&ctx.env);
+    if (st == DR_OK)
+        st = result_check_finite(r, s->name, err);
     if (st != DR_OK) {
         dr_render_result_destroy(r);
         return st;

@@ -41,6 +41,12 @@ int result_add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
+size_t result_plane_count(uint32_t spp)
+{
+    /* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
+    return 4 + (spp > 1 ? 3 : 0) + 3 * (size_t)TERM_COUNT + 1 + 3 + 1 + 1;
+}
+
 dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};

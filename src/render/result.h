@@ -27,6 +27,9 @@ typedef struct result_planes {
     float *depth, *normal[3], *id, *layer_count;
 } result_planes;
 
+/* The number of channels result_add_planes adds (for the memory budget). */
+size_t result_plane_count(uint32_t spp);
+
 /* Adds every channel a render produces, zeroed; DR_ERR_NOMEM on failure. */
 dr_status result_add_planes(dr_render_result *r, uint32_t spp, result_planes *pl);
 

@@ -9,6 +9,11 @@
 
 static const char *const face_keys[DR_CUBE_FACE_COUNT] = {"px", "nx", "py", "ny", "pz", "nz"};
 
+const char *dr_cube_face_key(int face)
+{
+    return face >= 0 && face < DR_CUBE_FACE_COUNT ? face_keys[face] : NULL;
+}
+
 void sc_environment_free(dr_environment *env)
 {
     for (int i = 0; i < DR_CUBE_FACE_COUNT; i++) {
@@ -40,7 +45,7 @@ static dr_status parse_sun(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
             pr = sc_path_key(path, "radiance");
     if ((s = sc_normalize(ctx, &pd, &sky->sun_direction)) ||
         (s = sc_check_range_open(ctx, &pa, sky->sun_angular_radius_degrees, 0.0, 90.0)) ||
-        (s = sc_check_rgb_ge0(ctx, &pr, sky->sun_radiance)))
+        (s = sc_check_rgb_radiance(ctx, &pr, sky->sun_radiance)))
         return s;
     return DR_OK;
 }
@@ -54,9 +59,9 @@ static dr_status parse_sky(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
         return s;
     sc_path pz = sc_path_key(path, "zenith"), ph = sc_path_key(path, "horizon"),
             pg = sc_path_key(path, "ground");
-    if ((s = sc_check_rgb_ge0(ctx, &pz, sky->zenith)) ||
-        (s = sc_check_rgb_ge0(ctx, &ph, sky->horizon)) ||
-        (s = sc_check_rgb_ge0(ctx, &pg, sky->ground)))
+    if ((s = sc_check_rgb_radiance(ctx, &pz, sky->zenith)) ||
+        (s = sc_check_rgb_radiance(ctx, &ph, sky->horizon)) ||
+        (s = sc_check_rgb_radiance(ctx, &pg, sky->ground)))
         return s;
     const json_t *sun = json_object_get(v, "sun");
     if (sun) {
@@ -115,7 +120,7 @@ dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path
         if ((s = sc_rgb_member(ctx, v, path, "color", 1, &out->color, NULL)))
             return s;
         sc_path pc = sc_path_key(path, "color");
-        return sc_check_rgb_ge0(ctx, &pc, out->color);
+        return sc_check_rgb_radiance(ctx, &pc, out->color);
     }
     case DR_ENVIRONMENT_CUBEMAP:
         s = parse_faces(ctx, v, path, out);

@@ -2,6 +2,8 @@
  * scene and the JSON path of the offending value, so a user can find it. */
 #include "scene_internal.h"
 
+#include "dropref/dr_geometry_limits.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -338,6 +340,41 @@ dr_status sc_check_range_open(sc_ctx *ctx, const sc_path *path, double v, double
     sc_format_double(hi, b);
     sc_format_double(v, c);
     return sc_fail(ctx, DR_ERR_INVALID, path, "must be in (%s, %s) (got %s)", a, b, c);
+}
+
+dr_status sc_check_range(sc_ctx *ctx, const sc_path *path, double v, double lo, double hi)
+{
+    if (v >= lo && v <= hi)
+        return DR_OK;
+    char a[32], b[32], c[32];
+    sc_format_double(lo, a);
+    sc_format_double(hi, b);
+    sc_format_double(v, c);
+    return sc_fail(ctx, DR_ERR_INVALID, path, "must be in [%s, %s] (got %s)", a, b, c);
+}
+
+dr_status sc_check_rgb_radiance(sc_ctx *ctx, const sc_path *path, dr_rgb c)
+{
+    const double t[3] = {c.r, c.g, c.b};
+    for (size_t i = 0; i < 3; i++) {
+        sc_path p = sc_path_index(path, i);
+        dr_status s = sc_check_range(ctx, &p, t[i], 0.0, DR_RADIANCE_MAX);
+        if (s)
+            return s;
+    }
+    return DR_OK;
+}
+
+dr_status sc_check_coordinates(sc_ctx *ctx, const sc_path *path, dr_vec3 v)
+{
+    const double t[3] = {v.x, v.y, v.z};
+    for (size_t i = 0; i < 3; i++) {
+        sc_path p = sc_path_index(path, i);
+        dr_status s = sc_check_range(ctx, &p, t[i], -DR_COORDINATE_MAX, DR_COORDINATE_MAX);
+        if (s)
+            return s;
+    }
+    return DR_OK;
 }
 
 dr_status sc_check_rgb_ge0(sc_ctx *ctx, const sc_path *path, dr_rgb c)

@@ -2,6 +2,8 @@
  * effects and render settings. Defaults are those of docs/scene.md. */
 #include "scene_internal.h"
 
+#include "dropref/dr_geometry_limits.h"
+
 #include <string.h>
 
 dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
@@ -57,9 +59,17 @@ dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
             return s;
         c.ortho_height = value;
     }
-    sc_path pn = sc_path_key(path, "near"), pf = sc_path_key(path, "far");
-    if ((s = sc_check_gt(ctx, &pn, c.near_plane, 0.0)) ||
-        (s = sc_check_gt(ctx, &pf, c.far_plane, c.near_plane)))
+    sc_path pn = sc_path_key(path, "near"), pf = sc_path_key(path, "far"),
+            pp = sc_path_key(path, "position"), pt = sc_path_key(path, "look_at");
+    /* The eye and the planes stay within the tracer's coordinates; far is
+     * also the depth layer's background value, a float. */
+    if ((s = sc_check_coordinates(ctx, &pp, c.position)) ||
+        (s = sc_check_coordinates(ctx, &pt, c.look_at)) ||
+        (s = sc_check_gt(ctx, &pn, c.near_plane, 0.0)) ||
+        (s = sc_check_gt(ctx, &pf, c.far_plane, c.near_plane)) ||
+        (s = sc_check_range(ctx, &pf, c.far_plane, 0.0, DR_COORDINATE_MAX)))
+        return s;
+    if (type != 0 && (s = sc_check_range(ctx, &pown, value, 0.0, DR_COORDINATE_MAX)))
         return s;
 
     uint64_t fragments = (uint64_t)c.width * (uint64_t)c.height * (uint64_t)layers;
@@ -103,11 +113,15 @@ dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
     sc_path pn = sc_path_key(path, "n"), pa = sc_path_key(path, "absorption"),
             pd = sc_path_key(path, "diffuse"), pr = sc_path_key(path, "roughness"),
             ps = sc_path_key(path, "specular_weight");
-    if ((s = sc_check_ge(ctx, &pn, l.n, 1.0)) ||
+    /* The bounds keep every output finite (DR_RADIANCE_MAX says how): no
+     * optical material comes near n = 100, a slope below 1e-3 is a mirror
+     * whose lobe no sample can resolve (and m^2 underflows long before
+     * 1e-200), and a weight above 100 is no longer a Cook-Torrance weight. */
+    if ((s = sc_check_range(ctx, &pn, l.n, 1.0, 100.0)) ||
         (s = sc_check_rgb_ge0(ctx, &pa, l.absorption)) ||
         (s = sc_check_rgb_unit(ctx, &pd, l.diffuse)) ||
-        (s = sc_check_gt(ctx, &pr, l.roughness, 0.0)) ||
-        (s = sc_check_ge(ctx, &ps, l.specular_weight, 0.0)))
+        (s = sc_check_range(ctx, &pr, l.roughness, 1e-3, 100.0)) ||
+        (s = sc_check_range(ctx, &ps, l.specular_weight, 0.0, 100.0)))
         return s;
     *out = l;
     return DR_OK;
@@ -128,7 +142,7 @@ dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_l
         return s;
     sc_path pd = sc_path_key(path, "direction"), pi = sc_path_key(path, "intensity");
     if ((s = sc_normalize(ctx, &pd, &l.direction)) ||
-        (s = sc_check_rgb_ge0(ctx, &pi, l.intensity)))
+        (s = sc_check_rgb_radiance(ctx, &pi, l.intensity)))
         return s;
     *out = l;
     return DR_OK;
@@ -219,8 +233,12 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
         (s = sc_enum_member(ctx, v, path, "silhouette", 0, silhouettes, &sil)) ||
         (s = sc_enum_member(ctx, v, path, "hemisphere_pole", 0, poles, &pole)))
         return s;
+    /* Below 1/1000 pixel the error bound is finer than any rasterizer's
+     * sub-pixel grid and only drives every droplet to the tessellation cap
+     * (slowly: 1e-300 kept Mesa busy for minutes); above 1000 pixels every
+     * droplet is a triangle fan of the lowest level. */
     sc_path pl = sc_path_key(path, "lod_dp");
-    if ((s = sc_check_gt(ctx, &pl, r.lod_dp, 0.0)))
+    if ((s = sc_check_range(ctx, &pl, r.lod_dp, 1e-3, 1e3)))
         return s;
     r.spp = (uint32_t)spp;
     r.layers = (uint32_t)layers;

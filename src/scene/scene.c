@@ -169,6 +169,8 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
     }
     sc->data.name = sc->name;
     sc->data.base_dir = sc->base_dir;
+    sc->data.max_memory_bytes = ctx.max_memory_bytes;
+    sc->data.memory_bytes = ctx.memory_used;
     droplet_bounds(&sc->data);
     sc->data.hash = hash_scene(text, len, sc);
     snprintf(sc->data.hash_hex, sizeof sc->data.hash_hex, "%016llx",

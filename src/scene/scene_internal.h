@@ -79,7 +79,15 @@ dr_status sc_check_gt(sc_ctx *ctx, const sc_path *path, double v, double bound);
 dr_status sc_check_ge(sc_ctx *ctx, const sc_path *path, double v, double bound);
 dr_status sc_check_range_open(sc_ctx *ctx, const sc_path *path, double v, double lo,
                               double hi);
+/* v in the closed interval [lo, hi]: "must be in [1, 100] (got 0.9)". */
+dr_status sc_check_range(sc_ctx *ctx, const sc_path *path, double v, double lo, double hi);
 dr_status sc_check_rgb_ge0(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+/* Each channel in [0, DR_RADIANCE_MAX] (a radiance or irradiance). */
+dr_status sc_check_rgb_radiance(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+/* Each component in [-DR_COORDINATE_MAX, DR_COORDINATE_MAX]
+ * (dr_geometry_limits.h): a point the tracer and the float depth layer can
+ * hold. */
+dr_status sc_check_coordinates(sc_ctx *ctx, const sc_path *path, dr_vec3 v);
 dr_status sc_check_rgb_unit(sc_ctx *ctx, const sc_path *path, dr_rgb c);
 /* Normalises v in place; zero length is an error. */
 dr_status sc_normalize(sc_ctx *ctx, const sc_path *path, dr_vec3 *v);

@@ -187,7 +187,7 @@ static const bad_case cases[] = {
     {"radius negative", 0, 0, 0, 0, 0, 0, "\"droplets\": [[0, 0, 0, -0.5]]", 0, DR_ERR_INVALID,
      "$.droplets[0][3]: radius -0.5 is not a finite positive number", 0},
     {"n below 1", 0, 0, "\"liquid\": {\"n\": 0.9}, ", 0, 0, 0, 0, 0, DR_ERR_INVALID,
-     "scene.json: $.liquid.n: must be >= 1 (got 0.9)", 0},
+     "scene.json: $.liquid.n: must be in [1, 100] (got 0.9)", 0},
     {"zero width", 0,
      "\"camera\": {\"type\": \"perspective\", \"position\": [0, 0, 5], \"look_at\": [0, 0, 0], \"fov_y_degrees\": 40, \"width\": 0, \"height\": 48}, ",
      0, 0, 0, 0, 0, 0, DR_ERR_INVALID, "$.camera.width: must be in [1, 65536] (got 0)", 0},

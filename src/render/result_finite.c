@@ -1,0 +1,24 @@
+/* result_finite.c — see result_finite.h. */
+#include "result_finite.h"
+
+#include <math.h>
+
+dr_status result_check_finite(const dr_render_result *r, const char *scene_name,
+                              dr_error *err)
+{
+    int w = dr_render_result_width(r), h = dr_render_result_height(r);
+    size_t pixels = (size_t)w * (size_t)h;
+    for (size_t c = 0; c < dr_render_result_channel_count(r); c++) {
+        const char *name = dr_render_result_channel_name(r, c);
+        const float *v = dr_render_result_channel(r, name);
+        for (size_t p = 0; p < pixels; p++)
+            if (!isfinite(v[p]))
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "%s: channel %s is %g at pixel (%zu, %zu): a value of the "
+                                    "scene overflowed the model (docs/scene.md bounds the inputs "
+                                    "so that it does not; please report the scene)",
+                                    scene_name, name, (double)v[p], p % (size_t)w,
+                                    p / (size_t)w);
+    }
+    return DR_OK;
+}
