@@ -19,6 +19,8 @@
 #ifndef DROPREF_DR_ATOMIC_FILE_H
 #define DROPREF_DR_ATOMIC_FILE_H
 
+#include <stddef.h>
+
 #include "dropref/dr_error.h"
 
 #ifdef __cplusplus
@@ -35,6 +37,13 @@ typedef struct dr_atomic_file {
  * reason) when the directory does not exist or is not writable. On failure
  * *f holds nothing that needs releasing. */
 dr_status dr_atomic_begin(const char *path, dr_atomic_file *f, dr_error *err);
+
+/* Writes all `size` bytes through f->fd, checking every write: a full disk
+ * (ENOSPC), a file size limit or an I/O error is DR_ERR_IO naming path and
+ * the system's reason, never a silently short file. The caller then aborts
+ * or commits as usual. */
+dr_status dr_atomic_write_all(dr_atomic_file *f, const void *bytes, size_t size,
+                              dr_error *err);
 
 /* fsync + close + rename(temp_path, path). On any failure the temporary file
  * is removed, the old `path` (if any) is left as it was, and the error names

@@ -168,6 +168,11 @@ typedef struct dr_scene_data {
      * the rest before allocating it. */
     size_t max_memory_bytes;
     size_t memory_bytes;
+    /* Every file the scene was read from: the scene file itself
+     * (dr_scene_load only), then the droplet files, meshes and environment
+     * images as resolved paths, so that no output can replace one. */
+    size_t input_count;
+    const char *const *inputs;
     /* FNV-1a 64 of the scene text bytes, then of every droplet and every
      * mesh (doubles / floats / indices as little-endian bytes). */
     uint64_t hash;

@@ -9,6 +9,8 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "cli_signals.h"
+#include "dropref/dr_output_path.h"
 #include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
@@ -286,6 +288,22 @@ int cli_render_run(int argc, char **argv)
         fprintf(stderr, "dropref render: %s\n", err.message);
         return CLI_EXIT_FAILURE;
     }
+    /* The outputs are checked before the render, not after it. */
+    const dr_scene_data *data = dr_scene_get(scene);
+    dr_output_path_desc od = {"-o", ".exr", data->inputs, data->input_count};
+    st = dr_output_path_check(out_path, &od, &err);
+    if (st == DR_OK && preview) {
+        od.option = "--preview";
+        od.extension = ".png";
+        st = dr_output_path_check(preview, &od, &err);
+    }
+    if (st != DR_OK) {
+        dr_scene_destroy(scene);
+        if (st == DR_ERR_INVALID)
+            return usage_error(err.message);
+        fprintf(stderr, "dropref render: %s\n", err.message);
+        return CLI_EXIT_FAILURE;
+    }
     desc.scene = scene;
     if (isatty(STDERR_FILENO))
         desc.progress = progress_bar;
@@ -306,10 +324,12 @@ int cli_render_run(int argc, char **argv)
     } else {
         st = dr_render(&desc, &result, &err);
     }
+    cli_output_begin(); /* a signal now waits until the files are whole or gone */
     if (st == DR_OK)
         st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
     if (st == DR_OK && preview)
         st = dr_render_write_preview(result, preview, exposure, &err);
+    cli_output_end();
     if (st == DR_OK && use_gl) {
         printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
                dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1);
@@ -319,6 +339,9 @@ int cli_render_run(int argc, char **argv)
     }
     else
         fprintf(stderr, "dropref render: %s\n", err.message);
+    if (st == DR_OK && preview)
+        printf("wrote %s: tone-mapped sRGB preview of the beauty layer, exposure %g\n", preview,
+               exposure);
     dr_render_result_destroy(result);
     dr_scene_destroy(scene);
     return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;

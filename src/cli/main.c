@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_signals.h"
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
 
@@ -109,6 +110,7 @@ static int run_help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    cli_signals_install();
     if (argc < 2) {
         fputs("dropref: missing command (see 'dropref --help')\n", stderr);
         return CLI_EXIT_USAGE;

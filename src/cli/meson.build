@@ -4,6 +4,7 @@
 cli_sources = files(
   'main.c',
   'cli_args.c',
+  'cli_signals.c',
   'cli_json.c',
   'cli_optics.c',
   'cli_render.c',

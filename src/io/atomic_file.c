@@ -99,6 +99,30 @@ dr_status dr_atomic_begin(const char *path, dr_atomic_file *f, dr_error *err)
     return DR_ERR_IO;
 }
 
+dr_status dr_atomic_write_all(dr_atomic_file *f, const void *bytes, size_t size,
+                              dr_error *err)
+{
+    if (!f || f->fd < 0 || !f->temp_path)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "dr_atomic_write_all: no temporary file is open");
+    const char *p = bytes;
+    size_t done = 0;
+    while (done < size) {
+        ssize_t n = write(f->fd, p + done, size - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            int e = n < 0 ? errno : ENOSPC; /* write() of 0 bytes: no room */
+            return dr_error_set(err, DR_ERR_IO,
+                                "%s: writing the temporary file %s failed after %zu of %zu "
+                                "bytes: %s",
+                                f->path, f->temp_path, done, size, strerror(e));
+        }
+        done += (size_t)n;
+    }
+    return DR_OK;
+}
+
 dr_status dr_atomic_commit(dr_atomic_file *f, dr_error *err)
 {
     if (!f || f->fd < 0 || !f->path || !f->temp_path)

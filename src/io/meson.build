@@ -39,6 +39,7 @@ dl_dep = dependency('dl')
 
 io_lib = static_library('dropref_io',
   'atomic_file.c',
+  'output_path.c',
   'exr_common.c',
   'exr_write.c',
   'exr_read.c',

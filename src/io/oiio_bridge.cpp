@@ -6,6 +6,7 @@
 #include "dropref/dr_image.h"
 #include "oiio_module.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cctype>
@@ -89,12 +90,15 @@ dr_status write_png(const char *path, int width, int height, const float *rgb,
     }
 }
 
-// Writes the encoded bytes into the begun atomic file and commits it.
+// Encodes the PNG in memory, writes it into the begun atomic file with a
+// check on every write, and commits it. OpenImageIO's own file output does
+// not report a failed write (a full disk left a truncated PNG that was
+// renamed into place); here nothing is renamed unless every byte was
+// written and flushed.
 dr_status write_png_to(const char *path, int width, int height,
                        const std::vector<unsigned char> &bytes,
                        dr_atomic_file &file, dr_error *err)
 {
-    // "png" by name, not by extension: the temp name ends in ".tmp-XXXXXX".
     auto out = OIIO::ImageOutput::create("png");
     if (!out) {
         dr_atomic_abort(&file);
@@ -102,16 +106,25 @@ dr_status write_png_to(const char *path, int width, int height,
                             "%s: OpenImageIO has no PNG writer: %s", path,
                             oiio_message("").c_str());
     }
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
-    bool ok = out->open(file.temp_path, spec) &&
+    bool ok = out->supports("ioproxy") && out->set_ioproxy(&memory) &&
+              out->open(path, spec) &&
               out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
     ok = out->close() && ok;
-    if (!ok) {
+    if (!ok || encoded.empty()) {
         std::string message = oiio_message(out->geterror());
         dr_atomic_abort(&file);
-        return dr_error_set(err, DR_ERR_IO, "%s: writing the PNG failed: %s",
+        return dr_error_set(err, DR_ERR_IO, "%s: encoding the PNG failed: %s",
                             path, message.c_str());
+    }
+    dr_status status =
+        dr_atomic_write_all(&file, encoded.data(), encoded.size(), err);
+    if (status != DR_OK) {
+        dr_atomic_abort(&file);
+        return status;
     }
     return dr_atomic_commit(&file, err);
 }

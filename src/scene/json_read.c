@@ -428,6 +428,22 @@ dr_status sc_reserve(sc_ctx *ctx, const sc_path *path, size_t count, size_t elem
     return DR_OK;
 }
 
+dr_status sc_add_input(sc_ctx *ctx, const sc_path *path, const char *file)
+{
+    if (ctx->input_count == ctx->input_capacity) {
+        size_t cap = ctx->input_capacity ? 2 * ctx->input_capacity : 8;
+        char **grown = realloc(ctx->inputs, cap * sizeof *grown);
+        if (!grown)
+            return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory");
+        ctx->inputs = grown;
+        ctx->input_capacity = cap;
+    }
+    if (!(ctx->inputs[ctx->input_count] = strdup(file)))
+        return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory");
+    ctx->input_count++;
+    return DR_OK;
+}
+
 dr_status sc_resolve_file(sc_ctx *ctx, const sc_path *path, const char *rel, char **out)
 {
     size_t need;
@@ -454,6 +470,11 @@ dr_status sc_resolve_file(sc_ctx *ctx, const sc_path *path, const char *rel, cha
     }
     if (!S_ISREG(st.st_mode) || access(full, R_OK) != 0) {
         dr_status s = sc_fail(ctx, DR_ERR_IO, path, "\"%s\" is not a readable file", full);
+        free(full);
+        return s;
+    }
+    dr_status s = sc_add_input(ctx, path, full);
+    if (s) {
         free(full);
         return s;
     }

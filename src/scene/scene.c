@@ -16,7 +16,16 @@ struct dr_scene {
     char *base_dir;
     dr_object *objects;
     dr_droplet *droplets;
+    char **inputs;
+    size_t input_count;
 };
+
+static void free_inputs(char **inputs, size_t count)
+{
+    for (size_t i = 0; i < count; i++)
+        free(inputs[i]);
+    free(inputs);
+}
 
 void dr_scene_destroy(dr_scene *scene)
 {
@@ -25,6 +34,7 @@ void dr_scene_destroy(dr_scene *scene)
     sc_environment_free(&scene->data.environment);
     sc_objects_free(scene->objects, scene->data.object_count);
     free(scene->droplets);
+    free_inputs(scene->inputs, scene->input_count);
     free(scene->name);
     free(scene->base_dir);
     free(scene);
@@ -136,14 +146,18 @@ static dr_status build_sections(sc_ctx *ctx, const json_t *root, dr_scene *sc)
     return DR_OK;
 }
 
+/* scene_file: the file the text came from (an input), NULL for a string. */
 static dr_status build(const char *text, size_t len, const char *name, const char *base_dir,
-                       const dr_scene_load_desc *desc, dr_scene **out, dr_error *err)
+                       const char *scene_file, const dr_scene_load_desc *desc, dr_scene **out,
+                       dr_error *err)
 {
     sc_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
     ctx.file = name;
     ctx.base_dir = base_dir;
     ctx.err = err;
+    if (scene_file && sc_add_input(&ctx, NULL, scene_file) != DR_OK)
+        return DR_ERR_NOMEM;
     ctx.max_droplets = desc && desc->max_droplets ? desc->max_droplets
                                                    : DR_SCENE_DEFAULT_MAX_DROPLETS;
     ctx.max_memory_bytes = desc && desc->max_memory_bytes ? desc->max_memory_bytes
@@ -153,9 +167,11 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
 
     json_error_t jerr;
     json_t *root = json_loadb(text, len, JSON_REJECT_DUPLICATES, &jerr);
-    if (!root)
+    if (!root) {
+        free_inputs(ctx.inputs, ctx.input_count);
         return dr_error_set(err, DR_ERR_PARSE, "%s:%d:%d: %s", name, jerr.line, jerr.column,
                             jerr.text);
+    }
     dr_scene *sc = calloc(1, sizeof *sc);
     dr_status s = DR_OK;
     if (!sc || !(sc->name = strdup(name)) || !(sc->base_dir = strdup(base_dir)))
@@ -163,10 +179,18 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
     if (!s)
         s = build_sections(&ctx, root, sc);
     json_decref(root);
+    if (sc) { /* the scene owns the list from here, on success or failure */
+        sc->inputs = ctx.inputs;
+        sc->input_count = ctx.input_count;
+    } else {
+        free_inputs(ctx.inputs, ctx.input_count);
+    }
     if (s) {
         dr_scene_destroy(sc);
         return s;
     }
+    sc->data.inputs = (const char *const *)sc->inputs;
+    sc->data.input_count = sc->input_count;
     sc->data.name = sc->name;
     sc->data.base_dir = sc->base_dir;
     sc->data.max_memory_bytes = ctx.max_memory_bytes;
@@ -190,7 +214,7 @@ dr_status dr_scene_from_string(const char *json, const char *name_for_messages,
     if (!json)
         return dr_error_set(err, DR_ERR_INVALID, "dr_scene_from_string: json is NULL");
     return build(json, strlen(json), name_for_messages ? name_for_messages : "<string>",
-                 base_dir ? base_dir : ".", desc, out, err);
+                 base_dir ? base_dir : ".", NULL, desc, out, err);
 }
 
 dr_status dr_scene_load(const char *path, const dr_scene_load_desc *desc, dr_scene **out,
@@ -235,7 +259,7 @@ dr_status dr_scene_load(const char *path, const dr_scene_load_desc *desc, dr_sce
         *slash = '\0';
     else
         snprintf(dir, strlen(dir) + 1, ".");
-    dr_status s = build(text, len, path, dir, desc, out, err);
+    dr_status s = build(text, len, path, dir, path, desc, out, err);
     free(dir);
     free(text);
     return s;

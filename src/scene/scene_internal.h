@@ -15,7 +15,10 @@ typedef struct sc_ctx {
     size_t max_memory_bytes;
     uint64_t max_pixel_layers;
     size_t memory_used; /* droplets + meshes allocated so far */
+    char **inputs;      /* every file read so far (malloc'ed copies) */
+    size_t input_count, input_capacity;
 } sc_ctx;
+
 
 /* A JSON path such as "$.objects[2].albedo", built as the parser descends. */
 enum { SC_PATH_SIZE = 256 };
@@ -99,6 +102,10 @@ dr_status sc_reserve(sc_ctx *ctx, const sc_path *path, size_t count, size_t elem
                      const char *what);
 
 /* --- paths ----------------------------------------------------------------- */
+
+/* Remembers a file the scene reads (dr_scene_data.inputs); DR_ERR_NOMEM
+ * naming path when the copy cannot be made. */
+dr_status sc_add_input(sc_ctx *ctx, const sc_path *path, const char *file);
 
 /* Resolves rel against ctx->base_dir (absolute paths stay) and checks that a
  * readable regular file is there. *out is malloc'ed. */

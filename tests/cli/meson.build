@@ -13,3 +13,10 @@ test('cli_render', test_cli_render,
   args : [dropref_exe, meson.project_source_root()],
   suite : 'cli', timeout : 60,
   workdir : meson.current_build_dir())
+
+# The output path policy and signals during the write (argv[1]: dropref).
+test_cli_outputs = executable('test_cli_outputs', 'test_cli_outputs.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('cli_outputs', test_cli_outputs, args : [dropref_exe],
+  suite : 'cli', timeout : 300)

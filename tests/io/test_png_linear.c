@@ -6,13 +6,20 @@
  *      test's own tone map by at most one 8-bit step;
  *   3. a float EXR read through OpenImageIO equals the written values;
  *   4. a grey 8-bit PGM is replicated to RGB and linearised (OpenImageIO
- *      labels PNM "Rec709", so the BT.709 inverse transfer applies). */
+ *      labels PNM "Rec709", so the BT.709 inverse transfer applies);
+ *   5. a preview that does not fit (a full disk, simulated by a file size
+ *      limit) fails and leaves neither the file nor a temporary behind. */
 #include "../harness.h"
 #include "dropref/dr_image.h"
 #include "io_test_util.h"
 
 #include <math.h>
+#include <signal.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 /* The tone map documented in dr_image.h, rewritten from the text. */
 static double expected_level(float x, double exposure)
@@ -183,6 +190,41 @@ static void check_grey_pgm(const char *dir)
     dr_float_image_free(&img);
 }
 
+/* In a child limited to 200-byte files (writes past it fail with EFBIG,
+ * SIGXFSZ ignored, as on a full disk they fail with ENOSPC), a noisy 64x64
+ * preview must fail; once it kept a truncated PNG and returned success. */
+static void check_full_disk(const char *dir)
+{
+    enum { W = 64, H = 64 };
+    char path[4200];
+    tu_join(path, sizeof path, dir, "full.png");
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        static float rgb[W * H * 3];
+        unsigned long long x = 12345;
+        for (size_t i = 0; i < sizeof rgb / sizeof rgb[0]; i++) {
+            x = th_mix64(x);
+            rgb[i] = (float)(x >> 40) / (float)(1 << 24);
+        }
+        signal(SIGXFSZ, SIG_IGN);
+        struct rlimit lim = {200, 200};
+        setrlimit(RLIMIT_FSIZE, &lim);
+        dr_error err;
+        dr_error_clear(&err);
+        dr_status st = dr_png_write_preview(path, W, H, rgb, 0.0, &err);
+        printf("preview on a full disk: %s: %s\n", dr_status_name(st), err.message);
+        fflush(stdout);
+        _exit(st == DR_ERR_IO && strstr(err.message, "full.png") ? 0 : 1);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    struct stat st;
+    th_check(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+             "a preview that does not fit did not fail with DR_ERR_IO");
+    th_check(stat(path, &st) != 0, "a truncated preview was kept at %s", path);
+}
+
 int main(void)
 {
     char dir[4096];
@@ -191,6 +233,7 @@ int main(void)
     check_random_exposure(dir);
     check_exr_through_oiio(dir);
     check_grey_pgm(dir);
+    check_full_disk(dir);
     th_measure_le("temporary files left", (double)tu_count_entries(dir, ".tmp-"),
                   0.0);
     tu_remove_dir(dir);
