@@ -6,6 +6,9 @@
  * SIGTERM or SIGHUP that arrives while the EXR is being written leaves no
  * temporary file and no half image: the process ends by that signal once
  * the write is complete. argv[1] = the dropref executable. */
+/* realpath() is an X/Open function. */
+#define _XOPEN_SOURCE 700
+
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -235,7 +238,13 @@ int main(int argc, char **argv)
         printf("usage: test_cli_outputs DROPREF\n");
         return EXIT_FAILURE;
     }
-    dropref = argv[1];
+    /* The runs change directory: the executable's path must be absolute. */
+    static char exe[4096];
+    if (!realpath(argv[1], exe)) {
+        printf("FAIL: %s: %s\n", argv[1], strerror(errno));
+        return EXIT_FAILURE;
+    }
+    dropref = exe;
     const char *tmp = getenv("TMPDIR");
     snprintf(dir, sizeof dir, "%s/dropref-outputs-XXXXXX", tmp && tmp[0] ? tmp : "/tmp");
     if (!mkdtemp(dir)) {
