@@ -50,7 +50,8 @@ static int finish(dr_status status)
 static const cli_option fresnel_options[] = {
     {"--n", CLI_OPTION_VALUE, "N",
      "relative refractive index, liquid over medium;\n"
-     "> 0 (required)"},
+     ">= 1 (required), as for every droplet formula: light\n"
+     "inside the liquid is --from inside"},
     {"--cos", CLI_OPTION_VALUE, "C",
      "cosine of the incidence angle, in [0, 1] (required);\n"
      "1 = normal incidence, 0 = grazing"},
@@ -66,7 +67,10 @@ static int run_fresnel(const cli_args *args, json_t *result, dr_error *err)
     static const char *const sides[] = {"outside", "inside"};
     double n = 0.0, cos_i = 0.0;
     int side = 0;
-    READ(cli_args_real(args, "--n", CLI_POSITIVE, &n, err));
+    /* n < 1 from outside is total reflection reported as "tir": false by
+     * dr_fresnel_unpolarized (its flag means reflection inside the liquid):
+     * the droplet formulas take n >= 1, and so does this one. */
+    READ(cli_args_real(args, "--n", CLI_AT_LEAST_1, &n, err));
     READ(cli_args_real(args, "--cos", CLI_UNIT_RANGE, &cos_i, err));
     READ(cli_args_choice(args, "--from", sides, COUNT(sides), 0, &side, err));
 

@@ -337,6 +337,8 @@ static dr_status load_suite(const char *path, json_t **root, dr_error *err)
 {
     json_error_t jerr;
     *root = json_load_file(path, JSON_REJECT_DUPLICATES, &jerr);
+    if (!*root && jerr.line < 1) /* no place: the file could not be read */
+        return dr_error_set(err, DR_ERR_IO, "%s", jerr.text);
     if (!*root)
         return dr_error_set(err, DR_ERR_PARSE, "%s:%d:%d: %s", path, jerr.line, jerr.column,
                             jerr.text);

@@ -349,7 +349,7 @@ static void fresnel_case(double n_in, double cos_in, int side)
 
 static void test_fresnel(void)
 {
-    const double ns[] = {1.0, 1.0 + 1e-9, 1.33, 1.5, 2.4, 0.75, 1e-3};
+    const double ns[] = {1.0, 1.0 + 1e-9, 1.33, 1.5, 2.4, 100.0};
     /* 0: grazing; 1: normal; cos of the critical angle for n = 1.5 and its
      * neighbours; tiny cosines. */
     const double critical = sqrt(1.0 - 1.0 / (1.5 * 1.5));
@@ -364,7 +364,7 @@ static void test_fresnel(void)
                 fresnel_case(ns[i], cosines[j], side);
     th_rng rng = th_rng_seeded(11);
     for (int k = 0; k < 30; k++)
-        fresnel_case(0.2 + 3.0 * th_uniform(&rng), th_uniform(&rng),
+        fresnel_case(1.0 + 3.0 * th_uniform(&rng), th_uniform(&rng),
                      (int)(th_uniform(&rng) * 2.0));
     th_check(fresnel_saw_tir && fresnel_saw_no_tir,
              "fresnel cases cover both total reflection and transmission");
@@ -740,6 +740,10 @@ static void test_bad_arguments(void)
         "--radius", "1", "--distance", "2", NULL);
     /* Missing options and values. */
     bad("--cos", F, "--n", "1.5", NULL);
+    /* n < 1 once answered R = 1, T = 0 with "tir": false: refused, as for
+     * the other droplet formulas. */
+    bad("--n", F, "--n", "0.5", "--cos", "0.5", NULL);
+    bad("--n", F, "--n", "0.999999", "--cos", "1", "--from", "inside", NULL);
     bad("--n", F, "--cos", "0.5", NULL);
     bad("--cos", F, "--n", "1.5", "--cos", NULL);
     bad("--n", F, "--n", "--cos", "0.5", NULL);

@@ -254,6 +254,10 @@ static void test_validate(const char *source_root)
              "unknown metric: exit %d (1), stderr: %s", rc, err_text);
     rc = run("validate", NULL);
     th_check(rc == 2, "validate without a suite: exit %d (2)", rc);
+    /* A suite that is not there: no "-1:-1" place in the message. */
+    rc = run("validate", "no_such_suite.json", NULL);
+    th_check(rc == 1 && strstr(err_text, "no_such_suite.json") && !strstr(err_text, "-1"),
+             "missing suite: exit %d (1), stderr: %s", rc, err_text);
 }
 
 int main(int argc, char **argv)
