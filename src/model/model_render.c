@@ -137,10 +137,11 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
     dr_render_result *r = NULL;
     model_job job;
     job.ctx = &ctx;
-    dr_status st = render_result_create(plan, &r, &job.planes, err);
+    dr_status st = render_result_create(plan, 0, &r, &job.planes, err);
     if (st != DR_OK)
         return st;
     if ((st = render_env_init(&ctx.env, &s->environment, err)) != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
         dr_render_result_destroy(r);
         return st;
     }
@@ -170,6 +171,8 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
     render_result_set_stats(r, &stats);
     dr_tracer_destroy(tracer);
     render_env_release(&ctx.env);
+    if (st == DR_OK)
+        st = render_result_check_finite(r, s->name, err);
     if (st != DR_OK) {
         dr_render_result_destroy(r);
         return st;

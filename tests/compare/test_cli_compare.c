@@ -324,6 +324,11 @@ static void test_validate(const char *source_root)
                  "report: tight failed, the control passed with \"expect\": \"fail\"");
         json_decref(root);
     }
+
+    /* A suite that is not there: no "-1:-1" place in the message. */
+    rc = run("validate", "no_such_suite.json", NULL);
+    th_check(rc == 1 && strstr(err_text, "no_such_suite.json") && !strstr(err_text, "-1"),
+             "missing suite: exit %d (1), stderr: %s", rc, err_text);
 }
 
 int main(int argc, char **argv)
