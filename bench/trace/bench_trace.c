@@ -1,9 +1,10 @@
-/* bench_trace.c — the droplet tracer against Embree's native float spheres.
+/* bench_trace.c — the droplet tracer against Embree's native float spheres,
+ * and what each memory choice of the tracer costs.
  *
  * How to run (built with the project, never by `meson test`):
  *
  *     ninja -C build bench/trace/bench_trace
- *     ./build/bench/trace/bench_trace [--max-n N] [--rays R]
+ *     ./build/bench/trace/bench_trace [--max-n N] [--rays R] [--quick] [--csv FILE]
  *
  * For N = 10^3, 10^4, 10^5, 10^6 (up to --max-n, default 10^6) random
  * droplets in a unit cube (radius 0.25·N^(-1/3): about 6.5% of the volume
@@ -20,8 +21,17 @@
  *    double hit on the same droplet: max and median of |p − p_ref| / r; and
  *    how many rays the two disagree on (hit/miss or droplet).
  *
- * Builds use Embree's default thread count; the default run takes well under
- * two minutes on two cores. Prints a markdown table.
+ *  - the memory choices of dr_tracer_desc (a copy of the droplets or the
+ *    caller's array borrowed; Embree's compact scene flag; build quality
+ *    low / medium / high; droplets per Embree primitive): bytes per droplet
+ *    (Embree's + the tracer's own copy + the cluster order's 4 bytes),
+ *    build time and rays per second, each as a ratio to the first row in
+ *    the same run.
+ *
+ * Builds use Embree's default thread count; the default run takes a few
+ * minutes on two cores, --quick (N ≤ 10^5, 5·10^4 rays) well under one.
+ * Prints markdown tables; --csv FILE also writes every row as CSV (the
+ * speed–accuracy report reads it).
  */
 #include <embree3/rtcore.h>
 #include <math.h>
@@ -154,16 +164,135 @@ static dr_ray *camera_rays(size_t count, unsigned long long *rng)
     return rays;
 }
 
+typedef struct config {
+    const char *name;
+    int borrow, compact, cluster;
+    dr_build_quality quality;
+} config;
+
+static const config configs[] = {
+    {"copy, 1 per primitive", 0, 0, 1, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow", 1, 0, 1, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + compact", 1, 1, 1, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + low quality", 1, 0, 1, DR_BUILD_QUALITY_LOW},
+    {"borrow + high quality", 1, 0, 1, DR_BUILD_QUALITY_HIGH},
+    {"borrow + clusters of 2", 1, 0, 2, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + clusters of 4", 1, 0, 4, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + clusters of 4 + compact", 1, 1, 4, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + clusters of 8", 1, 0, 8, DR_BUILD_QUALITY_DEFAULT},
+    {"borrow + clusters of 16", 1, 0, 16, DR_BUILD_QUALITY_DEFAULT},
+};
+enum { CONFIG_COUNT = sizeof configs / sizeof configs[0] };
+
+typedef struct measured {
+    double build_s, bytes_per_droplet, mrays_k1, mrays_k4;
+} measured;
+
+static int measure_config(const config *c, const dr_droplet *drops, size_t n, const dr_ray *rays,
+                          size_t ray_count, measured *m)
+{
+    dr_tracer_desc desc = {0};
+    desc.droplets = drops;
+    desc.droplet_count = n;
+    desc.borrow_droplets = c->borrow;
+    desc.compact = c->compact;
+    desc.cluster = c->cluster;
+    desc.build_quality = c->quality;
+    dr_tracer *tracer = NULL;
+    dr_error err;
+    if (dr_tracer_create(&desc, &tracer, &err) != DR_OK) {
+        fprintf(stderr, "dr_tracer_create (%s): %s\n", c->name, err.message);
+        return 0;
+    }
+    dr_tracer_stats stats;
+    dr_tracer_get_stats(tracer, &stats);
+    dr_droplet_hit hits[4];
+    long long sum = 0;
+    for (size_t i = 0; i < ray_count && i < 20000; i++)
+        sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, hits);
+    double t0 = now_seconds();
+    for (size_t i = 0; i < ray_count; i++)
+        sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, hits);
+    double k1 = now_seconds() - t0;
+    t0 = now_seconds();
+    for (size_t i = 0; i < ray_count; i++)
+        sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 4, hits);
+    double k4 = now_seconds() - t0;
+    (void)sum;
+    m->build_s = stats.build_seconds;
+    m->bytes_per_droplet =
+        ((double)stats.embree_bytes + (c->borrow ? 0.0 : (double)(n * sizeof(dr_droplet))) +
+         (c->cluster > 1 ? (double)(n * sizeof(uint32_t)) : 0.0)) /
+        (double)n;
+    m->mrays_k1 = (double)ray_count / k1 * 1e-6;
+    m->mrays_k4 = (double)ray_count / k4 * 1e-6;
+    dr_tracer_destroy(tracer);
+    return 1;
+}
+
+static dr_droplet *random_droplets(size_t n, unsigned long long *rng, double *radius)
+{
+    dr_droplet *drops = malloc(n * sizeof *drops);
+    *radius = 0.25 / cbrt((double)n);
+    for (size_t i = 0; drops && i < n; i++)
+        drops[i] = (dr_droplet){{next_uniform(rng) - 0.5, next_uniform(rng) - 0.5,
+                                 next_uniform(rng) - 0.5},
+                                *radius};
+    return drops;
+}
+
+static int memory_table(size_t max_n, const dr_ray *rays, size_t ray_count, FILE *csv)
+{
+    printf("\nMemory choices (dr_tracer_desc): bytes per droplet = Embree's + the tracer's "
+           "copy (32 B unless borrowed) + the cluster order (4 B with clusters); ratios to the "
+           "first row of the same N\n\n");
+    printf("| N | choice | B/droplet | build s | Mrays/s K=1 | Mrays/s K=4 | speed K=1 / "
+           "first | memory / first |\n|---|---|---|---|---|---|---|---|\n");
+    unsigned long long rng = 777;
+    for (size_t n = 1000; n <= max_n; n *= 10) {
+        double radius;
+        dr_droplet *drops = random_droplets(n, &rng, &radius);
+        if (!drops)
+            return 0;
+        measured base = {0};
+        for (int k = 0; k < CONFIG_COUNT; k++) {
+            measured m;
+            if (!measure_config(&configs[k], drops, n, rays, ray_count, &m)) {
+                free(drops);
+                return 0;
+            }
+            if (k == 0)
+                base = m;
+            printf("| 10^%d | %s | %.1f | %.4f | %.2f | %.2f | %.3f | %.3f |\n",
+                   (int)lround(log10((double)n)), configs[k].name, m.bytes_per_droplet,
+                   m.build_s, m.mrays_k1, m.mrays_k4, m.mrays_k1 / base.mrays_k1,
+                   m.bytes_per_droplet / base.bytes_per_droplet);
+            if (csv)
+                fprintf(csv, "memory,%zu,%s,%.3f,%.6f,%.4f,%.4f\n", n, configs[k].name,
+                        m.bytes_per_droplet, m.build_s, m.mrays_k1, m.mrays_k4);
+            fflush(stdout);
+        }
+        free(drops);
+    }
+    return 1;
+}
+
 int main(int argc, char **argv)
 {
     size_t max_n = 1000000, ray_count = 200000;
+    const char *csv_path = NULL;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--max-n") == 0 && i + 1 < argc)
             max_n = (size_t)strtod(argv[++i], NULL);
         else if (strcmp(argv[i], "--rays") == 0 && i + 1 < argc)
             ray_count = (size_t)strtod(argv[++i], NULL);
+        else if (strcmp(argv[i], "--quick") == 0) {
+            max_n = 100000;
+            ray_count = 50000;
+        } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
+            csv_path = argv[++i];
         else {
-            fprintf(stderr, "usage: %s [--max-n N] [--rays R]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--max-n N] [--rays R] [--quick] [--csv FILE]\n", argv[0]);
             return 2;
         }
     }
@@ -171,6 +300,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_trace: --rays must be > 0\n");
         return 2;
     }
+    FILE *csv = NULL;
+    if (csv_path && !(csv = fopen(csv_path, "w"))) {
+        fprintf(stderr, "bench_trace: cannot write %s\n", csv_path);
+        return 1;
+    }
+    if (csv)
+        fprintf(csv, "table,n,variant,bytes_per_droplet,build_s,mrays_k1,mrays_k4,"
+                     "native_pos_err_max_r,native_pos_err_median_r,disagreeing\n");
     unsigned long long rng = 12345;
     dr_ray *rays = camera_rays(ray_count, &rng);
     double *errors = malloc(ray_count * sizeof *errors);
@@ -182,12 +319,8 @@ int main(int argc, char **argv)
            "disagreeing rays |\n");
     printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (size_t n = 1000; n <= max_n; n *= 10) {
-        dr_droplet *drops = malloc(n * sizeof *drops);
-        double radius = 0.25 / cbrt((double)n);
-        for (size_t i = 0; i < n; i++)
-            drops[i] = (dr_droplet){{next_uniform(&rng) - 0.5, next_uniform(&rng) - 0.5,
-                                     next_uniform(&rng) - 0.5},
-                                    radius};
+        double radius;
+        dr_droplet *drops = random_droplets(n, &rng, &radius);
         dr_tracer_desc desc = {0};
         desc.droplets = drops;
         desc.droplet_count = n;
@@ -255,6 +388,13 @@ int main(int argc, char **argv)
                (double)stats.embree_bytes / (double)n,
                (double)atomic_load(&ns.memory.bytes) / (double)n, rate_k1, rate_k4,
                rate_native, rate_native / rate_k1, err_max, err_median, disagree, ray_count);
+        if (csv) {
+            fprintf(csv, "native,%zu,dropref user geometry (double),%.3f,%.6f,%.4f,%.4f,0,0,0\n", n,
+                    (double)stats.embree_bytes / (double)n, stats.build_seconds, rate_k1, rate_k4);
+            fprintf(csv, "native,%zu,Embree native spheres (float),%.3f,%.6f,%.4f,,%.4g,%.4g,%zu\n",
+                    n, (double)atomic_load(&ns.memory.bytes) / (double)n, ns.build_seconds,
+                    rate_native, err_max, err_median, disagree);
+        }
         fflush(stdout);
         (void)layer_sum;
         free(native_prim);
@@ -266,6 +406,9 @@ int main(int argc, char **argv)
         free(drops);
     }
     free(errors);
+    int ok = memory_table(max_n, rays, ray_count, csv);
     free(rays);
-    return 0;
+    if (csv)
+        fclose(csv);
+    return ok ? 0 : 1;
 }

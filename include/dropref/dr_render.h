@@ -59,6 +59,16 @@ typedef enum dr_render_silhouette {
     DR_RENDER_SILHOUETTE_HEMISPHERE = 2
 } dr_render_silhouette;
 
+/* How the CPU backends hold the droplets' BVH. No pixel depends on it
+ * (bench/trace measures memory and speed of each). */
+typedef enum dr_tracer_memory {
+    DR_TRACER_MEMORY_FAST = 0,  /* one droplet per Embree primitive: about 90–115
+                                   bytes per droplet beside the scene's 32 */
+    DR_TRACER_MEMORY_SMALL = 1  /* four neighbours per primitive: about 25 bytes
+                                   beside the scene's 32, rays on droplets at
+                                   about half the speed */
+} dr_tracer_memory;
+
 /* The options only the GL backend has (dr_gl.h). */
 typedef struct dr_gl_options dr_gl_options;
 
@@ -82,6 +92,7 @@ typedef struct dr_render_desc {
      * K in 1..64 = the paper's K Newton steps on the quartic, as a shader
      * with a fixed iteration count runs it. Both backends honour it. */
     int entry_iterations;
+    dr_tracer_memory tracer_memory; /* CPU backends; default DR_TRACER_MEMORY_FAST */
     /* Called from the calling thread, about ten times a second, with the
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);

@@ -47,7 +47,21 @@ typedef struct dr_tracer_desc {
     size_t mesh_count;          /* < 2^32 − 1 */
     dr_build_quality build_quality; /* 0 = default */
     const char *embree_config;  /* rtcNewDevice config string; NULL = "" */
+    /* Memory per droplet (bench/trace measures what each costs in rays/s):
+     *  compact: Embree's RTC_SCENE_FLAG_COMPACT (a smaller BVH, slower
+     *    traversal);
+     *  borrow_droplets: the tracer reads desc->droplets in place instead of
+     *    keeping its own copy (32 bytes per droplet): the caller keeps the
+     *    array alive and unchanged until dr_tracer_destroy. */
+    int compact;
+    int borrow_droplets;
+    /* Droplets per Embree primitive, neighbours in a Morton order (a 4-byte
+     * index per droplet; Embree's BVH divided by about this): 1..16, 0 =
+     * DR_TRACE_DEFAULT_CLUSTER. No query result depends on it. */
+    int cluster;
 } dr_tracer_desc;
+
+enum { DR_TRACE_DEFAULT_CLUSTER = 1, DR_TRACE_MAX_CLUSTER = 16 };
 
 /* Builds both scenes. The tracer copies what it needs: desc and the arrays it
  * points to may be freed afterwards. Fails with DR_ERR_INVALID (message names

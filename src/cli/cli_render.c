@@ -33,6 +33,10 @@ static const cli_option render_options[] = {
      "the entry solve of refracted light: exact (default;\n"
      "Newton on the residual to convergence) or K in 1..64\n"
      "Newton steps on the paper's quartic"},
+    {"--tracer-memory", CLI_OPTION_VALUE, "fast|small",
+     "the droplets' BVH: fast (default; about 90-115 bytes\n"
+     "per droplet) or small (about 25, rays on droplets\n"
+     "at about half the speed); the image is the same"},
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
@@ -216,6 +220,12 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
                                     text);
             desc->entry_iterations = value;
         }
+    }
+    static const char *const memories[] = {"fast", "small"};
+    if (cli_args_given(args, "--tracer-memory")) {
+        if (cli_args_choice(args, "--tracer-memory", memories, 2, 0, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        desc->tracer_memory = (dr_tracer_memory)value;
     }
     static const char *const silhouettes[] = {"exact", "hemisphere"};
     if (cli_args_given(args, "--silhouette")) {

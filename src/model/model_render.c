@@ -96,8 +96,9 @@ static void render_row(void *user, uint32_t j)
         render_pixel(job->ctx, i, j, &job->planes);
 }
 
-static dr_status build_tracer(const dr_scene_data *s, dr_tracer **tracer, dr_error *err)
+static dr_status build_tracer(const render_plan *plan, dr_tracer **tracer, dr_error *err)
 {
+    const dr_scene_data *s = plan->scene;
     dr_mesh *meshes = NULL;
     if (s->object_count) {
         meshes = malloc(s->object_count * sizeof *meshes);
@@ -112,6 +113,9 @@ static dr_status build_tracer(const dr_scene_data *s, dr_tracer **tracer, dr_err
     td.droplet_count = s->droplet_count;
     td.meshes = meshes;
     td.mesh_count = s->object_count;
+    /* The scene outlives the render: the tracer reads its droplets in place. */
+    td.borrow_droplets = 1;
+    td.cluster = plan->tracer_memory == DR_TRACER_MEMORY_SMALL ? 4 : 1;
     dr_status st = dr_tracer_create(&td, tracer, err);
     free(meshes); /* the tracer keeps its own copy */
     if (st != DR_OK)
@@ -146,7 +150,7 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
         return st;
     }
     dr_tracer *tracer = NULL;
-    if ((st = build_tracer(s, &tracer, err)) != DR_OK) {
+    if ((st = build_tracer(plan, &tracer, err)) != DR_OK) {
         render_env_release(&ctx.env);
         dr_render_result_destroy(r);
         return st;

@@ -81,6 +81,9 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
         return dr_error_set(err, DR_ERR_INVALID,
                             "render: entry_iterations must be 0 (exact) or 1..%d (got %d)",
                             RENDER_MAX_ENTRY_ITERATIONS, desc->entry_iterations);
+    if (desc->tracer_memory != DR_TRACER_MEMORY_FAST && desc->tracer_memory != DR_TRACER_MEMORY_SMALL)
+        return dr_error_set(err, DR_ERR_INVALID, "render: unknown tracer_memory %d",
+                            (int)desc->tracer_memory);
     if (desc->silhouette != DR_RENDER_SILHOUETTE_SCENE &&
         desc->silhouette != DR_RENDER_SILHOUETTE_EXACT &&
         desc->silhouette != DR_RENDER_SILHOUETTE_HEMISPHERE)
@@ -114,6 +117,7 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.shaded_layers = p.refract_env ? 1 : p.layers;
     p.threads = d.threads;
     p.entry_iterations = d.entry_iterations ? d.entry_iterations : DR_ENTRY_EXACT;
+    p.tracer_memory = d.tracer_memory;
     p.progress = d.progress;
     p.progress_user = d.progress_user;
     *out = p;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "dropref/dr_geometry_limits.h"
+#include "droplet_clusters.h"
 #include "droplet_query.h"
 #include "embree_status.h"
 #include "tracer_internal.h"
@@ -36,6 +37,9 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
     if (desc->droplets == NULL)
         return dr_error_set(err, DR_ERR_INVALID,
                             "droplets: NULL with droplet_count %zu", count);
+    if (desc->cluster < 0 || desc->cluster > DR_TRACE_MAX_CLUSTER)
+        return dr_error_set(err, DR_ERR_INVALID, "cluster: %d droplets per primitive (0 .. %d)",
+                            desc->cluster, DR_TRACE_MAX_CLUSTER);
     if (count >= (size_t)RTC_INVALID_GEOMETRY_ID)
         return dr_error_set(err, DR_ERR_INVALID,
                             "droplet_count %zu exceeds Embree's primitive count "
@@ -52,18 +56,29 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
                       d->center.z + d->radius};
         dr_box_add(&box, lo, hi);
     }
-    set->items = malloc(count * sizeof *set->items);
-    if (set->items == NULL)
-        return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate %zu copies",
-                            count);
-    memcpy(set->items, desc->droplets, count * sizeof *set->items);
+    if (desc->borrow_droplets) {
+        set->items = desc->droplets;
+    } else {
+        set->owned = malloc(count * sizeof *set->owned);
+        if (set->owned == NULL)
+            return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate %zu copies",
+                                count);
+        memcpy(set->owned, desc->droplets, count * sizeof *set->owned);
+        set->items = set->owned;
+    }
     set->count = count;
     set->frame = dr_frame_from_box(box);
+    set->cluster = desc->cluster ? (unsigned)desc->cluster : DR_TRACE_DEFAULT_CLUSTER;
+    set->primitives = (count + set->cluster - 1) / set->cluster;
+    if (set->cluster > 1 &&
+        !(set->order = dr_droplet_cluster_order(set->items, count, box.lo, box.hi)))
+        return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate the cluster order of %zu",
+                            count);
 
     RTCGeometry geometry = rtcNewGeometry(tracer->device, RTC_GEOMETRY_TYPE_USER);
     if (geometry == NULL)
         return dr_trace_check_embree(tracer, "droplets: rtcNewGeometry", err);
-    rtcSetGeometryUserPrimitiveCount(geometry, (unsigned)count);
+    rtcSetGeometryUserPrimitiveCount(geometry, (unsigned)set->primitives);
     rtcSetGeometryUserData(geometry, set);
     rtcSetGeometryBoundsFunction(geometry, dr_droplet_bounds, set);
     rtcSetGeometryIntersectFunction(geometry, dr_droplet_intersect);
@@ -77,7 +92,10 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
 
 void dr_trace_free_droplets(dr_droplet_set *set)
 {
-    free(set->items);
+    free(set->owned);
+    set->owned = NULL;
+    free(set->order);
+    set->order = NULL;
     set->items = NULL;
     set->count = 0;
 }

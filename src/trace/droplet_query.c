@@ -49,15 +49,34 @@ static unsigned *lane_u(void *packet, unsigned row, unsigned n, unsigned i)
 enum { ROW_TFAR = 8, ROW_NG_X = 12, ROW_NG_Y, ROW_NG_Z, ROW_U, ROW_V,
        ROW_PRIM_ID, ROW_GEOM_ID, ROW_INST_ID };
 
+/* The droplets of Embree primitive `prim`: members [first, end) of the
+ * cluster order (droplet_clusters.c), or the droplet `prim` itself. */
+static uint32_t member(const dr_droplet_set *set, size_t k)
+{
+    return set->order ? set->order[k] : (uint32_t)k;
+}
+
+static void members(const dr_droplet_set *set, unsigned prim, size_t *first, size_t *end)
+{
+    *first = (size_t)prim * set->cluster;
+    *end = *first + set->cluster < set->count ? *first + set->cluster : set->count;
+}
+
 void dr_droplet_bounds(const struct RTCBoundsFunctionArguments *args)
 {
     const dr_droplet_set *set = args->geometryUserPtr;
-    const dr_droplet *d = &set->items[args->primID];
-    dr_vec3 lo = {d->center.x - d->radius, d->center.y - d->radius,
-                  d->center.z - d->radius};
-    dr_vec3 hi = {d->center.x + d->radius, d->center.y + d->radius,
-                  d->center.z + d->radius};
-    *args->bounds_o = dr_frame_bounds(&set->frame, lo, hi);
+    size_t first, end;
+    members(set, args->primID, &first, &end);
+    dr_box box = dr_box_empty();
+    for (size_t k = first; k < end; k++) {
+        const dr_droplet *d = &set->items[member(set, k)];
+        dr_vec3 lo = {d->center.x - d->radius, d->center.y - d->radius,
+                      d->center.z - d->radius};
+        dr_vec3 hi = {d->center.x + d->radius, d->center.y + d->radius,
+                      d->center.z + d->radius};
+        dr_box_add(&box, lo, hi);
+    }
+    *args->bounds_o = dr_frame_bounds(&set->frame, box.lo, box.hi);
 }
 
 /* The accepted front hit of droplet `index`, or 0. */
@@ -120,7 +139,8 @@ void dr_droplet_intersect(const struct RTCIntersectFunctionNArguments *args)
 {
     const dr_droplet_set *set = args->geometryUserPtr;
     dr_droplet_query *q = (dr_droplet_query *)(void *)args->context;
-    const dr_droplet *d = &set->items[args->primID];
+    size_t first, end;
+    members(set, args->primID, &first, &end);
     unsigned n = args->N;
     void *packet = args->rayhit;
     /* The tracer only issues rtcIntersect1, so every valid lane carries the
@@ -129,10 +149,14 @@ void dr_droplet_intersect(const struct RTCIntersectFunctionNArguments *args)
     for (unsigned i = 0; i < n; i++) {
         if (args->valid[i] == 0)
             continue;
-        dr_droplet_hit hit;
-        if (!front_hit(q, d, args->primID, &hit) || !kbuffer_insert(q, &hit))
-            continue;
-        if (q->count < q->capacity)
+        int inserted = 0;
+        for (size_t k = first; k < end; k++) {
+            uint32_t index = member(set, k);
+            dr_droplet_hit hit;
+            if (front_hit(q, &set->items[index], index, &hit) && kbuffer_insert(q, &hit))
+                inserted = 1;
+        }
+        if (!inserted || q->count < q->capacity)
             continue;
         /* K held: nothing beyond the K-th can enter, so shrink the float
          * ray to it (rounded up: a droplet tied at the K-th distance with a
@@ -160,14 +184,20 @@ void dr_droplet_occluded(const struct RTCOccludedFunctionNArguments *args)
 {
     const dr_droplet_set *set = args->geometryUserPtr;
     const dr_droplet_query *q = (const dr_droplet_query *)(void *)args->context;
-    const dr_droplet *d = &set->items[args->primID];
+    size_t first, end;
+    members(set, args->primID, &first, &end);
     unsigned n = args->N;
     for (unsigned i = 0; i < n; i++) {
         if (args->valid[i] == 0)
             continue;
-        dr_droplet_hit hit;
-        if (front_hit(q, d, args->primID, &hit))
-            *lane_f(args->ray, ROW_TFAR, n, i) = -INFINITY; /* Embree's "occluded" */
+        for (size_t k = first; k < end; k++) {
+            uint32_t index = member(set, k);
+            dr_droplet_hit hit;
+            if (front_hit(q, &set->items[index], index, &hit)) {
+                *lane_f(args->ray, ROW_TFAR, n, i) = -INFINITY; /* Embree's "occluded" */
+                break;
+            }
+        }
     }
 }
 

@@ -6,6 +6,7 @@ cc.has_header('embree3/rtcore.h', required : true)
 trace_lib = static_library('dropref_trace',
   'frame.c',
   'sphere.c',
+  'droplet_clusters.c',
   'droplet_geometry.c',
   'droplet_query.c',
   'mesh_geometry.c',

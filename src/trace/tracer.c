@@ -47,6 +47,8 @@ static dr_status new_scene(dr_tracer *tracer, const dr_tracer_desc *desc,
     if (*scene == NULL)
         return dr_trace_check_embree(tracer, what, err);
     rtcSetSceneBuildQuality(*scene, dr_trace_build_quality(desc->build_quality));
+    if (desc->compact)
+        rtcSetSceneFlags(*scene, RTC_SCENE_FLAG_COMPACT);
     return dr_trace_check_embree(tracer, what, err);
 }
 

@@ -12,7 +12,14 @@
 
 /* What the droplet user geometry's callbacks read (its geometry user data). */
 typedef struct dr_droplet_set {
-    dr_droplet *items; /* a copy of desc->droplets */
+    const dr_droplet *items; /* a copy of desc->droplets, or desc->droplets itself */
+    dr_droplet *owned;       /* the copy (NULL when borrowed) */
+    /* Embree primitive p holds the droplets order[p·cluster + k], k <
+     * cluster (the last one fewer); order is NULL when cluster is 1
+     * (primitive p is droplet p). */
+    uint32_t *order;
+    unsigned cluster;
+    size_t primitives;
     size_t count;
     dr_frame frame;
 } dr_droplet_set;

@@ -156,7 +156,20 @@ static void test_determinism(void)
     dr_render_result *one = rt_render(json, 1, DR_RENDER_SILHOUETTE_SCENE);
     dr_render_result *two = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
     dr_render_result *again = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
-    size_t differ_threads = 0, differ_runs = 0;
+    /* The small BVH (four droplets per Embree primitive) changes no pixel. */
+    dr_scene *scene = NULL;
+    dr_error err;
+    dr_render_result *small = NULL;
+    if (dr_scene_from_string(json, "test-scene", NULL, NULL, &scene, &err) == DR_OK) {
+        dr_render_desc desc = {0};
+        desc.scene = scene;
+        desc.threads = 2;
+        desc.tracer_memory = DR_TRACER_MEMORY_SMALL;
+        if (dr_render(&desc, &small, &err) != DR_OK)
+            small = NULL;
+    }
+    th_check(small != NULL, "the small-BVH render failed: %s", err.message);
+    size_t differ_threads = 0, differ_runs = 0, differ_memory = 0;
     size_t n = dr_render_result_channel_count(one);
     th_check(n == dr_render_result_channel_count(two), "channel counts differ");
     for (size_t c = 0; c < n; c++) {
@@ -164,10 +177,16 @@ static void test_determinism(void)
         const float *a = rt_channel(one, name), *b = rt_channel(two, name), *d = rt_channel(again, name);
         differ_threads += memcmp(a, b, pixels(one) * sizeof *a) != 0;
         differ_runs += memcmp(b, d, pixels(one) * sizeof *a) != 0;
+        if (small)
+            differ_memory += memcmp(b, rt_channel(small, name), pixels(one) * sizeof *a) != 0;
     }
-    printf("determinism: %zu channels; differing 1 vs 2 threads: %zu, run vs run: %zu\n", n,
-           differ_threads, differ_runs);
-    th_check(differ_threads == 0 && differ_runs == 0, "images are not bitwise identical");
+    printf("determinism: %zu channels; differing 1 vs 2 threads: %zu, run vs run: %zu, fast vs "
+           "small BVH: %zu\n",
+           n, differ_threads, differ_runs, differ_memory);
+    th_check(differ_threads == 0 && differ_runs == 0 && differ_memory == 0,
+             "images are not bitwise identical");
+    dr_render_result_destroy(small);
+    dr_scene_destroy(scene);
     dr_render_result_destroy(one);
     dr_render_result_destroy(two);
     dr_render_result_destroy(again);

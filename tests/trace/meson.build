@@ -13,3 +13,10 @@ foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads']
       suite : 'trace')
   endif
 endforeach
+
+# The tracer's memory choices against the default tracer, bit for bit (no
+# __float128: the default is the reference, held to one elsewhere).
+test('trace_memory_choices', executable('test_trace_memory_choices', 'test_memory_choices.c',
+    include_directories : [inc, test_inc],
+    dependencies : [trace_dep, libm]),
+  suite : 'trace', timeout : 120)

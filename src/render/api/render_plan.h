@@ -28,6 +28,7 @@ typedef struct render_plan {
     int refract_env;           /* env_refraction is on */
     int threads;               /* CPU backends: worker threads, 1..RENDER_MAX_THREADS */
     int entry_iterations;      /* DR_ENTRY_EXACT, or K Newton steps on the quartic */
+    dr_tracer_memory tracer_memory;
     dr_vec3 forward;           /* the camera's unit view direction */
     dr_camera_rays rays;       /* the camera's ray set-up, done once */
     void (*progress)(void *user, double fraction);
