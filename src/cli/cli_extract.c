@@ -16,13 +16,17 @@
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
 
+/* A threshold on α ∈ [0, 1] that leaves some cell liquid and some not. */
+static const cli_interval CLI_VOLUME_FRACTION = {0.0, 1.0, 1, 1};
+
 static const cli_option extract_options[] = {
     {"--output", CLI_OPTION_VALUE, "OUT", "droplets to write (also -o): .csv (x,y,z,r) or .f32\n"
                                           "(little-endian float32 records); required"},
     {"--format", CLI_OPTION_VALUE, "csv|f32", "output format (default: from the name)"},
     {"--field", CLI_OPTION_VALUE, "NAME", "the cell field (default alpha.water; for VTK the\n"
                                           "only cell array named alpha* when that is absent)"},
-    {"--threshold", CLI_OPTION_VALUE, "A", "a cell is liquid when alpha > A (default 0.5)"},
+    {"--threshold", CLI_OPTION_VALUE, "A", "a cell is liquid when alpha > A; A in (0, 1)\n"
+                                          "(default 0.5)"},
     {"--rule", CLI_OPTION_VALUE, "components|paper",
      "components: connected cells above A, one sphere each\n"
      "(default); paper: single cells above A whose face\n"
@@ -278,7 +282,7 @@ int cli_extract_run(int argc, char **argv)
         rd.format = (dr_vof_format)(input_format + 1);
     }
     if (cli_args_given(&args, "--threshold") &&
-        cli_args_real(&args, "--threshold", CLI_POSITIVE, &xd.threshold, &err) != DR_OK)
+        cli_args_real(&args, "--threshold", CLI_VOLUME_FRACTION, &xd.threshold, &err) != DR_OK)
         return usage_error(err.message);
     static const char *const rules[] = {"components", "paper"};
     int rule = 0;

@@ -36,7 +36,7 @@ dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
         rule = 0;
     if (has_threshold) {
         sc_path pt = sc_path_key(path, "threshold");
-        if ((s = sc_check_gt(ctx, &pt, threshold, 0.0)))
+        if ((s = sc_check_range_open(ctx, &pt, threshold, 0.0, 1.0)))
             return s;
     }
     if (rule == 1 && json_object_get(v, "max_cells")) {

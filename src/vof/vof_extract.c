@@ -67,9 +67,10 @@ dr_status dr_vof_extract(const dr_vof_field *f, const dr_vof_extract_desc *desc,
         return dr_error_set(err, DR_ERR_INVALID, "dr_vof_extract: unknown rule %d", (int)d.rule);
     if (d.threshold == 0.0)
         d.threshold = DR_VOF_DEFAULT_THRESHOLD;
-    if (!isfinite(d.threshold) || !(d.threshold > 0.0))
+    /* α lies in [0, 1]: a threshold of 1 or more leaves no cell liquid. */
+    if (!isfinite(d.threshold) || !(d.threshold > 0.0 && d.threshold < 1.0))
         return dr_error_set(err, DR_ERR_INVALID,
-                            "dr_vof_extract: the threshold must be finite and > 0 (got %g)",
+                            "dr_vof_extract: the threshold must be in (0, 1) (got %g)",
                             d.threshold);
     if (!d.max_cells)
         d.max_cells = DR_VOF_DEFAULT_MAX_COMPONENT_CELLS;

@@ -20,3 +20,10 @@ test_cli_outputs = executable('test_cli_outputs', 'test_cli_outputs.c',
   dependencies : [io_dep])
 test('cli_outputs', test_cli_outputs, args : [dropref_exe],
   suite : 'cli', timeout : 300)
+
+test_cli_extract = executable('test_cli_extract', 'test_cli_extract.c',
+  include_directories : [inc, test_inc],
+  dependencies : [vof_dep, scene_dep])
+test('cli_extract', test_cli_extract,
+  args : [dropref_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 60)
