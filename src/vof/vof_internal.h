@@ -2,6 +2,7 @@
 #ifndef DROPREF_VOF_INTERNAL_H
 #define DROPREF_VOF_INTERNAL_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -133,5 +134,13 @@ int vof_pick_array(const char *name, const char *const *names, size_t n, const c
 /* Shared small things. */
 char *vof_strdup(const char *s);
 size_t vof_line_of(const unsigned char *start, const unsigned char *at);
+
+/* DR_ERR_PARSE "NAME:LINE (byte offset AT): message" for byte `at` (clamped
+ * to size) of the text d read from name. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 6, 0)))
+#endif
+dr_status vof_fail_at(dr_error *err, const char *name, const unsigned char *d, size_t size,
+                      size_t at, const char *fmt, va_list ap);
 
 #endif

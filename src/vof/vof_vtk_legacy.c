@@ -27,15 +27,11 @@ typedef struct lg {
 
 static dr_status lg_fail(lg *r, size_t at, const char *fmt, ...)
 {
-    char msg[700];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    dr_status st = vof_fail_at(r->b->err, r->name, r->d, r->size, at, fmt, ap);
     va_end(ap);
-    if (at > r->size)
-        at = r->size;
-    return dr_error_set(r->b->err, DR_ERR_PARSE, "%s:%zu (byte offset %zu): %s", r->name,
-                        vof_line_of(r->d, r->d + at), at, msg);
+    return st;
 }
 
 static void skip_blank(lg *r)

@@ -46,15 +46,11 @@ typedef struct xr {
 
 static dr_status xfail(xr *x, size_t at, const char *fmt, ...)
 {
-    char msg[700];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    dr_status st = vof_fail_at(x->b->err, x->name, x->d, x->size, at, fmt, ap);
     va_end(ap);
-    if (at > x->size)
-        at = x->size;
-    return dr_error_set(x->b->err, DR_ERR_PARSE, "%s:%zu (byte offset %zu): %s", x->name,
-                        vof_line_of(x->d, x->d + at), at, msg);
+    return st;
 }
 
 static size_t find(const xr *x, size_t from, const char *s)
