@@ -5,7 +5,8 @@
 #      five spheres -> foamToVTK -> dropref extract (the case directory and
 #      the .vtu) -> compares with the placed spheres -> dropref render.
 #   2. damBreak (2-D tutorial of interFoam), run for a short time (--quick:
-#      0.05 s, else 0.3 s) -> foamToVTK -> extract -> render.
+#      0.05 s, else 0.6 s: after the column hits the obstacle and splashes)
+#      -> foamToVTK -> extract -> render.
 # Usage: bash bench/vof/openfoam_bench.sh BUILD_DIR OUT_DIR [--quick]
 set -euo pipefail
 build="$(cd "$1" && pwd)"; out="$(mkdir -p "$2" && cd "$2" && pwd)"; quick="${3:-}"
@@ -67,7 +68,7 @@ scene "$out/spheres.csv" "$out/spheres.json"
 # --- 2. damBreak, a short interFoam run ----------------------------------------
 d="$work/damBreak"
 cp -r /usr/share/doc/openfoam-examples/examples/multiphase/interFoam/laminar/damBreak/damBreak "$d"
-end=0.3; [ "$quick" = --quick ] && end=0.05
+end=0.6; [ "$quick" = --quick ] && end=0.05
 ( cd "$d" && cp 0/alpha.water.orig 0/alpha.water 2>/dev/null || true
   sed -i "s/^endTime .*/endTime $end;/; s/^writeInterval .*/writeInterval $end;/; s/^writeControl .*/writeControl adjustableRunTime;/" system/controlDict
   blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
