@@ -1,19 +1,20 @@
 # One folder per layer; each builds a static library the next layer links.
-#   base   — status codes and error messages (libc only)
-#   optics — the analytic formulas of docs/model.md (libm only)
-#   vof    — VoF fields from CFD output and the droplet rules (zlib, libm)
-#   scene  — JSON scenes, droplet sources, meshes (jansson, assimp)
-#   io     — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
-#   trace  — Embree scene: droplets as double-precision user geometry
-#   render — the render set-up every backend shares (plan, result, sampler,
-#            environment lookup, layer stack, threaded rows)
-#   model  — the model backend: the double-precision reference
-#   compare — image comparison (metrics, masks, z-test, heatmaps)
-#   gl     — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
-#   library — dr_render's backend table; libdropref (shared, static), its
-#            headers and dropref.pc
-#   mpi    — one render's tiles over MPI ranks (only with -Dmpi=enabled)
-#   cli    — the dropref command
+#   base     — status codes and error messages (libc only)
+#   optics   — the analytic formulas of docs/model.md (libm only)
+#   vof      — VoF fields from CFD output and the droplet rules (zlib, libm)
+#   scene    — JSON scenes, droplet sources, meshes (jansson, assimp)
+#   io       — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
+#   trace    — Embree scene: droplets as double-precision user geometry
+#   render   — the render set-up every backend shares (plan, result, sampler,
+#              environment lookup, layer stack, threaded rows)
+#   model    — the model backend: the double-precision reference
+#   compare  — image comparison, the limits it is held to, its JSON report
+#   gl       — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
+#   backends — dr_render: the backend table
+#   validate — suites: scenes rendered by two backends, compared, judged
+#   library  — libdropref (shared, static), its headers and dropref.pc
+#   mpi      — one render's tiles over MPI ranks (only with -Dmpi=enabled)
+#   cli      — the dropref command
 subdir('base')
 subdir('optics')
 subdir('vof')
@@ -24,6 +25,8 @@ subdir('render')
 subdir('model')
 subdir('compare')
 subdir('gl')
+subdir('backends')
+subdir('validate')
 subdir('library')
 subdir('mpi')
 subdir('cli')

@@ -31,8 +31,9 @@
  * replicated load and BVH build, plus the gather of (P−1)/P of the image at
  * the gather bandwidth measured here (shared memory: a network's is lower,
  * and the table says what 1.25 GB/s, 10 GbE, would cost). Also the bytes per
- * droplet every rank holds (scene array + Embree peak), hence how many
- * droplets fit a 24 GiB node with replicated data. Prints markdown.
+ * droplet every rank holds (the scene's array, Embree's peak), hence how
+ * many droplets fit a 24 GiB node with replicated data.
+ * Prints markdown.
  */
 #include <math.h>
 #include <stdio.h>
@@ -450,14 +451,16 @@ int main(int argc, char **argv)
         }
         free(sorted);
 
+        /* The scene's array (the tracer borrows it) and the BVH. */
         double scene_bytes = (double)sd->droplet_count * sizeof(dr_droplet);
         double per_droplet = (scene_bytes + (double)embree_bytes) / (double)sd->droplet_count;
         double node = 24.0 * 1024 * 1024 * 1024;
         printf("### Replicated data\n\n");
         printf("Every rank holds the droplets (%zu B each in the scene) and their BVH (Embree "
-               "peak %.1f B per droplet here): %.1f B per droplet, and a whole %.1f MiB image. "
-               "A 24 GiB node running one rank fits %.3g droplets; k ranks on one node each "
-               "hold their own copy, so 1/k of that.\n",
+               "peak %.1f B per droplet here, with the meshes; the default --tracer-memory "
+               "fast): %.1f B per droplet, and a whole %.1f MiB image. A 24 GiB node running "
+               "one rank fits %.3g droplets; k ranks on one node each hold their own copy, so "
+               "1/k of that.\n",
                sizeof(dr_droplet), (double)embree_bytes / (double)sd->droplet_count, per_droplet,
                (double)image_bytes / mib, (node - (double)image_bytes) / per_droplet);
     }

@@ -47,14 +47,28 @@ typedef struct dr_tracer_desc {
     size_t mesh_count;          /* < 2^32 − 1 */
     dr_build_quality build_quality; /* 0 = default */
     const char *embree_config;  /* rtcNewDevice config string; NULL = "" */
+    /* Memory per droplet (bench/trace measures what each costs in rays/s):
+     *  compact: Embree's RTC_SCENE_FLAG_COMPACT (a smaller BVH, slower
+     *    traversal);
+     *  borrow_droplets: the tracer reads desc->droplets in place instead of
+     *    keeping its own copy (32 bytes per droplet): the caller keeps the
+     *    array alive and unchanged until dr_tracer_destroy. */
+    int compact;
+    int borrow_droplets;
+    /* Droplets per Embree primitive, neighbours in a Morton order (a 4-byte
+     * index per droplet; Embree's BVH divided by about this): 1..16, 0 =
+     * DR_TRACE_DEFAULT_CLUSTER. No query result depends on it. */
+    int cluster;
 } dr_tracer_desc;
+
+enum { DR_TRACE_DEFAULT_CLUSTER = 1, DR_TRACE_MAX_CLUSTER = 16 };
 
 /* Builds both scenes. The tracer copies what it needs: desc and the arrays it
  * points to may be freed afterwards. Fails with DR_ERR_INVALID (message names
- * "droplet <i>" or "mesh <m> ..." and what is wrong) on a non-finite centre,
- * a non-finite or non-positive radius, a radius too small to square in
- * double (< 1e-150), coordinates beyond Embree's float range (|c| + r >
- * 1e30), a non-finite mesh vertex or an out-of-range index; with
+ * "droplet <i>" or "mesh <m> ..." and what is wrong) on a droplet or vertex
+ * outside the rule of dr_geometry_limits.h (non-finite centre, non-finite or
+ * non-positive radius, radius < DR_RADIUS_MIN, |c| + r or |vertex| >
+ * DR_COORDINATE_MAX) or an out-of-range index; with
  * DR_ERR_BACKEND (Embree's message) when Embree fails; DR_ERR_NOMEM when an
  * allocation fails. *out is NULL on failure. */
 dr_status dr_tracer_create(const dr_tracer_desc *desc, dr_tracer **out,

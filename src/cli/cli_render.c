@@ -11,6 +11,8 @@
 #include "cli_args.h"
 #include "cli_dist.h"
 #include "cli_frames.h"
+#include "cli_signals.h"
+#include "dropref/dr_output_path.h"
 #include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
@@ -29,6 +31,14 @@ static const cli_option render_options[] = {
      "droplet outline: the sphere, or the GL path's front\n"
      "hemisphere (default: the scene's); gl draws hemispheres\n"
      "only"},
+    {"--entry-iterations", CLI_OPTION_VALUE, "K|exact",
+     "the entry solve of refracted light: exact (default;\n"
+     "Newton on the residual to convergence) or K in 1..64\n"
+     "Newton steps on the paper's quartic"},
+    {"--tracer-memory", CLI_OPTION_VALUE, "fast|small",
+     "the droplets' BVH: fast (default; about 90-115 bytes\n"
+     "per droplet) or small (about 25, rays on droplets\n"
+     "at about half the speed); the image is the same"},
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
@@ -231,6 +241,23 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
                                 "--seed: expected an unsigned 64-bit integer, got '%s'", text);
         desc->override_seed = 1;
     }
+    if (cli_args_given(args, "--entry-iterations")) {
+        const char *text = cli_args_text(args, "--entry-iterations");
+        if (strcmp(text, "exact") != 0) {
+            if (cli_args_int(args, "--entry-iterations", 1, 64, &value, err) != DR_OK)
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "--entry-iterations: expected 'exact' or an integer in "
+                                    "[1, 64], got '%s'",
+                                    text);
+            desc->entry_iterations = value;
+        }
+    }
+    static const char *const memories[] = {"fast", "small"};
+    if (cli_args_given(args, "--tracer-memory")) {
+        if (cli_args_choice(args, "--tracer-memory", memories, 2, 0, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        desc->tracer_memory = (dr_tracer_memory)value;
+    }
     static const char *const silhouettes[] = {"exact", "hemisphere"};
     if (cli_args_given(args, "--silhouette")) {
         if (cli_args_choice(args, "--silhouette", silhouettes, 2, 0, &value, err) != DR_OK)
@@ -254,26 +281,47 @@ typedef struct render_run {
     uint32_t tile_rows;
 } render_run;
 
-/* The outputs of one render: written on rank 0 (or here), then every rank
- * agrees on the outcome. */
-static dr_status write_outputs(render_run *run, const dr_render_result *result, int64_t frame,
-                               char **out_path, dr_error *err)
+/* The names of one render's outputs (the frame's, with frames), checked
+ * before the render as every output is (dr_output_path.h); *usage: the
+ * check refused a name the user must change. */
+static dr_status output_names(const render_run *run, const dr_scene *scene, int64_t frame,
+                              char **out_path, char **preview, int *usage, dr_error *err)
 {
     dr_status st = DR_OK;
-    char *preview = NULL;
+    *out_path = *preview = NULL;
+    *usage = 0;
     if (run->frames) {
         st = cli_frames_output(run->out_pattern, frame, out_path, err);
         if (st == DR_OK && run->preview_pattern)
-            st = cli_frames_output(run->preview_pattern, frame, &preview, err);
+            st = cli_frames_output(run->preview_pattern, frame, preview, err);
     } else if (!(*out_path = strdup(run->out_pattern)) ||
-               (run->preview_pattern && !(preview = strdup(run->preview_pattern)))) {
+               (run->preview_pattern && !(*preview = strdup(run->preview_pattern)))) {
         st = dr_error_set(err, DR_ERR_NOMEM, "out of memory");
     }
-    if (st == DR_OK)
-        st = dr_render_write_exr(result, *out_path, cli_args_given(run->args, "--half"), err);
+    if (st != DR_OK)
+        return st;
+    const dr_scene_data *data = dr_scene_get(scene);
+    dr_output_path_desc od = {"-o", ".exr", data->inputs, data->input_count};
+    st = dr_output_path_check(*out_path, &od, err);
+    if (st == DR_OK && *preview) {
+        od.option = "--preview";
+        od.extension = ".png";
+        st = dr_output_path_check(*preview, &od, err);
+    }
+    *usage = st == DR_ERR_INVALID;
+    return st;
+}
+
+/* The outputs of one render, on rank 0 (or here); a signal during the
+ * writes waits until the files are whole or gone. */
+static dr_status write_outputs(const render_run *run, const dr_render_result *result,
+                               const char *out_path, const char *preview, dr_error *err)
+{
+    cli_output_begin();
+    dr_status st = dr_render_write_exr(result, out_path, cli_args_given(run->args, "--half"), err);
     if (st == DR_OK && preview)
         st = dr_render_write_preview(result, preview, run->exposure, err);
-    free(preview);
+    cli_output_end();
     return st;
 }
 
@@ -293,15 +341,20 @@ static int render_frame(render_run *run, int64_t frame)
                           "%s: no key of the scene depends on the frame (docs/scene.md \"Frames\"): "
                           "every frame would be the same image",
                           run->scene_path);
+    /* The outputs are checked before the render, not after it (by the rank
+     * that writes them). */
+    char *out_path = NULL, *preview = NULL;
+    int usage = 0;
+    if (st == DR_OK && root)
+        st = output_names(run, scene, frame, &out_path, &preview, &usage, &err);
     st = cli_dist_agree(run->dist, st, &err);
     dr_render_result *result = NULL;
-    char *out_path = NULL;
     if (st == DR_OK) {
         run->desc.scene = scene;
         void (*progress)(void *, double) = root && isatty(STDERR_FILENO) ? progress_bar : NULL;
         st = cli_dist_render(run->dist, &run->desc, run->tile_rows, progress, &result, &err);
         if (st == DR_OK && root)
-            st = write_outputs(run, result, frame, &out_path, &err);
+            st = write_outputs(run, result, out_path, preview, &err);
         st = cli_dist_agree(run->dist, st, &err);
     }
     if (st == DR_OK && root && run->desc.gl) {
@@ -312,15 +365,23 @@ static int render_frame(render_run *run, int64_t frame)
     } else if (st == DR_OK && root) {
         print_summary(result, out_path, cli_dist_wall_seconds(run->dist));
         cli_dist_print_summary(run->dist, stdout);
+    }
+    if (st == DR_OK && root && preview)
+        printf("wrote %s: tone-mapped sRGB preview of the beauty layer, exposure %g\n", preview,
+               run->exposure);
+    int code = st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    if (st != DR_OK && usage) {
+        code = usage_error(err.message);
     } else if (st != DR_OK && root && frame >= 0) {
         fprintf(stderr, "dropref render: frame %lld: %s\n", (long long)frame, err.message);
     } else if (st != DR_OK && root) {
         fprintf(stderr, "dropref render: %s\n", err.message);
     }
     free(out_path);
+    free(preview);
     dr_render_result_destroy(result);
     dr_scene_destroy(scene);
-    return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
+    return code;
 }
 
 int cli_render_run(int argc, char **argv)

@@ -4,6 +4,7 @@
 cli_sources = files(
   'main.c',
   'cli_args.c',
+  'cli_signals.c',
   'cli_json.c',
   'cli_optics.c',
   'cli_render.c',
@@ -12,7 +13,7 @@ cli_sources = files(
   'cli_extract.c',
   'cli_frames.c',
 )
-cli_deps = [dropref_dep, dependency('jansson')]
+cli_deps = [dropref_dep, validate_dep, dependency('jansson')]
 # `dropref render` over MPI ranks (cli_dist.h): the MPI layer when it is
 # built, else a stand-in that refuses a launch of several processes.
 if mpi_dep.found()

@@ -171,6 +171,7 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
     }
     render_env env;
     if ((st = render_env_init(&env, &s->environment, err)) != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
         gl_context_destroy(ctx);
         return st;
     }
@@ -193,7 +194,12 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
         dr_error_prefix(err, "%s", s->name);
         goto done;
     }
-    if ((st = render_result_create(plan, &r, &planes, err)) != DR_OK ||
+    /* Host memory besides the result: the accumulator's double sums and
+     * counts and the read-back targets, held to the scene's budget before
+     * they are allocated. */
+    size_t host_planes = 6 + (plan->sampler.spp > 1 ? 6 + 6 * (size_t)DR_TERM_COUNT : 0) + 1 +
+                         pl_pass_output_planes(frame.layers, frame.shaded_layers);
+    if ((st = render_result_create(plan, host_planes, &r, &planes, err)) != DR_OK ||
         (st = add_gl_metadata(r, gl, ctx, err)) != DR_OK)
         goto done;
     if (pl_accumulator_init(&acc, &planes, plan->sampler.spp, pixels) != DR_OK ||

@@ -1,27 +1,23 @@
-# dr_render's backend table (backends.c), and libdropref: every layer in one
-# library, shared and static, with the public headers of include/dropref/
-# and a pkg-config file. The shared library exports exactly the functions
+# libdropref: every layer in one library, shared and static, with the public
+# headers of include/dropref/ and a pkg-config file. The shared library exports exactly the functions
 # those headers declare (a version script generated from them); the tests
 # and the CLI link the layers' static libraries directly.
-backends_lib = static_library('dropref_backends',
-  'backends.c',
-  include_directories : inc,
-  dependencies : [model_dep, gl_dep])
-dropref_dep = declare_dependency(link_with : backends_lib,
-  include_directories : inc,
-  dependencies : [model_dep, gl_dep, compare_dep, vof_dep])
-
 public_headers = files(
   '../../include/dropref/dr_atomic_file.h',
   '../../include/dropref/dr_camera.h',
   '../../include/dropref/dr_compare.h',
   '../../include/dropref/dr_error.h',
   '../../include/dropref/dr_frames.h',
+  '../../include/dropref/dr_geometry_limits.h',
   '../../include/dropref/dr_gl.h',
   '../../include/dropref/dr_image.h',
+  '../../include/dropref/dr_limits.h',
   '../../include/dropref/dr_optics.h',
+  '../../include/dropref/dr_output_path.h',
   '../../include/dropref/dr_render.h',
+  '../../include/dropref/dr_report.h',
   '../../include/dropref/dr_scene.h',
+  '../../include/dropref/dr_suite.h',
   '../../include/dropref/dr_tables.h',
   '../../include/dropref/dr_trace.h',
   '../../include/dropref/dr_types.h',
@@ -37,7 +33,7 @@ version_script = custom_target('dropref_version_script',
   depend_files : symbols_script)
 
 dropref_layers = [base_lib, optics_lib, vof_lib, scene_lib, io_lib, trace_lib, render_lib, model_lib,
-                  compare_lib, gl_lib, backends_lib]
+                  compare_lib, gl_lib, backends_lib, validate_lib]
 dropref_lib = both_libraries('dropref',
   link_whole : dropref_layers,
   link_args : ['-Wl,--version-script=' + version_script.full_path()],

@@ -32,6 +32,7 @@ typedef struct mt_key {
     uint64_t scene_hash, seed;
     int64_t frame;
     uint32_t width, height, spp, backend, silhouette, layers, tile_rows, has_frame;
+    int32_t entry_iterations;
     int32_t status; /* this rank's desc is usable */
     char host[64];
 } mt_key;
@@ -131,6 +132,7 @@ static void make_key(const dr_render_desc *d, uint32_t tile_rows, mt_key *k)
     k->silhouette = effective_silhouette(d);
     k->layers = s->render.layers;
     k->tile_rows = tile_rows;
+    k->entry_iterations = d->entry_iterations;
     k->status = DR_OK;
 }
 
@@ -154,6 +156,7 @@ static int key_differs(const mt_key *a, const mt_key *b, char *what, size_t size
     MT_DIFF(has_frame, "has_frame")
     MT_DIFF(frame, "frame")
     MT_DIFF(tile_rows, "tile rows")
+    MT_DIFF(entry_iterations, "entry iterations")
 #undef MT_DIFF
     return 0;
 }

@@ -68,7 +68,9 @@ typedef struct mpi_tiles_desc {
 
 /* Renders desc (every rank passes its own, with the same scene and options:
  * a rank whose scene hash, size, spp, seed, backend, silhouette, layers,
- * frame or tile rows differ from rank 0's is an error naming both values).
+ * frame, entry iterations or tile rows differ from rank 0's is an error
+ * naming both values; threads and tracer memory may differ, they change no
+ * bit).
  * desc->tiles and desc->progress must be NULL: the tiles are this layer's.
  * On rank 0 *out is the whole image; elsewhere NULL. stats may be NULL. A
  * rank that fails (the render, or a value that differs) makes every rank

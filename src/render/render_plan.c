@@ -8,6 +8,8 @@
 #include <sched.h>
 #include <unistd.h>
 
+#include "dropref/dr_optics.h"
+
 /* What each backend can draw (docs/model.md §3, §12): the model both
  * outlines; the GL path the tessellated hemisphere only. */
 static const struct {
@@ -91,6 +93,13 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     if (desc->threads < 0 || desc->threads > RENDER_MAX_THREADS)
         return dr_error_set(err, DR_ERR_INVALID, "render: threads must be in [0, %d] (got %d)",
                             RENDER_MAX_THREADS, desc->threads);
+    if (desc->entry_iterations < 0 || desc->entry_iterations > RENDER_MAX_ENTRY_ITERATIONS)
+        return dr_error_set(err, DR_ERR_INVALID,
+                            "render: entry_iterations must be 0 (exact) or 1..%d (got %d)",
+                            RENDER_MAX_ENTRY_ITERATIONS, desc->entry_iterations);
+    if (desc->tracer_memory != DR_TRACER_MEMORY_FAST && desc->tracer_memory != DR_TRACER_MEMORY_SMALL)
+        return dr_error_set(err, DR_ERR_INVALID, "render: unknown tracer_memory %d",
+                            (int)desc->tracer_memory);
     if (desc->silhouette != DR_RENDER_SILHOUETTE_SCENE &&
         desc->silhouette != DR_RENDER_SILHOUETTE_EXACT &&
         desc->silhouette != DR_RENDER_SILHOUETTE_HEMISPHERE)
@@ -130,6 +139,8 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     p.shaded_layers = p.refract_env ? 1 : p.layers;
     p.threads = d.threads;
+    p.entry_iterations = d.entry_iterations ? d.entry_iterations : DR_ENTRY_EXACT;
+    p.tracer_memory = d.tracer_memory;
     p.progress = d.progress;
     p.progress_user = d.progress_user;
     p.tiles = d.tiles;

@@ -4,6 +4,8 @@
 #include <string.h>
 
 #include "dropref/dr_image.h"
+#include "dropref/dr_optics.h"
+#include "image_budget.h"
 #include "render_result.h"
 
 enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
@@ -65,6 +67,12 @@ static int add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
+size_t render_result_plane_count(uint32_t spp)
+{
+    /* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
+    return 4 + (spp > 1 ? 3 : 0) + 3 * (size_t)DR_TERM_COUNT + 1 + 3 + 1 + 1;
+}
+
 static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};
@@ -119,6 +127,11 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
                         plan->silhouette.pole == DR_POLE_EYE ? "eye" : "axis");
     snprintf(buf, sizeof buf, "%d", plan->layers);
     ok = ok && add_attr(r, "dropref:layers", buf);
+    if (plan->entry_iterations == DR_ENTRY_EXACT)
+        snprintf(buf, sizeof buf, "exact");
+    else
+        snprintf(buf, sizeof buf, "newton %d", plan->entry_iterations);
+    ok = ok && add_attr(r, "dropref:entry_solve", buf);
     ok = ok && add_attr(r, "dropref:scene", s->name);
     if (s->has_frame) { /* a frame of a time series (docs/scene.md "Frames") */
         snprintf(buf, sizeof buf, "%lld", (long long)s->frame);
@@ -127,11 +140,15 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
     return ok;
 }
 
-dr_status render_result_create(const render_plan *plan, dr_render_result **out,
-                               result_planes *planes, dr_error *err)
+dr_status render_result_create(const render_plan *plan, size_t host_planes,
+                               dr_render_result **out, result_planes *planes, dr_error *err)
 {
     const dr_scene_data *s = plan->scene;
     *out = NULL;
+    dr_status st = render_image_budget(s, render_result_plane_count(plan->sampler.spp) + host_planes,
+                                       dr_backend_name(plan->backend), err);
+    if (st != DR_OK)
+        return st;
     dr_render_result *r = calloc(1, sizeof *r);
     if (!r)
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the render result", s->name);

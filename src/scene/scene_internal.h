@@ -18,7 +18,10 @@ typedef struct sc_ctx {
     int has_frame;      /* loaded for a frame (dr_scene_load_desc.has_frame) */
     int64_t frame;      /* that frame; 0 without one */
     size_t frame_uses;  /* keys that depended on it (frames.c) */
+    char **inputs;      /* every file read so far (malloc'ed copies) */
+    size_t input_count, input_capacity;
 } sc_ctx;
+
 
 /* A JSON path such as "$.objects[2].albedo", built as the parser descends. */
 enum { SC_PATH_SIZE = 256 };
@@ -82,7 +85,15 @@ dr_status sc_check_gt(sc_ctx *ctx, const sc_path *path, double v, double bound);
 dr_status sc_check_ge(sc_ctx *ctx, const sc_path *path, double v, double bound);
 dr_status sc_check_range_open(sc_ctx *ctx, const sc_path *path, double v, double lo,
                               double hi);
+/* v in the closed interval [lo, hi]: "must be in [1, 100] (got 0.9)". */
+dr_status sc_check_range(sc_ctx *ctx, const sc_path *path, double v, double lo, double hi);
 dr_status sc_check_rgb_ge0(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+/* Each channel in [0, DR_RADIANCE_MAX] (a radiance or irradiance). */
+dr_status sc_check_rgb_radiance(sc_ctx *ctx, const sc_path *path, dr_rgb c);
+/* Each component in [-DR_COORDINATE_MAX, DR_COORDINATE_MAX]
+ * (dr_geometry_limits.h): a point the tracer and the float depth layer can
+ * hold. */
+dr_status sc_check_coordinates(sc_ctx *ctx, const sc_path *path, dr_vec3 v);
 dr_status sc_check_rgb_unit(sc_ctx *ctx, const sc_path *path, dr_rgb c);
 /* Normalises v in place; zero length is an error. */
 dr_status sc_normalize(sc_ctx *ctx, const sc_path *path, dr_vec3 *v);
@@ -94,6 +105,10 @@ dr_status sc_reserve(sc_ctx *ctx, const sc_path *path, size_t count, size_t elem
                      const char *what);
 
 /* --- paths ----------------------------------------------------------------- */
+
+/* Remembers a file the scene reads (dr_scene_data.inputs); DR_ERR_NOMEM
+ * naming path when the copy cannot be made. */
+dr_status sc_add_input(sc_ctx *ctx, const sc_path *path, const char *file);
 
 /* Resolves rel against ctx->base_dir (absolute paths stay) and checks that a
  * readable regular file is there. *out is malloc'ed. */
@@ -128,6 +143,10 @@ dr_status sc_mesh_box(sc_ctx *ctx, const sc_path *path, dr_vec3 lo, dr_vec3 hi,
 dr_status sc_mesh_torus(sc_ctx *ctx, const sc_path *path, dr_vec3 center, dr_vec3 axis,
                         double major_radius, double minor_radius, uint32_t major_segments,
                         uint32_t minor_segments, dr_mesh *out);
+/* Checks a mesh file's header and declared counts against its size before
+ * assimp sees it (mesh_precheck.c); bytes is the whole file. */
+dr_status sc_mesh_precheck(sc_ctx *ctx, const sc_path *path, const char *file,
+                           const unsigned char *bytes, size_t size);
 /* Imports OBJ/PLY/STL through assimp, then scales and translates. */
 dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_vec3 scale,
                          dr_vec3 translate, dr_mesh *out);
@@ -145,10 +164,10 @@ dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
 dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_droplet **out,
                           size_t *count);
 /* Checks n against max_droplets and the memory budget (n = 0 is an error),
- * reserves it, then allocates the n droplets (*out NULL on failure). */
+ * reserves it, then allocates the n droplets (*out NULL on failure);
+ * droplet_alloc.c. Each droplet is then checked with dr_droplet_check
+ * (dr_geometry_limits.h), the tracer's own rule. */
 dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out);
-/* A droplet is finite with radius > 0. */
-int sc_droplet_valid(const dr_droplet *d);
 
 /* --- frames (frames.c, docs/scene.md "Frames") ----------------------------- */
 

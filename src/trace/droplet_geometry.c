@@ -3,42 +3,26 @@
  * Embree silently drops a user primitive whose bounds are invalid (NaN,
  * inverted): a droplet would vanish from every image without a word. So
  * every droplet is checked here, before Embree sees it, and a bad one fails
- * the whole tracer with its index.
+ * the whole tracer with its index (the scene loader applies the same rule
+ * at load time, so a loaded scene never fails here).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "dropref/dr_geometry_limits.h"
+#include "droplet_clusters.h"
 #include "droplet_query.h"
+#include "embree_status.h"
 #include "tracer_internal.h"
 
-/* Beyond these the float boxes or the double squares of the solve would
- * overflow or underflow. */
-static const double max_coordinate = 1e30;
-static const double min_radius = 1e-150;
-
+/* The rule of dr_geometry_limits.h, the one the scene loader applies. */
 static dr_status check_droplet(const dr_droplet *d, size_t index, dr_error *err)
 {
-    if (!isfinite(d->center.x) || !isfinite(d->center.y) || !isfinite(d->center.z))
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: centre (%g, %g, %g) is not finite",
-                            index, d->center.x, d->center.y, d->center.z);
-    if (!isfinite(d->radius) || !(d->radius > 0.0))
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: radius %g is not a finite positive number",
-                            index, d->radius);
-    if (d->radius < min_radius)
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: radius %g is below %g (its square "
-                            "underflows double precision)",
-                            index, d->radius, min_radius);
-    double extent = fmax(fabs(d->center.x), fmax(fabs(d->center.y), fabs(d->center.z)));
-    if (extent + d->radius > max_coordinate)
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "droplet %zu: |centre| + radius = %g exceeds %g "
-                            "(Embree's float boxes)",
-                            index, extent + d->radius, max_coordinate);
-    return DR_OK;
+    dr_status status = dr_droplet_check(d, NULL, err);
+    if (status != DR_OK)
+        dr_error_prefix(err, "droplet %zu", index);
+    return status;
 }
 
 dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
@@ -53,6 +37,9 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
     if (desc->droplets == NULL)
         return dr_error_set(err, DR_ERR_INVALID,
                             "droplets: NULL with droplet_count %zu", count);
+    if (desc->cluster < 0 || desc->cluster > DR_TRACE_MAX_CLUSTER)
+        return dr_error_set(err, DR_ERR_INVALID, "cluster: %d droplets per primitive (0 .. %d)",
+                            desc->cluster, DR_TRACE_MAX_CLUSTER);
     if (count >= (size_t)RTC_INVALID_GEOMETRY_ID)
         return dr_error_set(err, DR_ERR_INVALID,
                             "droplet_count %zu exceeds Embree's primitive count "
@@ -69,18 +56,29 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
                       d->center.z + d->radius};
         dr_box_add(&box, lo, hi);
     }
-    set->items = malloc(count * sizeof *set->items);
-    if (set->items == NULL)
-        return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate %zu copies",
-                            count);
-    memcpy(set->items, desc->droplets, count * sizeof *set->items);
+    if (desc->borrow_droplets) {
+        set->items = desc->droplets;
+    } else {
+        set->owned = malloc(count * sizeof *set->owned);
+        if (set->owned == NULL)
+            return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate %zu copies",
+                                count);
+        memcpy(set->owned, desc->droplets, count * sizeof *set->owned);
+        set->items = set->owned;
+    }
     set->count = count;
     set->frame = dr_frame_from_box(box);
+    set->cluster = desc->cluster ? (unsigned)desc->cluster : DR_TRACE_DEFAULT_CLUSTER;
+    set->primitives = (count + set->cluster - 1) / set->cluster;
+    if (set->cluster > 1 &&
+        !(set->order = dr_droplet_cluster_order(set->items, count, box.lo, box.hi)))
+        return dr_error_set(err, DR_ERR_NOMEM, "droplets: cannot allocate the cluster order of %zu",
+                            count);
 
     RTCGeometry geometry = rtcNewGeometry(tracer->device, RTC_GEOMETRY_TYPE_USER);
     if (geometry == NULL)
         return dr_trace_check_embree(tracer, "droplets: rtcNewGeometry", err);
-    rtcSetGeometryUserPrimitiveCount(geometry, (unsigned)count);
+    rtcSetGeometryUserPrimitiveCount(geometry, (unsigned)set->primitives);
     rtcSetGeometryUserData(geometry, set);
     rtcSetGeometryBoundsFunction(geometry, dr_droplet_bounds, set);
     rtcSetGeometryIntersectFunction(geometry, dr_droplet_intersect);
@@ -94,7 +92,10 @@ dr_status dr_trace_add_droplets(dr_tracer *tracer, const dr_tracer_desc *desc,
 
 void dr_trace_free_droplets(dr_droplet_set *set)
 {
-    free(set->items);
+    free(set->owned);
+    set->owned = NULL;
+    free(set->order);
+    set->order = NULL;
     set->items = NULL;
     set->count = 0;
 }

@@ -14,6 +14,20 @@ test('cli_render', test_cli_render,
   suite : 'cli', timeout : 60,
   workdir : meson.current_build_dir())
 
+# The output path policy and signals during the write (argv[1]: dropref).
+test_cli_outputs = executable('test_cli_outputs', 'test_cli_outputs.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('cli_outputs', test_cli_outputs, args : [dropref_exe],
+  suite : 'cli', timeout : 300)
+
+test_cli_extract = executable('test_cli_extract', 'test_cli_extract.c',
+  include_directories : [inc, test_inc],
+  dependencies : [vof_dep, scene_dep])
+test('cli_extract', test_cli_extract,
+  args : [dropref_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 60)
+
 test_cli_frames = executable('test_cli_frames', 'test_cli_frames.c',
   include_directories : [inc, test_inc],
   dependencies : [io_dep])

@@ -46,11 +46,17 @@ grep -q "missing.json: cannot open" err.log || fail "the load failure lacks the 
 expect "rank 1 other options" "rank 1 of 2 on " out.exr -- \
   -np 1 "$dropref" render A/scene.json -o out.exr : -np 1 "$dropref" render A/scene.json --spp 2 -o out.exr
 grep -q "renders another image: spp 2 (rank 0: 4)" err.log || fail "the mismatch is not named"
+expect "rank 1 other entry solve" "renders another image: entry iterations 3 (rank 0: 0)" out.exr -- \
+  -np 1 "$dropref" render A/scene.json -o out.exr : \
+  -np 1 "$dropref" render A/scene.json --entry-iterations 3 -o out.exr
 expect "rank 2 render fails" "rank 2 of 3 on " out.exr -- \
   -np 2 "$dropref" render A/scene.json -o out.exr : -np 1 "$dropref" render B/scene.json -o out.exr
 grep -q "B/env.exr" err.log || fail "the render failure lacks the image's name"
-expect "rank 0 render fails" "dropref render: B/env.exr" out.exr -- \
+expect "rank 0 render fails" "B/env.exr" out.exr -- \
   -np 1 "$dropref" render B/scene.json -o out.exr : -np 2 "$dropref" render A/scene.json -o out.exr
+if grep -m1 '^dropref render: ' err.log | grep -q 'rank [0-9]* of'; then
+  fail "rank 0's own failure was put on another rank"
+fi
 expect "gl over ranks" "the gl backend renders the whole image at once" out.exr -- \
   -np 2 "$dropref" render A/scene.json --backend gl -o out.exr
 

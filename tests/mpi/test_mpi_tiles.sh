@@ -3,8 +3,8 @@
 # MPI ranks is the single-process render bit for bit, for every CPU backend
 # named: mpirun -np 2 and -np 3 (more ranks than cores: --oversubscribe),
 # tiles of uneven rows, one and two threads per rank, a time series of
-# frames; every channel and attribute compared (exr_bits_equal) and the
-# files byte for byte (cmp). Every rank must have rendered tiles, or the
+# frames, a rank on another BVH layout; every channel and attribute
+# compared (exr_bits_equal) and the files byte for byte (cmp). Every rank must have rendered tiles, or the
 # comparison would prove nothing.
 set -euo pipefail
 dropref=$1 bits_equal=$2 scenes=$3
@@ -67,5 +67,16 @@ for backend in "$@"; do
     fail "$backend: frames over 2 ranks: exit status $?"; cat "$work/log"
   fi
 done
+# The model's BVH layout is a rank's own choice (it changes no bit): rank 1
+# on the small one.
+"$dropref" render "$scenes/tiles.json" --threads 2 -o "$work/memory-ref.exr" >/dev/null
+if mpirun --oversubscribe -np 1 "$dropref" render "$scenes/tiles.json" --threads 1 --tile-rows 2 \
+     -o "$work/memory.exr" : -np 1 "$dropref" render "$scenes/tiles.json" --threads 1 \
+     --tile-rows 2 --tracer-memory small -o "$work/memory.exr" > "$work/log" 2>&1; then
+  check_ranks "$work/log" 2
+  same "$work/memory-ref.exr" "$work/memory.exr" "model: rank 1 with --tracer-memory small"
+else
+  fail "model: rank 1 with --tracer-memory small: exit status $?"; cat "$work/log"
+fi
 echo "mpi_tiles: $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,13 +1,12 @@
 # Tests of the model integrator: analytic pixels, coverage, effect switches,
-# determinism, the golden images, tiles (dr_tile_source).
-foreach name : ['analytic', 'effects', 'golden', 'tiles']
-  src = 'test_render_' + name + '.c'
-  if fs.exists(src)
-    exe = executable('test_render_' + name, src,
-      include_directories : [inc, test_inc],
-      dependencies : [dropref_dep, libm],
-      c_args : ['-DDROPREF_SOURCE_ROOT="' + meson.project_source_root() + '"'])
-    test('render_' + name, exe, suite : 'render', timeout : 300,
-      workdir : meson.current_build_dir())
-  endif
+# determinism, the golden images, what it refuses before it renders
+# (limits: it builds a result through the render set-up's interface), and
+# tiles (dr_tile_source).
+foreach name : ['analytic', 'effects', 'golden', 'limits', 'tiles']
+  exe = executable('test_render_' + name, 'test_render_' + name + '.c',
+    include_directories : [inc, test_inc],
+    dependencies : [dropref_dep, libm],
+    c_args : ['-DDROPREF_SOURCE_ROOT="' + meson.project_source_root() + '"'])
+  test('render_' + name, exe, suite : 'render', timeout : 300,
+    workdir : meson.current_build_dir())
 endforeach

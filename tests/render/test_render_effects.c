@@ -156,7 +156,20 @@ static void test_determinism(void)
     dr_render_result *one = rt_render(json, 1, DR_RENDER_SILHOUETTE_SCENE);
     dr_render_result *two = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
     dr_render_result *again = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
-    size_t differ_threads = 0, differ_runs = 0;
+    /* The small BVH (four droplets per Embree primitive) changes no pixel. */
+    dr_scene *scene = NULL;
+    dr_error err;
+    dr_render_result *small = NULL;
+    if (dr_scene_from_string(json, "test-scene", NULL, NULL, &scene, &err) == DR_OK) {
+        dr_render_desc desc = {0};
+        desc.scene = scene;
+        desc.threads = 2;
+        desc.tracer_memory = DR_TRACER_MEMORY_SMALL;
+        if (dr_render(&desc, &small, &err) != DR_OK)
+            small = NULL;
+    }
+    th_check(small != NULL, "the small-BVH render failed: %s", err.message);
+    size_t differ_threads = 0, differ_runs = 0, differ_memory = 0;
     size_t n = dr_render_result_channel_count(one);
     th_check(n == dr_render_result_channel_count(two), "channel counts differ");
     for (size_t c = 0; c < n; c++) {
@@ -164,13 +177,70 @@ static void test_determinism(void)
         const float *a = rt_channel(one, name), *b = rt_channel(two, name), *d = rt_channel(again, name);
         differ_threads += memcmp(a, b, pixels(one) * sizeof *a) != 0;
         differ_runs += memcmp(b, d, pixels(one) * sizeof *a) != 0;
+        if (small)
+            differ_memory += memcmp(b, rt_channel(small, name), pixels(one) * sizeof *a) != 0;
     }
-    printf("determinism: %zu channels; differing 1 vs 2 threads: %zu, run vs run: %zu\n", n,
-           differ_threads, differ_runs);
-    th_check(differ_threads == 0 && differ_runs == 0, "images are not bitwise identical");
+    printf("determinism: %zu channels; differing 1 vs 2 threads: %zu, run vs run: %zu, fast vs "
+           "small BVH: %zu\n",
+           n, differ_threads, differ_runs, differ_memory);
+    th_check(differ_threads == 0 && differ_runs == 0 && differ_memory == 0,
+             "images are not bitwise identical");
+    dr_render_result_destroy(small);
+    dr_scene_destroy(scene);
     dr_render_result_destroy(one);
     dr_render_result_destroy(two);
     dr_render_result_destroy(again);
+}
+
+/* The paper's fixed Newton count for the entry solve (desc.entry_iterations
+ * K): the refracted-light terms move toward the exact solve's as K grows,
+ * the environment terms do not move at all, and K outside 0..64 is
+ * refused. */
+static void test_entry_iterations(void)
+{
+    char json[4096];
+    make_scene(json, sizeof json, "{}", 1);
+    dr_scene *scene = NULL;
+    dr_error err;
+    if (!th_check(dr_scene_from_string(json, "entry-scene", NULL, NULL, &scene, &err) == DR_OK,
+                  "%s", err.message))
+        return;
+    dr_render_desc desc = {0};
+    desc.scene = scene;
+    desc.threads = 2;
+    dr_render_result *exact = NULL;
+    if (!th_check(dr_render(&desc, &exact, &err) == DR_OK, "%s", err.message))
+        return;
+    static const int ks[] = {1, 2, 4, 8, 32};
+    double previous = INFINITY, scale = term_max(exact, "front_specular") + term_max(exact, "front_diffuse");
+    for (size_t i = 0; i < sizeof ks / sizeof ks[0]; i++) {
+        desc.entry_iterations = ks[i];
+        dr_render_result *k = NULL;
+        if (!th_check(dr_render(&desc, &k, &err) == DR_OK, "K = %d: %s", ks[i], err.message))
+            continue;
+        double e = 0.0;
+        for (int t = 0; t < 4; t++)
+            e = fmax(e, term_diff(k, exact, terms[t]));
+        printf("entry solve with %2d Newton steps: max |term - exact| = %.3g (terms up to %.3g)\n",
+               ks[i], e, scale);
+        th_check(term_diff(k, exact, "env_reflection") == 0.0 &&
+                     term_diff(k, exact, "env_refraction") == 0.0,
+                 "K = %d moves a term without refracted light", ks[i]);
+        th_check(e <= previous * 1.0000001 + 1e-12, "K = %d: error %.3g grew from %.3g", ks[i], e,
+                 previous);
+        previous = e;
+        if (ks[i] == 1)
+            th_check(e > 1e-3 * scale, "one Newton step is indistinguishable from exact (%.3g)", e);
+        dr_render_result_destroy(k);
+    }
+    th_measure_le("entry solve, 32 Newton steps: max |term - exact| / max term", previous / scale,
+                  1e-6);
+    desc.entry_iterations = 65;
+    dr_render_result *bad = NULL;
+    th_check(dr_render(&desc, &bad, &err) == DR_ERR_INVALID && strstr(err.message, "entry_iterations"),
+             "entry_iterations 65 is refused naming the field (%s)", err.message);
+    dr_render_result_destroy(exact);
+    dr_scene_destroy(scene);
 }
 
 static void test_smoke_1e5(void)
@@ -212,6 +282,7 @@ int main(void)
 {
     test_switches();
     test_determinism();
+    test_entry_iterations();
     test_smoke_1e5();
     return th_finish("render_effects");
 }

@@ -23,9 +23,13 @@ typedef struct result_planes {
 } result_planes;
 
 /* A zeroed result with every channel and the common metadata of the plan.
- * Fails with DR_ERR_NOMEM naming the scene and the image size. */
-dr_status render_result_create(const render_plan *plan, dr_render_result **out,
-                               result_planes *planes, dr_error *err);
+ * Before anything is allocated, the result's planes and `host_planes` more
+ * (float planes of the image's size the backend itself holds during the
+ * render) are held to the scene's memory budget
+ * (dr_scene_load_desc.max_memory_bytes, less what the droplets and meshes
+ * took). Fails with DR_ERR_NOMEM naming the scene and the numbers. */
+dr_status render_result_create(const render_plan *plan, size_t host_planes,
+                               dr_render_result **out, result_planes *planes, dr_error *err);
 
 /* Adds a string attribute (copied) after the common ones. */
 dr_status render_result_add_attr(dr_render_result *result, const char *name, const char *value,
@@ -35,6 +39,17 @@ dr_status render_result_add_attr(dr_render_result *result, const char *name, con
  * layers that put a result together from tiles rendered elsewhere (the MPI
  * gather, src/mpi/). */
 float *render_result_channel_data(dr_render_result *result, size_t index);
+
+/* The number of float channels a result of `spp` samples per pixel holds. */
+size_t render_result_plane_count(uint32_t spp);
+
+/* DR_OK when every value of every channel is finite; otherwise
+ * DR_ERR_INVALID naming the scene, the channel and the first pixel (row 0
+ * at the top). The scene's domain (docs/scene.md) is chosen so that this
+ * never fires; it is the last line, should a case slip past it: the model
+ * never writes a non-finite value silently. */
+dr_status render_result_check_finite(const dr_render_result *r, const char *scene_name,
+                                     dr_error *err);
 
 /* What the render cost; image_bytes is filled in by the result itself. */
 void render_result_set_stats(dr_render_result *result, const dr_render_stats *stats);
