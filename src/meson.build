@@ -13,6 +13,7 @@
 #   backends — dr_render: the backend table
 #   validate — suites: scenes rendered by two backends, compared, judged
 #   library  — libdropref (shared, static), its headers and dropref.pc
+#   mpi      — one render's tiles over MPI ranks (only with -Dmpi=enabled)
 #   cli      — the dropref command
 subdir('base')
 subdir('optics')
@@ -27,4 +28,5 @@ subdir('gl')
 subdir('backends')
 subdir('validate')
 subdir('library')
+subdir('mpi')
 subdir('cli')

@@ -24,3 +24,6 @@ subdir('compare')
 subdir('vof')
 subdir('validate')
 subdir('install')
+if mpi_dep.found()
+  subdir('mpi')
+endif

@@ -133,6 +133,10 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
         snprintf(buf, sizeof buf, "newton %d", plan->entry_iterations);
     ok = ok && add_attr(r, "dropref:entry_solve", buf);
     ok = ok && add_attr(r, "dropref:scene", s->name);
+    if (s->has_frame) { /* a frame of a time series (docs/scene.md "Frames") */
+        snprintf(buf, sizeof buf, "%lld", (long long)s->frame);
+        ok = ok && add_attr(r, "dropref:frame", buf);
+    }
     return ok;
 }
 
@@ -170,6 +174,11 @@ dr_status render_result_add_attr(dr_render_result *r, const char *name, const ch
         return DR_OK;
     return dr_error_set(err, DR_ERR_NOMEM, "render result: no room or memory for attribute %s",
                         name);
+}
+
+float *render_result_channel_data(dr_render_result *r, size_t index)
+{
+    return index < r->channel_count ? r->data[index] : NULL;
 }
 
 void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)

@@ -27,3 +27,10 @@ test_cli_extract = executable('test_cli_extract', 'test_cli_extract.c',
 test('cli_extract', test_cli_extract,
   args : [dropref_exe, meson.project_source_root()],
   suite : 'cli', timeout : 60)
+
+test_cli_frames = executable('test_cli_frames', 'test_cli_frames.c',
+  include_directories : [inc, test_inc],
+  dependencies : [io_dep])
+test('cli_frames', test_cli_frames,
+  args : [dropref_exe, mpi_dep.found() ? 'mpi' : 'no-mpi'],
+  suite : 'cli', timeout : 60)

@@ -4,7 +4,8 @@
  * order (beauty R G B A; variance.R/G/B when spp > 1; <term>.R/G/B for each
  * row of DR_TERM_TABLE; depth.Z; normal.X/Y/Z; id.id; layers.count) and the
  * same metadata (effects, scene hash, spp, seed, version, backend,
- * silhouette, hemisphere pole, layers, scene), both decided here from the
+ * silhouette, hemisphere pole, layers, scene; frame for a frame of a time
+ * series, docs/scene.md "Frames"), both decided here from the
  * plan; a backend may add attributes of its own after those.
  */
 #ifndef DROPREF_RENDER_RESULT_H
@@ -33,6 +34,11 @@ dr_status render_result_create(const render_plan *plan, size_t host_planes,
 /* Adds a string attribute (copied) after the common ones. */
 dr_status render_result_add_attr(dr_render_result *result, const char *name, const char *value,
                                  dr_error *err);
+
+/* Channel `index`'s floats, writable (NULL when out of range): for the
+ * layers that put a result together from tiles rendered elsewhere (the MPI
+ * gather, src/mpi/). */
+float *render_result_channel_data(dr_render_result *result, size_t index);
 
 /* The number of float channels a result of `spp` samples per pixel holds. */
 size_t render_result_plane_count(uint32_t spp);
