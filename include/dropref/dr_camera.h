@@ -99,6 +99,32 @@ dr_vec3 dr_camera_forward(const dr_camera *cam);
 dr_status dr_droplet_lod(const dr_camera *cam, const dr_droplet *d, double dp, int cap,
                          dr_lod *out, dr_error *err);
 
+/* **Sphere screen bound** (docs/model.md §12): the smallest rectangle, in
+ * the camera's tangent plane, that holds the projection of a sphere — the
+ * GL impostor's quad before its padding (GLSL: dr_sphere_screen_bound in
+ * pipeline.glsl). Tangent-plane coordinates (a, b) of a point with view
+ * coordinates (x, y, depth z) along the camera's side and up axes: (x/z,
+ * y/z) in perspective (the image plane at unit depth: x_ndc = P[0][0] a),
+ * (x, y) orthographic. The rectangle is {ρ axis + σ axis⊥ : ρ_min ≤ ρ ≤
+ * ρ_max, |σ| ≤ tau}, axis the unit direction of the centre's (x, y)
+ * ((1, 0) on the view axis), axis⊥ = (−axis_y, axis_x): in perspective the
+ * projection is an ellipse symmetric about that axis, and with
+ * g = (z − R)(z + R), h = |(x, y)|, m = sqrt(h² + g):
+ *     ρ_max = (h z + R m)/g,  ρ_min = (h − R)(h + R)/(h z + R m),  tau = R/sqrt(g)
+ * (the tangent planes through the eye; ρ_min from ρ_min ρ_max = (h² − R²)/g,
+ * free of cancellation). Orthographic: ρ in [h − R, h + R], tau = R.
+ * bounded = 0 when the sphere reaches the eye plane (perspective z ≤ R):
+ * its projection is unbounded (a parabola or hyperbola, or all of the
+ * image); the rectangle is then not set. */
+typedef struct dr_screen_bound {
+    int bounded;
+    double axis[2];
+    double rho_min, rho_max, tau;
+} dr_screen_bound;
+
+void dr_sphere_screen_bound(const dr_camera *cam, dr_vec3 centre, double radius,
+                            dr_screen_bound *out);
+
 #ifdef __cplusplus
 }
 #endif

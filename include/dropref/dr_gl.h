@@ -3,8 +3,9 @@
  * dr_render with desc.backend = DR_BACKEND_GL draws a scene through EGL
  * (Mesa's surfaceless platform, or an EGL device with the NVIDIA driver) the
  * way method.md §2 describes — opaque pass, culling pass with transform
- * feedback, tessellated front hemispheres shaded per docs/model.md §8, K
- * depth-peeled layers with cascade culling — and returns a dr_render_result
+ * feedback, tessellated visible caps (or, with DR_GL_GEOMETRY_IMPOSTOR,
+ * ray-cast sphere impostors) shaded per docs/model.md §8, K depth-peeled
+ * layers with cascade culling — and returns a dr_render_result
  * with exactly the model's channels (dr_render.h), composited on the CPU by
  * the model's own compositing rule. docs/model.md §12 states what differs
  * from the model (float precision, the tessellated silhouette, the culling
@@ -29,6 +30,19 @@ extern "C" {
 /* DR_GL_MAX_LAYERS (the most layers the GL path peels) is a limit of
  * dr_tables.h. */
 
+/* What the draw pass rasterises for each droplet (docs/model.md §12). */
+typedef enum dr_gl_geometry {
+    DR_GL_GEOMETRY_SCENE = 0,        /* the scene's render.gl_geometry */
+    DR_GL_GEOMETRY_TESSELLATION = 1, /* the paper's: the tessellated visible cap, the
+                                        LOD formula's level */
+    DR_GL_GEOMETRY_IMPOSTOR = 2      /* one screen-space quad bounding the sphere's
+                                        projection; the fragment shader meets the
+                                        view ray with the sphere */
+} dr_gl_geometry;
+
+/* "tessellation", "impostor"; NULL for DR_GL_GEOMETRY_SCENE or out of range. */
+const char *dr_gl_geometry_name(dr_gl_geometry geometry);
+
 /* Where the time of one render went, and what the culling kept. Times are
  * wall milliseconds summed over the spp passes (glFinish after each pass). */
 typedef struct dr_gl_stats {
@@ -50,17 +64,22 @@ typedef struct dr_gl_stats {
     int level_min, level_max;           /* tessellation levels emitted (centre pass) */
     size_t bound_broken;                /* kept droplets whose level hit the cap */
     int level_cap;                      /* GL_MAX_TESS_GEN_LEVEL */
+    dr_gl_geometry geometry;            /* what was drawn (never _SCENE); the level
+                                           fields are 0 for the impostor */
     uint32_t passes;                    /* rendering passes (spp, + 1 for the aux layers) */
     char renderer[128];                 /* GL_RENDERER */
     char version[128];                  /* GL_VERSION */
 } dr_gl_stats;
 
 /* The GL backend's own options (dr_render_desc.gl); zero fields mean the
- * defaults: culling and cascade culling on, the paper's interpolated normal. */
+ * defaults: the scene's geometry, culling and cascade culling on, the
+ * paper's interpolated normal. */
 struct dr_gl_options {
+    dr_gl_geometry geometry;   /* SCENE: the scene's render.gl_geometry */
     int no_cull;               /* nonzero: keep every droplet (no culling pass) */
     int no_cascade;            /* nonzero: no cascade culling between layers */
-    int exact_normal;          /* nonzero: normal from the view ray ∩ sphere */
+    int exact_normal;          /* nonzero: normal from the view ray ∩ sphere (the
+                                  impostor's normal is always that one) */
     int debug;                 /* nonzero: a KHR_debug context */
     dr_gl_stats *stats;        /* may be NULL; filled on success */
     /* May be NULL; else droplet_count bytes, set to 1 for each droplet the

@@ -5,7 +5,7 @@
  *    docs/model.md defines, in double precision, independently of every
  *    other pixel: the image bits are the same for any thread count.
  *  - gl: the method itself on OpenGL 4, headless (dr_gl.h, docs/model.md
- *    §12), in float.
+ *    §12), in float: the paper's tessellated caps or ray-cast impostors.
  *
  * Every backend goes through one set-up: the spp and seed, the silhouette
  * and hemisphere pole, the K layers, the channels and the metadata are
@@ -72,10 +72,10 @@ typedef struct dr_render_desc {
     uint32_t spp;                  /* 0: the scene's */
     int override_seed;             /* nonzero: use `seed` below */
     uint64_t seed;
-    /* SCENE: the scene's. The GL backend draws hemispheres: it takes a
-     * scene's "exact" as the hemisphere outline (with the eye pole the two
-     * coincide, docs/model.md §3) and refuses an explicit EXACT with
-     * DR_ERR_UNSUPPORTED. */
+    /* SCENE: the scene's. The GL backend's tessellation draws hemispheres:
+     * it takes a scene's "exact" as the hemisphere outline (with the eye
+     * pole the two coincide, docs/model.md §3) and refuses an explicit
+     * EXACT with DR_ERR_UNSUPPORTED; its impostor (dr_gl.h) draws both. */
     dr_render_silhouette silhouette;
     /* Called from the calling thread, about ten times a second, with the
      * fraction of rows done; may be NULL. */

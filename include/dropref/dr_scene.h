@@ -123,6 +123,12 @@ typedef enum dr_scene_pole {
     DR_SCENE_POLE_VIEW_AXIS = 1 /* hemisphere pole along -view axis */
 } dr_scene_pole;
 
+/* What the GL backend rasterises for a droplet (dr_gl.h dr_gl_geometry). */
+typedef enum dr_scene_gl_geometry {
+    DR_SCENE_GL_TESSELLATION = 0, /* the paper's tessellated visible cap */
+    DR_SCENE_GL_IMPOSTOR = 1      /* a ray-cast sphere impostor */
+} dr_scene_gl_geometry;
+
 typedef struct dr_render_settings {
     uint32_t spp;       /* samples per pixel, >= 1 (default 4) */
     uint64_t seed;      /* sampling seed (default 0) */
@@ -130,6 +136,7 @@ typedef struct dr_render_settings {
     double lod_dp;      /* allowed silhouette error in pixels, > 0 (default 0.5) */
     dr_scene_silhouette silhouette;           /* default EXACT */
     dr_scene_pole hemisphere_pole; /* default EYE */
+    dr_scene_gl_geometry gl_geometry; /* default TESSELLATION */
 } dr_render_settings;
 
 typedef struct dr_scene_data {

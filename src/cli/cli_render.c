@@ -25,8 +25,8 @@ static const cli_option render_options[] = {
                                       "(default: the scene's)"},
     {"--silhouette", CLI_OPTION_VALUE, "exact|hemisphere",
      "droplet outline: the sphere, or the GL path's front\n"
-     "hemisphere (default: the scene's); gl draws hemispheres\n"
-     "only"},
+     "hemisphere (default: the scene's); gl's tessellation\n"
+     "draws hemispheres only"},
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
@@ -37,6 +37,11 @@ static const cli_option render_options[] = {
     {"--no-cascade", CLI_OPTION_FLAG, NULL, "gl only: no cascade culling between layers"},
     {"--exact-normal", CLI_OPTION_FLAG, NULL, "gl only: the normal from the view ray and the sphere\n"
                                              "instead of the interpolated hemisphere offset"},
+    {"--geometry", CLI_OPTION_VALUE, "tessellation|impostor",
+     "gl only: what the draw pass rasterises per droplet:\n"
+     "the paper's tessellated cap, or a quad ray-cast\n"
+     "against the sphere (default: the scene's\n"
+     "render.gl_geometry)"},
     {"--droplets", CLI_OPTION_VALUE, "N", "demo only: droplet count (default 200000)"},
     {"--width", CLI_OPTION_VALUE, "W", "demo only: image width (default 1280)"},
     {"--height", CLI_OPTION_VALUE, "H", "demo only: image height (default 720)"},
@@ -47,6 +52,7 @@ void cli_render_print_overview(FILE *out)
     fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
           "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
           "                 [--backend model|gl] [--no-cull] [--no-cascade] [--exact-normal]\n"
+          "                 [--geometry tessellation|impostor]\n"
           "             dropref render --demo -o OUT.exr [...]\n",
           out);
 }
@@ -124,8 +130,11 @@ static void print_gl_summary(const dr_gl_stats *g, unsigned max_layers)
            g->passes, g->layers, max_layers, g->shaded_layers, g->droplets, g->kept_after_cull);
     for (int k = 1; k < g->layers; k++)
         printf(k == 1 ? ", per layer %zu" : " %zu", g->kept_after_cascade[k]);
-    printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
-           g->level_min, g->level_max, g->level_cap, g->bound_broken);
+    if (g->geometry == DR_GL_GEOMETRY_IMPOSTOR)
+        printf("\n  geometry: impostor (one quad per droplet, ray-cast)\n");
+    else
+        printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
+               g->level_min, g->level_max, g->level_cap, g->bound_broken);
     printf("  ms: setup %.1f, opaque %.1f, cull %.1f, cascade %.1f, draw %.1f (", g->setup_ms,
            g->opaque_ms, g->cull_ms, g->cascade_ms, g->draw_total_ms);
     for (int k = 0; k < g->layers; k++)
@@ -274,13 +283,16 @@ int cli_render_run(int argc, char **argv)
         return usage_error(err.message);
     int use_gl = backend == DR_BACKEND_GL;
     if (!use_gl && (cli_args_given(&args, "--no-cull") || cli_args_given(&args, "--no-cascade") ||
-                    cli_args_given(&args, "--exact-normal")))
-        return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
+                    cli_args_given(&args, "--exact-normal") || cli_args_given(&args, "--geometry")))
+        return usage_error("--no-cull, --no-cascade, --exact-normal and --geometry apply to --backend gl "
+                           "only");
     if (use_gl && cli_args_given(&args, "--threads"))
         return usage_error("--threads applies to --backend model only");
-    if (use_gl && desc.silhouette == DR_RENDER_SILHOUETTE_EXACT)
-        return usage_error("--silhouette exact applies to --backend model only (the GL path draws "
-                           "tessellated hemispheres)");
+    static const char *const geometries[] = {"tessellation", "impostor"};
+    int geometry = -1;
+    if (cli_args_given(&args, "--geometry") &&
+        cli_args_choice(&args, "--geometry", geometries, 2, 0, &geometry, &err) != DR_OK)
+        return usage_error(err.message);
 
     dr_scene *scene = NULL;
     dr_status st = load_scene(&args, scene_path, &scene, &err);
@@ -289,6 +301,13 @@ int cli_render_run(int argc, char **argv)
             return usage_error(err.message);
         fprintf(stderr, "dropref render: %s\n", err.message);
         return CLI_EXIT_FAILURE;
+    }
+    int impostor = geometry < 0 ? dr_scene_get(scene)->render.gl_geometry == DR_SCENE_GL_IMPOSTOR
+                                : geometry == 1;
+    if (use_gl && desc.silhouette == DR_RENDER_SILHOUETTE_EXACT && !impostor) {
+        dr_scene_destroy(scene);
+        return usage_error("--silhouette exact applies to --backend model and to --geometry impostor "
+                           "(the GL path's tessellation draws hemispheres)");
     }
     desc.scene = scene;
     desc.backend = (dr_backend)backend;
@@ -300,6 +319,8 @@ int cli_render_run(int argc, char **argv)
     gl.no_cull = cli_args_given(&args, "--no-cull");
     gl.no_cascade = cli_args_given(&args, "--no-cascade");
     gl.exact_normal = cli_args_given(&args, "--exact-normal");
+    gl.geometry = geometry < 0 ? DR_GL_GEOMETRY_SCENE
+                               : geometry == 1 ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
     gl.stats = &gl_stats;
     if (use_gl)
         desc.gl = &gl;
@@ -309,8 +330,9 @@ int cli_render_run(int argc, char **argv)
     if (st == DR_OK && preview)
         st = dr_render_write_preview(result, preview, exposure, &err);
     if (st == DR_OK && use_gl) {
-        printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
-               dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1);
+        printf("wrote %s: %dx%d, %u spp, backend gl (%s)\n", out_path, dr_render_result_width(result),
+               dr_render_result_height(result), gl_stats.passes > 1 ? gl_stats.passes - 1 : 1,
+               dr_gl_geometry_name(gl_stats.geometry) ? dr_gl_geometry_name(gl_stats.geometry) : "?");
         print_gl_summary(&gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
     } else if (st == DR_OK) {
         print_summary(result, out_path);

@@ -17,9 +17,10 @@
  *                                  may have |A − B| > X (both or neither)
  * Backends: "gl" (the GL path, hemisphere silhouette, interpolated normals
  * as the paper), "gl-exact-normal" (the GL path with the per-fragment sphere
- * normal), "model" (the oracle with the hemisphere silhouette, what the GL
- * path approximates), "model-exact" (the oracle with the exact sphere
- * outline). A case whose backend cannot run (no GL context) fails with the
+ * normal), "gl-impostor" (the GL path drawing ray-cast sphere impostors,
+ * the scene's silhouette), "model" (the oracle with the hemisphere
+ * silhouette, what the GL path approximates), "model-exact" (the oracle with
+ * the exact sphere outline). A case whose backend cannot run (no GL context) fails with the
  * reason; it never passes unchecked.
  */
 #include <math.h>
@@ -94,6 +95,21 @@ static dr_status render_gl_exact_normal(const dr_scene *scene, uint32_t spp,
     return render_gl_with(scene, spp, 1, out, err);
 }
 
+/* The GL path with ray-cast sphere impostors (docs/model.md §12): the exact
+ * outline and normal, float arithmetic only. */
+static dr_status render_gl_impostor(const dr_scene *scene, uint32_t spp, dr_render_result **out,
+                                    dr_error *err)
+{
+    dr_gl_options gl = {0};
+    gl.geometry = DR_GL_GEOMETRY_IMPOSTOR;
+    dr_render_desc desc = {0};
+    desc.scene = scene;
+    desc.backend = DR_BACKEND_GL;
+    desc.spp = spp;
+    desc.gl = &gl;
+    return dr_render(&desc, out, err);
+}
+
 typedef struct backend {
     const char *name;
     backend_render_fn render;
@@ -102,6 +118,7 @@ typedef struct backend {
 static const backend backends[] = {
     {"gl", render_gl},
     {"gl-exact-normal", render_gl_exact_normal},
+    {"gl-impostor", render_gl_impostor},
     {"model", render_model_hemisphere},
     {"model-exact", render_model_exact},
 };
@@ -317,7 +334,7 @@ static dr_status parse_case(json_t *j, const char *suite_path, size_t index,
         if (!(*slots[i] = find_backend(names[i])))
             return dr_error_set(err, DR_ERR_PARSE,
                                 "%s.backends[%d]: unknown backend '%s' (one of gl, "
-                                "gl-exact-normal, model, model-exact)",
+                                "gl-exact-normal, gl-impostor, model, model-exact)",
                                 where, i, names[i]);
     const json_t *spp = json_object_get(j, "spp");
     if (spp) {
@@ -555,8 +572,9 @@ static void print_validate_help(FILE *out)
           "to its thresholds: per layer and mask max_abs / mean_abs / rmse /\n"
           "mean_rel, silhouette_px, fail_abs + fail_percent. Backends: gl (the\n"
           "GL path), gl-exact-normal (the GL path with the per-fragment sphere\n"
-          "normal), model (the oracle, hemisphere silhouette), model-exact (the\n"
-          "oracle, exact sphere outline). One table row per case; exit status 0\n"
+          "normal), gl-impostor (the GL path with ray-cast sphere impostors),\n"
+          "model (the oracle, hemisphere silhouette), model-exact (the oracle,\n"
+          "exact sphere outline). One table row per case; exit status 0\n"
           "when every case passes, 1 when one fails (a GL case where no GL\n"
           "context can be made fails with the reason, as do a missing scene and\n"
           "NaN/Inf), 2 bad command line.\n"

@@ -31,6 +31,7 @@ gl_pipeline_shaders = [
   'droplet.tesc',
   'droplet.tese',
   'droplet.frag',
+  'impostor.geom',
   'lod_probe.vert',
 ]
 

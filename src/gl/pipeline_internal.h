@@ -50,8 +50,9 @@ PL_TERM_TARGET_CHECK(ENV_REFRACTION)
 #undef PL_TERM_TARGET_CHECK
 enum { PL_TERM_TARGETS = (1u << DR_TERM_BACKGROUND) - 1u };
 
-/* Replaces the tessellated hemisphere by other geometry (the bench's naive
- * baseline): `vertex_source` is a vertex stage (appended to common.glsl,
+/* Replaces the tessellated cap by other geometry (the bench's naive
+ * instanced-sphere baseline; the impostor is a geometry of its own, not a
+ * hook): `vertex_source` is a vertex stage (appended to common.glsl,
  * optics.glsl, pipeline.glsl) writing pl_offset, pl_sphere and pl_id like
  * droplet.tese; `draw` issues the draw call with the program bound and
  * every uniform set, reading `count` records from `droplets`. */
@@ -91,7 +92,7 @@ typedef struct pl_programs {
 
 /* Which permutation a scene needs (shader #defines). */
 typedef struct pl_permutation {
-    int ortho, pole_axis, env_type, exact_normal, lod_cull;
+    int ortho, pole_axis, env_type, exact_normal, lod_cull, impostor;
     uint32_t effects;
 } pl_permutation;
 
@@ -141,6 +142,7 @@ typedef struct pl_frame {
     int layers;        /* K: the most peels a pass draws */
     int shaded_layers; /* 1 with env_refraction on (τ' = 0), else layers */
     int cull, cascade;
+    int impostor;      /* the draw pass rasterises impostor quads (PL_IMPOSTOR) */
     GLint level_cap;
     const char *scene_name; /* for messages */
     pl_programs prog;

@@ -1,7 +1,8 @@
 /* pipeline_passes.c — the passes of method.md §2 on the GPU: opaque pass,
- * culling pass with transform feedback, the tessellated draw with up to K
- * depth peels and cascade culling between them (peeling stops at the first
- * peel that draws nothing), and the readback of the targets a pass needs.
+ * culling pass with transform feedback, the draw (tessellated caps or
+ * impostor quads) with up to K depth peels and cascade culling between them
+ * (peeling stops at the first peel that draws nothing), and the readback of
+ * the targets a pass needs.
  * Each pass ends with glFinish so its time is its own. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -142,24 +143,35 @@ static dr_status draw_layer(pl_frame *f, int layer, int src, size_t count, unsig
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    /* The eye-facing hemisphere folds back beyond the tangent circle: those
-     * triangles face away and are not the visible surface. */
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, f->occlusion_query);
-    if (f->hook) {
-        f->hook->draw(f->hook->user, f->record_vbo[src], (GLsizei)count);
-    } else {
+    if (f->impostor) {
+        /* One quad per droplet at the depth of its nearest point, which may
+         * lie before the near plane: depth clamping keeps the quad (the
+         * fragment shader clips the hits itself, as the oracle). */
+        glEnable(GL_DEPTH_CLAMP);
         glBindVertexArray(f->record_vao[src]);
-        glPatchParameteri(GL_PATCH_VERTICES, 1);
-        glDrawArrays(GL_PATCHES, 0, (GLsizei)count);
+        glDrawArrays(GL_POINTS, 0, (GLsizei)count);
+        glDisable(GL_DEPTH_CLAMP);
+    } else {
+        /* With the view-axis pole the hemisphere folds back beyond the
+         * tangent circle: those triangles face away and are not the visible
+         * surface (the eye-facing cap never folds). */
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+        if (f->hook) {
+            f->hook->draw(f->hook->user, f->record_vbo[src], (GLsizei)count);
+        } else {
+            glBindVertexArray(f->record_vao[src]);
+            glPatchParameteri(GL_PATCH_VERTICES, 1);
+            glDrawArrays(GL_PATCHES, 0, (GLsizei)count);
+        }
+        glDisable(GL_CULL_FACE);
     }
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     GLuint any = 0;
     glGetQueryObjectuiv(f->occlusion_query, GL_QUERY_RESULT, &any);
     *drew = any != 0;
-    glDisable(GL_CULL_FACE);
     glFinish();
     char where[64];
     snprintf(where, sizeof where, "%s (layer %d)",
@@ -212,7 +224,7 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
     stats->cull_ms += t2 - t1;
     if (want_stats) {
         stats->kept_after_cull = count;
-        if ((st = probe_levels(f, src, count, stats, err)) != DR_OK)
+        if (!f->impostor && (st = probe_levels(f, src, count, stats, err)) != DR_OK)
             return st;
         if (kept_mask && (st = mark_kept(f, src, count, kept_mask, err)) != DR_OK)
             return st;

@@ -16,6 +16,8 @@
  *   PL_COUNT_ONLY    a peel that only counts layers (no shading)
  *   PL_CASCADE       the culling pass tests against the previous layer
  *   PL_LOD_CULL      the culling pass drops droplets below LOD tolerance
+ *   PL_IMPOSTOR      the draw pass rasterises impostor quads (impostor.geom)
+ *                    and the fragment shader meets the ray with the sphere
  */
 #ifndef DROPREF_GL_PIPELINE_PERMUTATIONS_H
 #define DROPREF_GL_PIPELINE_PERMUTATIONS_H
@@ -28,6 +30,7 @@
     X(PL_PEEL, 2)                                                                              \
     X(PL_COUNT_ONLY, 2)                                                                        \
     X(PL_CASCADE, 2)                                                                           \
-    X(PL_LOD_CULL, 2)
+    X(PL_LOD_CULL, 2)                                                                          \
+    X(PL_IMPOSTOR, 2)
 
 #endif

@@ -193,11 +193,14 @@ dr_status pl_programs_build(const pl_permutation *perm, const pl_program_needs *
         goto fail;
 
     const char *tess[] = {"droplet.vert", "droplet.tesc", "droplet.tese", "droplet.frag"};
+    const char *impostor[] = {"droplet.vert", NULL, "impostor.geom", "droplet.frag"};
     const char *hooked[] = {"*hook*", NULL, NULL, "droplet.frag"};
-    const char *const *draw = hook ? hooked : tess;
+    const char *const *draw = hook ? hooked : perm->impostor ? impostor : tess;
     const char *hook_source = hook ? hook->vertex_source : NULL;
     d = base;
-    if (perm->exact_normal)
+    if (perm->impostor && !hook)
+        add_define(&d, permutation_names[PL_IMPOSTOR_ID]);
+    else if (perm->exact_normal)
         add_define(&d, permutation_names[PL_EXACT_NORMAL_ID]);
     renew_pointers(&d);
     if ((st = build(draw, 4, &d, NULL, 0, hook_source, &out->draw_first, err)) != DR_OK)

@@ -67,28 +67,35 @@ static dr_status check_context(const dr_scene_data *s, const gl_context *ctx, dr
     return DR_OK;
 }
 
-/* The shader permutation of the plan: camera, pole, environment, normal,
- * effects (docs/model.md §12). */
+/* The shader permutation of the plan: geometry, camera, pole, environment,
+ * normal, effects (docs/model.md §12). The impostor's fragments are the
+ * sphere's own (its normal is always the exact one); it tests the pole only
+ * for the hemisphere silhouette of the view-axis pole, the one outline that
+ * differs from the sphere's for rays from the eye (§3). */
 static pl_permutation choose_permutation(const render_plan *plan, const dr_gl_options *gl)
 {
     const dr_scene_data *s = plan->scene;
     pl_permutation perm;
     memset(&perm, 0, sizeof perm);
     perm.ortho = s->camera.type == DR_CAMERA_ORTHOGRAPHIC;
-    perm.pole_axis = plan->silhouette.pole == DR_POLE_AXIS;
+    perm.impostor = plan->gl_geometry == DR_GL_GEOMETRY_IMPOSTOR;
+    perm.pole_axis = plan->silhouette.pole == DR_POLE_AXIS &&
+                     (!perm.impostor || plan->silhouette.mode == DR_SILHOUETTE_HEMISPHERE);
     perm.env_type = (int)s->environment.type; /* PL_ENV's values are the types */
-    perm.exact_normal = gl->exact_normal != 0;
+    perm.exact_normal = gl->exact_normal != 0 && !perm.impostor;
     perm.lod_cull = 1;
     perm.effects = s->effects;
     return perm;
 }
 
-static dr_status add_gl_metadata(dr_render_result *r, const dr_gl_options *gl,
-                                 const gl_context *ctx, dr_error *err)
+static dr_status add_gl_metadata(dr_render_result *r, const render_plan *plan,
+                                 const dr_gl_options *gl, const gl_context *ctx, dr_error *err)
 {
-    char buf[128];
-    snprintf(buf, sizeof buf, "cull=%s,cascade=%s,normal=%s", gl->no_cull ? "off" : "on",
-             gl->no_cascade ? "off" : "on", gl->exact_normal ? "exact" : "interpolated");
+    char buf[160];
+    int impostor = plan->gl_geometry == DR_GL_GEOMETRY_IMPOSTOR;
+    snprintf(buf, sizeof buf, "geometry=%s,cull=%s,cascade=%s,normal=%s",
+             dr_gl_geometry_name(plan->gl_geometry), gl->no_cull ? "off" : "on",
+             gl->no_cascade ? "off" : "on", gl->exact_normal || impostor ? "exact" : "interpolated");
     dr_status st = render_result_add_attr(r, "dropref:gl_renderer", gl_context_renderer(ctx), err);
     if (st == DR_OK)
         st = render_result_add_attr(r, "dropref:gl_version", gl_context_version(ctx), err);
@@ -194,7 +201,7 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
         goto done;
     }
     if ((st = render_result_create(plan, &r, &planes, err)) != DR_OK ||
-        (st = add_gl_metadata(r, gl, ctx, err)) != DR_OK)
+        (st = add_gl_metadata(r, plan, gl, ctx, err)) != DR_OK)
         goto done;
     if (pl_accumulator_init(&acc, &planes, plan->sampler.spp, pixels) != DR_OK ||
         pl_pass_output_alloc(&po, frame.width, frame.height, frame.layers, frame.shaded_layers) !=
@@ -215,6 +222,7 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
         goto done;
     stats.droplets = s->droplet_count;
     stats.level_cap = level_cap;
+    stats.geometry = frame.impostor ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
     stats.passes = passes;
     snprintf(stats.renderer, sizeof stats.renderer, "%s", gl_context_renderer(ctx));
     snprintf(stats.version, sizeof stats.version, "%s", gl_context_version(ctx));

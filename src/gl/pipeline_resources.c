@@ -194,6 +194,7 @@ dr_status pl_frame_create(pl_frame *f, const render_plan *plan, const render_env
     f->shaded_layers = plan->shaded_layers;
     f->cull = cull;
     f->cascade = cascade && f->layers > 1;
+    f->impostor = perm->impostor && !hook;
     f->level_cap = level_cap;
     f->scene_name = s->name;
     pl_program_needs needs;

@@ -1,7 +1,9 @@
-/* backend_names.c — the names of the backends (metadata, the CLI, suites). */
+/* backend_names.c — the names of the backends and of the GL backend's
+ * geometries (metadata, the CLI, suites). */
 #include <stdio.h>
 #include <string.h>
 
+#include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 
 static const char *const backend_names[DR_BACKEND_COUNT] = {
@@ -30,4 +32,14 @@ dr_status dr_backend_from_name(const char *name, dr_backend *out, dr_error *err)
     }
     return dr_error_set(err, DR_ERR_INVALID, "unknown backend '%s' (one of %s)",
                         name ? name : "(null)", known);
+}
+
+const char *dr_gl_geometry_name(dr_gl_geometry geometry)
+{
+    switch (geometry) {
+    case DR_GL_GEOMETRY_TESSELLATION: return "tessellation";
+    case DR_GL_GEOMETRY_IMPOSTOR: return "impostor";
+    case DR_GL_GEOMETRY_SCENE: break;
+    }
+    return NULL;
 }

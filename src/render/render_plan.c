@@ -6,13 +6,31 @@
 #include <unistd.h>
 
 /* What each backend can draw (docs/model.md §3, §12): the model both
- * outlines; the GL path the tessellated hemisphere only. */
-static const struct {
+ * outlines; the GL path's tessellation the hemisphere only, its impostor
+ * (which meets every view ray with the sphere) both. */
+typedef struct outlines {
     int exact, hemisphere;
-} silhouettes[DR_BACKEND_COUNT] = {
+} outlines;
+
+static const outlines silhouettes[DR_BACKEND_COUNT] = {
     [DR_BACKEND_MODEL] = {1, 1},
     [DR_BACKEND_GL] = {0, 1},
 };
+static const outlines gl_impostor_silhouettes = {1, 1};
+
+/* The GL geometry: the request, else the scene's render.gl_geometry. */
+static dr_status resolve_gl_geometry(const dr_render_desc *desc, const dr_scene_data *s,
+                                     dr_gl_geometry *out, dr_error *err)
+{
+    dr_gl_geometry g = desc->gl ? desc->gl->geometry : DR_GL_GEOMETRY_SCENE;
+    if (g == DR_GL_GEOMETRY_SCENE)
+        g = s->render.gl_geometry == DR_SCENE_GL_IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR
+                                                           : DR_GL_GEOMETRY_TESSELLATION;
+    if (!dr_gl_geometry_name(g))
+        return dr_error_set(err, DR_ERR_INVALID, "render: unknown GL geometry %d", (int)g);
+    *out = g;
+    return DR_OK;
+}
 
 static int online_cores(void)
 {
@@ -46,11 +64,14 @@ static dr_render_desc with_defaults(const dr_render_desc *desc, const dr_scene_d
  * "exact" as the hemisphere where only that is drawn (with the eye pole the
  * two outlines coincide); an explicit request it cannot draw is refused. */
 static dr_status resolve_silhouette(const dr_render_desc *desc, const dr_render_desc *filled,
-                                    const dr_scene_data *s, dr_silhouette_mode *mode,
-                                    dr_error *err)
+                                    const dr_scene_data *s, dr_gl_geometry geometry,
+                                    dr_silhouette_mode *mode, dr_error *err)
 {
     int exact = filled->silhouette == DR_RENDER_SILHOUETTE_EXACT;
-    if (exact ? silhouettes[desc->backend].exact : silhouettes[desc->backend].hemisphere) {
+    const outlines *can = desc->backend == DR_BACKEND_GL && geometry == DR_GL_GEOMETRY_IMPOSTOR
+                              ? &gl_impostor_silhouettes
+                              : &silhouettes[desc->backend];
+    if (exact ? can->exact : can->hemisphere) {
         *mode = exact ? DR_SILHOUETTE_EXACT : DR_SILHOUETTE_HEMISPHERE;
         return DR_OK;
     }
@@ -59,11 +80,9 @@ static dr_status resolve_silhouette(const dr_render_desc *desc, const dr_render_
         return DR_OK;
     }
     return dr_error_set(err, DR_ERR_UNSUPPORTED,
-                        "%s: the %s backend draws %s; silhouette \"%s\" is only available with "
-                        "the model backend",
-                        s->name, dr_backend_name(desc->backend),
-                        exact ? "tessellated hemispheres" : "exact spheres",
-                        exact ? "exact" : "hemisphere");
+                        "%s: the %s backend's tessellation draws hemispheres; silhouette \"exact\" "
+                        "needs the model backend or the GL impostor (gl_geometry \"impostor\")",
+                        s->name, dr_backend_name(desc->backend));
 }
 
 dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_error *err)
@@ -87,7 +106,9 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.scene = s;
     p.backend = desc->backend;
     render_sampler_init(&p.sampler, d.spp, d.seed);
-    dr_status st = resolve_silhouette(desc, &d, s, &p.silhouette.mode, err);
+    dr_status st = resolve_gl_geometry(desc, s, &p.gl_geometry, err);
+    if (st == DR_OK)
+        st = resolve_silhouette(desc, &d, s, p.gl_geometry, &p.silhouette.mode, err);
     if (st != DR_OK)
         return st;
     p.forward = dr_camera_forward(&s->camera);

@@ -5,6 +5,7 @@ assimp_dep = dependency('assimp')
 scene_lib = static_library('dropref_scene',
   'camera.c',
   'droplet_lod.c',
+  'sphere_bound.c',
   'json_read.c',
   'parse_settings.c',
   'environment.c',

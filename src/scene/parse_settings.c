@@ -192,9 +192,10 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
                           dr_render_settings *out)
 {
     static const char *const keys[] = {"spp", "seed", "layers", "lod_dp", "silhouette",
-                                       "hemisphere_pole", NULL};
+                                       "hemisphere_pole", "gl_geometry", NULL};
     static const char *const silhouettes[] = {"exact", "hemisphere", NULL};
     static const char *const poles[] = {"eye", "view_axis", NULL};
+    static const char *const geometries[] = {"tessellation", "impostor", NULL};
     dr_render_settings r;
     memset(&r, 0, sizeof r);
     r.spp = 4;
@@ -202,6 +203,7 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
     r.lod_dp = 0.5;
     r.silhouette = DR_SCENE_SILHOUETTE_EXACT;
     r.hemisphere_pole = DR_SCENE_POLE_EYE;
+    r.gl_geometry = DR_SCENE_GL_TESSELLATION;
     if (!v) {
         *out = r;
         return DR_OK;
@@ -212,13 +214,14 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
     if (s)
         return s;
     long long spp = r.spp, layers = r.layers;
-    int sil = 0, pole = 0;
+    int sil = 0, pole = 0, geometry = 0;
     if ((s = sc_int_member(ctx, v, path, "spp", 0, 1, 1 << 20, &spp, NULL)) ||
         (s = sc_u64_member(ctx, v, path, "seed", &r.seed)) ||
         (s = sc_int_member(ctx, v, path, "layers", 0, 1, 256, &layers, NULL)) ||
         (s = sc_number_member(ctx, v, path, "lod_dp", 0, &r.lod_dp, NULL)) ||
         (s = sc_enum_member(ctx, v, path, "silhouette", 0, silhouettes, &sil)) ||
-        (s = sc_enum_member(ctx, v, path, "hemisphere_pole", 0, poles, &pole)))
+        (s = sc_enum_member(ctx, v, path, "hemisphere_pole", 0, poles, &pole)) ||
+        (s = sc_enum_member(ctx, v, path, "gl_geometry", 0, geometries, &geometry)))
         return s;
     sc_path pl = sc_path_key(path, "lod_dp");
     if ((s = sc_check_gt(ctx, &pl, r.lod_dp, 0.0)))
@@ -227,6 +230,7 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
     r.layers = (uint32_t)layers;
     r.silhouette = sil ? DR_SCENE_SILHOUETTE_HEMISPHERE : DR_SCENE_SILHOUETTE_EXACT;
     r.hemisphere_pole = pole ? DR_SCENE_POLE_VIEW_AXIS : DR_SCENE_POLE_EYE;
+    r.gl_geometry = geometry ? DR_SCENE_GL_IMPOSTOR : DR_SCENE_GL_TESSELLATION;
     *out = r;
     return DR_OK;
 }

@@ -32,7 +32,7 @@ typedef struct gc_regions {
     int mismatched; /* pixels covered by exactly one of the two images */
 } gc_regions;
 
-static int gc_covered(const float *alpha, const float *id, size_t p)
+static inline int gc_covered(const float *alpha, const float *id, size_t p)
 {
     return alpha[p] > 0.0f || id[p] >= 0.0f;
 }
@@ -40,7 +40,7 @@ static int gc_covered(const float *alpha, const float *id, size_t p)
 /* Interior: both cover, with the same first droplet, and no 8-neighbour
  * differs in coverage or first droplet in either image. Band: within one
  * pixel of such an edge. Background: neither covers, off the band. */
-static gc_regions gc_split(const dr_render_result *oracle, const dr_render_result *gl)
+static inline gc_regions gc_split(const dr_render_result *oracle, const dr_render_result *gl)
 {
     gc_regions g;
     g.width = dr_render_result_width(oracle);
@@ -79,7 +79,7 @@ typedef struct gc_error {
 } gc_error;
 
 /* Errors of the three channels prefix.R/G/B (prefix "" = beauty R, G, B). */
-static gc_error gc_layer_error(const dr_render_result *oracle, const dr_render_result *gl,
+static inline gc_error gc_layer_error(const dr_render_result *oracle, const dr_render_result *gl,
                                const gc_regions *g, const char *prefix, int region)
 {
     gc_error e = {0.0, 0.0, 0.0, 0};
@@ -118,7 +118,7 @@ typedef struct gc_outlines {
     double *magnification;  /* 1 / cos² of the off-axis angle (1 orthographic) */
 } gc_outlines;
 
-static gc_outlines gc_outlines_make(const dr_scene_data *s)
+static inline gc_outlines gc_outlines_make(const dr_scene_data *s)
 {
     gc_outlines o;
     o.count = s->droplet_count;
@@ -173,7 +173,7 @@ static gc_outlines gc_outlines_make(const dr_scene_data *s)
     return o;
 }
 
-static void gc_outlines_free(gc_outlines *o)
+static inline void gc_outlines_free(gc_outlines *o)
 {
     free(o->xy);
     free(o->centre);
@@ -181,7 +181,7 @@ static void gc_outlines_free(gc_outlines *o)
     free(o->magnification);
 }
 
-static double gc_segment_distance(double x, double y, const double *a, const double *b)
+static inline double gc_segment_distance(double x, double y, const double *a, const double *b)
 {
     double dx = b[0] - a[0], dy = b[1] - a[1];
     double len2 = dx * dx + dy * dy;
@@ -191,7 +191,7 @@ static double gc_segment_distance(double x, double y, const double *a, const dou
 }
 
 /* Distance from (x, y) to the nearest outline; *which = that droplet. */
-static double gc_outline_distance(const gc_outlines *o, double x, double y, size_t *which)
+static inline double gc_outline_distance(const gc_outlines *o, double x, double y, size_t *which)
 {
     double best = INFINITY;
     *which = 0;
@@ -209,6 +209,43 @@ static double gc_outline_distance(const gc_outlines *o, double x, double y, size
         }
     }
     return best;
+}
+
+/* Whether float rounding may decide the coverage of pixel centre (i, j) by
+ * droplet `which` (for the impostor, whose fragment shader meets each ray
+ * with the sphere in float): the ray passes the sphere's rim within the
+ * rounding of the float ray–sphere test — the closest approach |v| carries
+ * a few ulps of |f| (f = origin − centre), the float centre a few of |C|,
+ * the float ray's direction a few of |f|, the discriminant R² − |v|² a few
+ * of R²: relative to R, ε (1 + (|f| + |C| + |E|)/R) times a small count —
+ * or its front hit lies within rounding of the near plane. */
+static inline int gc_rim_rounding(const dr_scene_data *s, int i, int j, size_t which, int *near_plane)
+{
+    const double feps = 1.1920928955078125e-7;
+    const dr_camera *cam = &s->camera;
+    const dr_droplet *dp = &s->droplets[which];
+    dr_vec3 o, d;
+    dr_camera_ray(cam, i + 0.5, j + 0.5, &o, &d);
+    dr_vec3 f = {o.x - dp->center.x, o.y - dp->center.y, o.z - dp->center.z};
+    double fb = f.x * d.x + f.y * d.y + f.z * d.z;
+    dr_vec3 v = {f.x - fb * d.x, f.y - fb * d.y, f.z - fb * d.z};
+    double miss = fabs(sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / dp->radius - 1.0);
+    double flen = sqrt(f.x * f.x + f.y * f.y + f.z * f.z);
+    double clen = sqrt(dp->center.x * dp->center.x + dp->center.y * dp->center.y +
+                       dp->center.z * dp->center.z);
+    double scale = 1.0 + (flen + clen + fabs(cam->position.x) + fabs(cam->position.y) +
+                          fabs(cam->position.z)) / dp->radius;
+    *near_plane = 0;
+    double h = dp->radius * dp->radius - (v.x * v.x + v.y * v.y + v.z * v.z);
+    if (h >= 0.0) {
+        double t = -fb - sqrt(h);
+        dr_vec3 fwd = dr_camera_forward(cam);
+        double depth = cam->type == DR_CAMERA_ORTHOGRAPHIC
+                           ? cam->near_plane + t
+                           : t * (d.x * fwd.x + d.y * fwd.y + d.z * fwd.z);
+        *near_plane = fabs(depth - cam->near_plane) <= 64.0 * feps * (cam->near_plane + flen);
+    }
+    return miss <= 64.0 * feps * scale;
 }
 
 #endif

@@ -48,5 +48,9 @@ void main()
         for (int q = 0; q < DR_TERM_BACKGROUND; q++)
             put3(i, 3 * q, sh.term[q]);
         put3(i, 3 * DR_TERM_BACKGROUND, sh.transmittance);
+    } else if (u_function == 6) { // (centre, radius) → sphere screen bound
+        dr_screen_bound_t b = dr_sphere_screen_bound(vec4(arg3(i, 0), arg(i, 3)));
+        put(i, 0, b.bounded ? 1.0 : 0.0); put(i, 1, b.axis.x); put(i, 2, b.axis.y);
+        put(i, 3, b.rho_min); put(i, 4, b.rho_max); put(i, 5, b.tau);
     }
 }

@@ -10,7 +10,9 @@
  * artefact: only the nearest point's pixel is tested) — those are counted
  * and printed, any other miss fails; the images with culling on and off
  * differ only at pixels those droplets cover; cascade culling on and off
- * give the same image bit for bit. SKIP (77) without a GL 4 context. */
+ * give the same image bit for bit — for both geometries (the tessellated
+ * cap lies inside the sphere, the impostor's fragments on it). SKIP (77)
+ * without a GL 4 context. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -149,11 +151,12 @@ static int nearest_point_hidden(const dr_scene_data *s, const dr_tracer *tracer,
     return dr_tracer_intersect_opaque(tracer, &ray, &oh) && oh.t < len - d->radius;
 }
 
-static dr_render_result *gl_render(const dr_scene *scene, int no_cull, int no_cascade, dr_gl_stats *st,
-                                   unsigned char *mask)
+static dr_render_result *gl_render(const dr_scene *scene, dr_gl_geometry geometry, int no_cull, int no_cascade,
+                                   dr_gl_stats *st, unsigned char *mask)
 {
     dr_render_desc d = {0};
     dr_gl_options o = {0};
+    o.geometry = geometry;
     d.backend = DR_BACKEND_GL;
     d.gl = &o;
     d.scene = scene;
@@ -233,11 +236,9 @@ int main(void)
     int *layers_at = malloc(pixels * MAX_K * sizeof *layers_at);
     exact_visibility(s, tracer, visible, layers_at);
 
-    dr_gl_stats st_cull, st_nocull, st_nocascade;
-    dr_render_result *culled = gl_render(scene, 0, 0, &st_cull, kept);
-    dr_render_result *unculled = gl_render(scene, 1, 0, &st_nocull, NULL);
-    dr_render_result *no_cascade = gl_render(scene, 0, 1, &st_nocascade, NULL);
-    if (!culled || !unculled || !no_cascade)
+    dr_gl_stats st_cull;
+    dr_render_result *culled = gl_render(scene, DR_GL_GEOMETRY_TESSELLATION, 0, 0, &st_cull, kept);
+    if (!culled)
         return th_finish("test_gl_culling");
 
     size_t n_visible = 0, n_kept = 0, n_artefact = 0, n_tiny = 0, n_unexplained = 0, n_over = 0, n_edge = 0;
@@ -275,7 +276,7 @@ int main(void)
     printf("  visible but culled: %zu below LOD tolerance, %zu crossing a surface (artefact), %zu behind an "
            "opaque edge (artefact), %zu unexplained; kept but invisible (conservative): %zu\n",
            n_tiny, n_artefact, n_edge, n_unexplained, n_over);
-    printf("  cascade: kept per layer");
+    printf("  cascade (tessellation): kept per layer");
     for (int k = 0; k < st_cull.layers; k++)
         printf(" %zu", st_cull.kept_after_cascade[k]);
     printf(" (cascade %.1f ms)\n", st_cull.cascade_ms);
@@ -289,27 +290,43 @@ int main(void)
         for (int q = 0; q < MAX_K; q++)
             if (layers_at[p * MAX_K + (size_t)q] >= 0 && missed[layers_at[p * MAX_K + (size_t)q]])
                 allowed[p] = 1;
-    int outside;
-    int diff = differing_pixels(culled, unculled, allowed, &outside);
-    printf("culling on vs off: %d pixels differ, all at culled visible droplets except %d\n", diff, outside);
-    th_measure_le("pixels changed by culling away from the known artefact", (double)outside, 0.0);
-    diff = differing_pixels(culled, no_cascade, NULL, &outside);
-    printf("cascade on vs off: %d pixels differ (cascade dropped %zu droplets by layer %d)\n", diff,
-           st_cull.kept_after_cascade[0] - st_cull.kept_after_cascade[st_cull.layers - 1],
-           st_cull.layers);
-    th_measure_le("pixels changed by cascade culling", (double)diff, 0.0);
-    th_check(st_cull.kept_after_cascade[st_cull.layers - 1] < st_cull.kept_after_cascade[0],
-             "cascade culling dropped nothing (%zu → %zu): the test scene does not exercise it",
-             st_cull.kept_after_cascade[0], st_cull.kept_after_cascade[st_cull.layers - 1]);
+    dr_render_result_destroy(culled);
+    for (int g = 0; g < 2; g++) {
+        dr_gl_geometry geometry = g ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
+        const char *gname = dr_gl_geometry_name(geometry);
+        dr_gl_stats st_on, st_nocull, st_nocascade;
+        dr_render_result *on = gl_render(scene, geometry, 0, 0, &st_on, NULL);
+        dr_render_result *unculled = gl_render(scene, geometry, 1, 0, &st_nocull, NULL);
+        dr_render_result *no_cascade = gl_render(scene, geometry, 0, 1, &st_nocascade, NULL);
+        if (on && unculled && no_cascade) {
+            char name[160];
+            int outside;
+            int diff = differing_pixels(on, unculled, allowed, &outside);
+            printf("%s: culling on vs off: %d pixels differ, all at culled visible droplets except %d\n", gname,
+                   diff, outside);
+            snprintf(name, sizeof name, "%s: pixels changed by culling away from the known artefact", gname);
+            th_measure_le(name, (double)outside, 0.0);
+            diff = differing_pixels(on, no_cascade, NULL, &outside);
+            printf("%s: cascade on vs off: %d pixels differ (cascade dropped %zu droplets by layer %d; cascade "
+                   "%.1f ms, draw %.1f ms)\n",
+                   gname, diff, st_on.kept_after_cascade[0] - st_on.kept_after_cascade[st_on.layers - 1],
+                   st_on.layers, st_on.cascade_ms, st_on.draw_total_ms);
+            snprintf(name, sizeof name, "%s: pixels changed by cascade culling", gname);
+            th_measure_le(name, (double)diff, 0.0);
+            th_check(st_on.kept_after_cascade[st_on.layers - 1] < st_on.kept_after_cascade[0],
+                     "%s: cascade culling dropped nothing (%zu → %zu): the test scene does not exercise it", gname,
+                     st_on.kept_after_cascade[0], st_on.kept_after_cascade[st_on.layers - 1]);
+        }
+        dr_render_result_destroy(on);
+        dr_render_result_destroy(unculled);
+        dr_render_result_destroy(no_cascade);
+    }
 
     free(allowed);
     free(visible);
     free(kept);
     free(missed);
     free(layers_at);
-    dr_render_result_destroy(culled);
-    dr_render_result_destroy(unculled);
-    dr_render_result_destroy(no_cascade);
     dr_tracer_destroy(tracer);
     dr_scene_destroy(scene);
     return th_finish("test_gl_culling");

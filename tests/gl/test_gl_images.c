@@ -2,14 +2,18 @@
  * hemisphere silhouette, spp 1, the same pixel centres): one sphere
  * (orthographic and perspective), a grid at many distances, overlapping
  * droplets peeled into K layers, a droplet crossing the ground, and ~200
- * droplets. For each scene and each normal mode: per-term and beauty
- * max/mean absolute error, the interior and the silhouette band apart, and
- * the silhouette deviation in pixels — the distance from each pixel centre
- * that one image covers and the other does not to the droplet's exact
- * projected outline (computed here from the spheres). The LOD formula
- * promises ≤ Δp (× 1/cos²θ off axis in perspective, docs/model.md §2)
- * wherever the tessellation cap allows; droplets past the cap are
- * reported. SKIP (77) without a GL 4 context. */
+ * droplets. For each scene, the tessellation with each normal mode and the
+ * impostor: per-term and beauty max/mean absolute error, the interior and
+ * the silhouette band apart, and the silhouette deviation in pixels — the
+ * distance from each pixel centre that one image covers and the other does
+ * not to the droplet's exact projected outline (computed here from the
+ * spheres). The LOD formula promises ≤ Δp (× 1/cos²θ off axis in
+ * perspective, docs/model.md §2) wherever the tessellation cap allows;
+ * droplets past the cap are reported. The impostor's outline is the
+ * sphere's: a pixel covered by one image only must be one that float
+ * rounding decides (the ray grazes the rim, or the hit lies within the
+ * float depth test's rounding of an opaque surface the droplet crosses).
+ * SKIP (77) without a GL 4 context. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,7 +99,12 @@ static dr_render_result *render_oracle(const dr_scene *scene)
     return r;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene, int exact_normal, dr_gl_stats *stats)
+/* The GL variants each scene is drawn with. */
+typedef enum variant { EXACT_NORMAL, INTERPOLATED, IMPOSTOR, VARIANT_COUNT } variant;
+static const char *const variant_names[VARIANT_COUNT] = {"exact normal", "interpolated normal",
+                                                         "impostor"};
+
+static dr_render_result *render_gl(const dr_scene *scene, variant v, dr_gl_stats *stats)
 {
     dr_render_desc d = {0};
     dr_gl_options o = {0};
@@ -103,7 +112,8 @@ static dr_render_result *render_gl(const dr_scene *scene, int exact_normal, dr_g
     d.gl = &o;
     d.scene = scene;
     d.spp = 1;
-    o.exact_normal = exact_normal;
+    o.exact_normal = v == EXACT_NORMAL;
+    o.geometry = v == IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
     o.stats = stats;
     dr_render_result *r = NULL;
     dr_error err = {0};
@@ -148,7 +158,8 @@ static dr_lod droplet_lod(const dr_scene_data *s, size_t i, int cap)
 /* A pixel the oracle gives droplet i and GL does not, where the sphere's
  * front hit lies within the tessellation's sag of the opaque surface along
  * the ray: the polygon, inside the sphere, dips below the surface first
- * (the droplet crosses the surface). */
+ * (the droplet crosses the surface). cap < 0: the impostor, where the
+ * allowance is the float depth test's rounding (either image may cover). */
 static int at_surface_crossing(const dr_scene_data *s, const dr_tracer *tracer, int i, int j,
                                size_t droplet, int cap)
 {
@@ -170,6 +181,17 @@ static int at_surface_crossing(const dr_scene_data *s, const dr_tracer *tracer, 
     dr_vec3 n = {(f.x + t * ray.dir.x) / d->radius, (f.y + t * ray.dir.y) / d->radius,
                  (f.z + t * ray.dir.z) / d->radius};
     double c = fabs(n.x * ray.dir.x + n.y * ray.dir.y + n.z * ray.dir.z);
+    if (cap < 0) {
+        /* The impostor's hit is the sphere's, and it meets the opaque depth
+         * in a 32-bit float depth test: window depth ulps (2^-24 near 1)
+         * over its slope f n / ((f − n) z²) at view depth z, a few of them. */
+        const dr_camera *cam = &s->camera;
+        dr_vec3 fwd = dr_camera_forward(cam);
+        double z = hit.t * (ray.dir.x * fwd.x + ray.dir.y * fwd.y + ray.dir.z * fwd.z);
+        double n_ = cam->near_plane, f_ = cam->far_plane;
+        double slope = cam->type == DR_CAMERA_ORTHOGRAPHIC ? 1.0 / (f_ - n_) : f_ * n_ / ((f_ - n_) * z * z);
+        return fabs(hit.t - t) <= 16.0 * 0x1.0p-24 / slope;
+    }
     dr_lod lod = droplet_lod(s, droplet, cap);
     /* The widest angle a facet spans: around the rim (the ring sector) or
      * across the outermost band of rings, from asin(1 − 2/L) to π/2. */
@@ -179,6 +201,57 @@ static int at_surface_crossing(const dr_scene_data *s, const dr_tracer *tracer, 
         span = band;
     double sag = d->radius * (1.0 - cos(0.5 * span));
     return hit.t - t <= sag / (c > 0.05 ? c : 0.05) + 1e-9;
+}
+
+/* The impostor: every pixel covered by one image only must be decided by
+ * float rounding (gc_rim_rounding, or the depth test at a crossing); they
+ * are counted and bounded by the pixel centres in those bands. */
+static void check_impostor_silhouette(const char *label, const dr_scene_data *s, const gc_regions *g,
+                                      const dr_render_result *oracle, const dr_render_result *gl,
+                                      const dr_tracer *tracer)
+{
+    gc_outlines o = gc_outlines_make(s);
+    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
+    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    int rim = 0, crossing = 0, unexplained = 0;
+    double worst = 0.0;
+    for (int j = 0; j < g->height; j++)
+        for (int i = 0; i < g->width; i++) {
+            size_t p = (size_t)j * (size_t)g->width + (size_t)i;
+            int co = gc_covered(ao, io, p), cg = gc_covered(ag, ig, p);
+            if (co == cg)
+                continue;
+            size_t which = (size_t)(co ? io[p] : ig[p]), nearest;
+            double d = gc_outline_distance(&o, i + 0.5, j + 0.5, &nearest);
+            if (d > worst)
+                worst = d;
+            int near_plane;
+            if (gc_rim_rounding(s, i, j, which, &near_plane) || near_plane)
+                rim++;
+            else if (at_surface_crossing(s, tracer, i, j, which, -1))
+                crossing++;
+            else {
+                unexplained++;
+                if (unexplained <= 5)
+                    printf("  %s: pixel (%d, %d) covered by %s only (droplet %zu), %.3g px from its outline\n",
+                           label, i, j, co ? "the oracle" : "GL", which, d);
+            }
+        }
+    printf("  %s: %d mismatched coverage pixels: %d where the ray grazes the rim (or the near plane) "
+           "within float rounding, %d at a crossing within the depth test's rounding, %d otherwise; max "
+           "%.3g px from the exact outline\n",
+           label, g->mismatched, rim, crossing, unexplained, worst);
+    char name[300];
+    snprintf(name, sizeof name, "%s coverage mismatches not decided by float rounding", label);
+    th_measure_le(name, (double)unexplained, 0.0);
+    /* A rounding band is far below a pixel wide: a handful of pixel centres
+     * per image land in it at most. */
+    snprintf(name, sizeof name, "%s coverage mismatches decided by float rounding / outline pixels", label);
+    size_t band = 0;
+    for (size_t p = 0; p < (size_t)g->width * (size_t)g->height; p++)
+        band += g->region[p] == 2;
+    th_measure_le(name, band ? (double)(rim + crossing) / (double)band : 0.0, 0.01);
+    gc_outlines_free(&o);
 }
 
 static void check_silhouette(const char *label, const dr_scene_data *s, const gc_regions *g,
@@ -254,13 +327,14 @@ static void compare_case(const scene_case *c)
         dr_scene_destroy(scene);
         return;
     }
-    for (int exact = 1; exact >= 0 && oracle; exact--) {
+    for (int v = 0; v < VARIANT_COUNT && oracle; v++) {
         dr_gl_stats st;
-        dr_render_result *gl = render_gl(scene, exact, &st);
+        dr_render_result *gl = render_gl(scene, (variant)v, &st);
         if (!gl)
             break;
+        int exact = v != INTERPOLATED; /* the impostor's normal is the sphere's */
         char label[128];
-        snprintf(label, sizeof label, "%s [%s normal]", c->name, exact ? "exact" : "interpolated");
+        snprintf(label, sizeof label, "%s [%s]", c->name, variant_names[v]);
         printf("%s: %zu droplets, kept %zu, levels %d..%d (cap %d, %zu capped), %dx%d, K=%d, GL %.0f ms\n",
                label, st.droplets, st.kept_after_cull, st.level_min, st.level_max, st.level_cap,
                st.bound_broken, dr_render_result_width(gl), dr_render_result_height(gl), st.layers,
@@ -324,7 +398,10 @@ static void compare_case(const scene_case *c)
         printf("  %d interior pixels differ in layers.count\n", count_diff);
         snprintf(name, sizeof name, "%s interior layers.count mismatches / interior", label);
         th_measure_le(name, interior ? (double)count_diff / (double)interior : 0.0, 0.02);
-        check_silhouette(label, s, &g, oracle, gl, st.level_cap, tracer);
+        if (v == IMPOSTOR)
+            check_impostor_silhouette(label, s, &g, oracle, gl, tracer);
+        else
+            check_silhouette(label, s, &g, oracle, gl, st.level_cap, tracer);
         free(g.region);
         dr_render_result_destroy(gl);
     }

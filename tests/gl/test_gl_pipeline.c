@@ -58,7 +58,8 @@ static dr_scene *load(const char *json)
     return scene;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, dr_gl_stats *st)
+static dr_render_result *render_geometry(const dr_scene *scene, dr_gl_geometry geometry, int no_cascade,
+                                         uint32_t spp, dr_gl_stats *st)
 {
     dr_render_desc d = {0};
     dr_gl_options o = {0};
@@ -66,6 +67,7 @@ static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32
     d.gl = &o;
     d.scene = scene;
     d.spp = spp;
+    o.geometry = geometry;
     o.no_cascade = no_cascade;
     o.stats = st;
     dr_render_result *r = NULL;
@@ -73,6 +75,32 @@ static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32
     if (!th_check(dr_render(&d, &r, &err) == DR_OK, "GL render: %s", err.message))
         return NULL;
     return r;
+}
+
+static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, dr_gl_stats *st)
+{
+    return render_geometry(scene, DR_GL_GEOMETRY_SCENE, no_cascade, spp, st);
+}
+
+/* Channels of a and b whose bits differ somewhere (every channel, in a's
+ * order; the names must agree too). */
+static int differing_channels(const dr_render_result *a, const dr_render_result *b, const char *label)
+{
+    int differ = 0;
+    size_t n = (size_t)dr_render_result_width(a) * (size_t)dr_render_result_height(a);
+    if (!th_check(dr_render_result_channel_count(a) == dr_render_result_channel_count(b),
+                  "%s: %zu vs %zu channels", label, dr_render_result_channel_count(a),
+                  dr_render_result_channel_count(b)))
+        return 1 << 20;
+    for (size_t c = 0; c < dr_render_result_channel_count(a); c++) {
+        const char *name = dr_render_result_channel_name(a, c);
+        const float *x = dr_render_result_channel(a, name), *y = dr_render_result_channel(b, name);
+        if (!y || memcmp(x, y, n * sizeof *x) != 0) {
+            if (differ++ < 4)
+                printf("  %s: channel %s differs\n", label, name);
+        }
+    }
+    return differ;
 }
 
 static double max_abs_diff(const dr_render_result *a, const dr_render_result *b, const char *channel)
@@ -140,6 +168,44 @@ static void check_early_stop(const char *label, const char *droplets, int env_re
     }
     dr_scene_destroy(s8);
     dr_scene_destroy(sk);
+}
+
+/* The impostor with one droplet: K = 8 equals K = 1 bit for bit in every
+ * channel (the second peel finds nothing behind the sphere's one front
+ * fragment per pixel: peeling compares the depth the fragment shader
+ * writes with itself), cascade on and off, env_refraction on and off. */
+static void check_impostor_peeling(void)
+{
+    for (int env_refraction = 0; env_refraction <= 1; env_refraction++) {
+        char *json8 = scene_json("[[0.1, -0.05, 0, 0.6]]", 8, env_refraction, 40, 32, 1);
+        char *json1 = scene_json("[[0.1, -0.05, 0, 0.6]]", 1, env_refraction, 40, 32, 1);
+        dr_scene *s8 = load(json8), *s1 = load(json1);
+        free(json8);
+        free(json1);
+        for (int no_cascade = 0; s8 && s1 && no_cascade <= 1; no_cascade++) {
+            dr_gl_stats st8, st1;
+            dr_render_result *r8 = render_geometry(s8, DR_GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st8);
+            dr_render_result *r1 = render_geometry(s1, DR_GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st1);
+            if (r8 && r1) {
+                char label[160];
+                snprintf(label, sizeof label, "impostor, one droplet, env_refraction %s, cascade %s",
+                         env_refraction ? "on" : "off", no_cascade ? "off" : "on");
+                printf("%s: K = 8 drew %d peels, K = 1 drew %d; geometry %s\n", label, st8.layers, st1.layers,
+                       dr_gl_geometry_name(st8.geometry));
+                th_check(st8.geometry == DR_GL_GEOMETRY_IMPOSTOR, "%s: the stats say %s", label,
+                         dr_gl_geometry_name(st8.geometry));
+                char name[220];
+                snprintf(name, sizeof name, "%s: peels drawn with K = 8", label);
+                th_measure_le(name, st8.layers, 2);
+                snprintf(name, sizeof name, "%s: channels differing in any bit, K = 8 vs K = 1", label);
+                th_measure_le(name, differing_channels(r8, r1, label), 0);
+            }
+            dr_render_result_destroy(r8);
+            dr_render_result_destroy(r1);
+        }
+        dr_scene_destroy(s8);
+        dr_scene_destroy(s1);
+    }
 }
 
 static void check_size_limit(GLint max_texture_size)
@@ -240,6 +306,11 @@ int main(int argc, char **argv)
     code = run_cli(argv[1], "--demo --width 8 --height 8 --droplets 1 -o gl_pipeline.exr --backend gl "
                             "--threads 2");
     th_check(code == 2, "render --backend gl --threads 2: exit %d, want 2 (usage)", code);
+    code = run_cli(argv[1], "--demo --width 8 --height 8 --droplets 1 -o gl_pipeline.exr --geometry impostor");
+    th_check(code == 2, "render --geometry impostor with the model backend: exit %d, want 2 (usage)", code);
+    code = run_cli(argv[1], "--demo --width 8 --height 8 --droplets 1 -o gl_pipeline.exr --backend gl "
+                            "--geometry spheres");
+    th_check(code == 2, "render --backend gl --geometry spheres: exit %d, want 2 (usage)", code);
     remove("gl_pipeline_stderr.txt");
 
     gl_context_desc cd = {0};
@@ -256,6 +327,13 @@ int main(int argc, char **argv)
     check_early_stop("one droplet, env_refraction on", "[[0, 0, 0, 0.6]]", 1, 1, 2, 1.0f);
     check_early_stop("three droplets in a row, env_refraction off",
                      "[[0, 0, 0, 0.5], [0.05, 0.0, -1.2, 0.7], [0.1, 0.0, -2.6, 0.9]]", 0, 3, 4, 3.0f);
+    check_impostor_peeling();
+    /* The impostor draws the exact outline: --silhouette exact is accepted. */
+    code = run_cli(argv[1], "--demo --width 16 --height 12 --droplets 20 -o gl_pipeline.exr --backend gl "
+                            "--geometry impostor --silhouette exact --spp 1");
+    th_check(code == 0, "render --backend gl --geometry impostor --silhouette exact: exit %d, want 0", code);
+    remove("gl_pipeline.exr");
+    remove("gl_pipeline_stderr.txt");
     check_size_limit(max_texture_size);
     check_term_sum();
     return th_finish("test_gl_pipeline");

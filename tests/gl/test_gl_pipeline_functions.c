@@ -1,6 +1,7 @@
 /* test_gl_pipeline_functions.c — the GLSL of the pipeline's named formulas
  * (docs/model.md §3–§12: camera ray, sphere front hit, droplet LOD level,
- * sky radiance, environment lookup, opaque shading, droplet layer), run in a
+ * sphere screen bound, sky radiance, environment lookup, opaque shading,
+ * droplet layer), run in a
  * compute shader (tests/gl/pipeline_harness.comp) on dense sweeps of inputs,
  * against the C function of the same name.
  *
@@ -37,7 +38,10 @@
 /* float's machine epsilon, in double. */
 #define FEPS ((double)FLT_EPSILON)
 
-enum { FN_CAMERA_RAY = 0, FN_SPHERE_FRONT, FN_DROPLET_LOD, FN_ENVIRONMENT, FN_OPAQUE, FN_DROPLET_LAYER };
+enum {
+    FN_CAMERA_RAY = 0, FN_SPHERE_FRONT, FN_DROPLET_LOD, FN_ENVIRONMENT, FN_OPAQUE, FN_DROPLET_LAYER,
+    FN_SCREEN_BOUND
+};
 
 /* The scene every harness run shares: a liquid, a light, a sky and the two
  * cameras. */
@@ -340,6 +344,111 @@ static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *l
     batch_free(&b);
 }
 
+
+/* ---- sphere screen bound ----------------------------------------------------- */
+
+/* The C bound of (centre, radius) as the values the harness returns: the
+ * axis, then rho_min, rho_max, tau over the rectangle's reach |rho_min| +
+ * |rho_max| + tau (float rounds those coordinates relative to their
+ * magnitude, whatever the rectangle's size; near the eye plane they are
+ * huge). */
+static int c_bound(const dr_camera *cam, dr_vec3 c, double radius, double v[5], double *reach)
+{
+    dr_screen_bound b;
+    dr_sphere_screen_bound(cam, c, radius, &b);
+    if (!b.bounded)
+        return 0;
+    double r = fabs(b.rho_min) + fabs(b.rho_max) + b.tau;
+    if (reach)
+        *reach = r;
+    else
+        r = 1.0; /* the caller scales */
+    v[0] = b.axis[0];
+    v[1] = b.axis[1];
+    v[2] = b.rho_min / r;
+    v[3] = b.rho_max / r;
+    v[4] = b.tau / r;
+    return 1;
+}
+
+static void test_screen_bound(GLuint program, const dr_camera *cam, const char *label)
+{
+    batch b = {0};
+    th_rng rng = th_rng_seeded(29);
+    dr_camera fc = float_camera(cam);
+    dr_vec3 fwd = dr_camera_forward(cam);
+    for (int i = 0; i < 6000; i++) {
+        float *r = batch_add(&b);
+        /* Centres up to 70° off the view axis at 0.1 … 100 units, R/d up to
+         * 0.98 (orthographic: anywhere in front). */
+        dr_vec3 dir = random_unit(&rng);
+        double along = dir.x * fwd.x + dir.y * fwd.y + dir.z * fwd.z;
+        if (along < 0.35)
+            dir = (dr_vec3){dir.x + (0.35 - along + 0.5) * fwd.x, dir.y + (0.35 - along + 0.5) * fwd.y,
+                            dir.z + (0.35 - along + 0.5) * fwd.z};
+        dir = unit(dir.x, dir.y, dir.z);
+        double d = pow(10.0, -1.0 + 3.0 * th_uniform(&rng));
+        dr_vec3 c = {cam->position.x + d * dir.x, cam->position.y + d * dir.y, cam->position.z + d * dir.z};
+        put_vec(r, c);
+        r[3] = fl(d * 0.98 * pow(th_uniform(&rng), 2.0) + 1e-6);
+    }
+    set_scene_uniforms(program, cam, 0.5, 64);
+    if (!th_check(run_batch(program, FN_SCREEN_BOUND, &b), "sphere screen bound harness run"))
+        return;
+    STAT(sb, "sphere screen bound (axis; rho, tau / reach)");
+    long flag_mismatch = 0, edge = 0, unbounded = 0;
+    th_rng jitter = th_rng_seeded(31);
+    for (int i = 0; i < b.count; i++) {
+        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
+        dr_vec3 c = vec_of(in);
+        double radius = in[3], want[5], reach = 1.0;
+        int bounded = c_bound(&fc, c, radius, want, &reach);
+        dr_vec3 rel = {c.x - fc.position.x, c.y - fc.position.y, c.z - fc.position.z};
+        double dist = sqrt(rel.x * rel.x + rel.y * rel.y + rel.z * rel.z);
+        double z = rel.x * fwd.x + rel.y * fwd.y + rel.z * fwd.z;
+        if ((out[0] != 0.0f) != bounded) {
+            /* Float decides z > R within a few ulps of the distance. */
+            if (fabs(z - radius) <= 16.0 * FEPS * (dist + radius))
+                edge++;
+            else
+                flag_mismatch++;
+            continue;
+        }
+        if (!bounded) {
+            unbounded++;
+            continue;
+        }
+        /* The allowance: how far the C bound moves when the centre and the
+         * radius move by a few float ulps of the eye distance. */
+        double allow[5] = {0};
+        for (int k = 0; k < 4; k++) {
+            double e = 4.0 * FEPS * (dist + fabs(fc.position.x) + fabs(fc.position.y) + fabs(fc.position.z));
+            dr_vec3 m = {c.x + e * (2.0 * th_uniform(&jitter) - 1.0), c.y + e * (2.0 * th_uniform(&jitter) - 1.0),
+                         c.z + e * (2.0 * th_uniform(&jitter) - 1.0)};
+            double moved[5];
+            if (!c_bound(&fc, m, radius * (1.0 + 4.0 * FEPS * (2.0 * th_uniform(&jitter) - 1.0)), moved,
+                         NULL)) {
+                for (int q = 0; q < 5; q++)
+                    allow[q] = INFINITY;
+                break;
+            }
+            for (int q = 0; q < 5; q++)
+                allow[q] = fmax(allow[q], fabs((q < 2 ? moved[q] : moved[q] / reach) - want[q]));
+        }
+        double got[5] = {out[1], out[2], dbl(out[3]) / reach, dbl(out[4]) / reach, dbl(out[5]) / reach};
+        for (int q = 0; q < 5; q++)
+            stat_check_allow(&sb, got[q], want[q], 2.0 * allow[q], "record %d value %d (R/d %.3g)", i, q,
+                             radius / dist);
+    }
+    printf("sphere screen bound (%s), %d spheres: %ld unbounded (reaching the eye plane), %ld decided by "
+           "float at z = R\n",
+           label, b.count, unbounded, edge);
+    th_measure_le("sphere screen bound: bounded/unbounded mismatches off z = R", (double)flag_mismatch, 0.0);
+    /* Float: a few ulps of the coordinates beyond the input sensitivity. */
+    stat_report_allow(&sb, 64.0 * FEPS);
+    batch_free(&b);
+}
+
 /* ---- environment, opaque shading, droplet layer ------------------------------- */
 
 static void test_environment(GLuint program, int sky)
@@ -542,6 +651,8 @@ int main(void)
         test_sphere_front(persp_sky);
         test_droplet_lod(persp_sky, &persp, "perspective");
         test_droplet_lod(ortho_sky, &ortho, "orthographic");
+        test_screen_bound(persp_sky, &persp, "perspective");
+        test_screen_bound(ortho_sky, &ortho, "orthographic");
         test_environment(persp_sky, 1);
         test_environment(persp_const, 0);
         test_opaque(persp_sky);

@@ -1,7 +1,9 @@
 /* test_camera.c — the camera's matrices against gluLookAt / glFrustum /
  * glOrtho written out here from their man-page definitions (a camera-to-world
- * frame inverted, not the library's construction), and primary rays against
- * an independent unprojection through a numerically inverted P*V. */
+ * frame inverted, not the library's construction), primary rays against
+ * an independent unprojection through a numerically inverted P*V, and the
+ * sphere screen bound against the sampled projection of the sphere (its
+ * tangent circle and random surface points, projected in long double). */
 #include "dropref/dr_camera.h"
 #include "harness.h"
 
@@ -228,6 +230,190 @@ static void check_camera(const char *label, const dr_camera *cam, th_rng *rng)
     }
 }
 
+/* ---- sphere screen bound -------------------------------------------------- */
+
+/* Tangent-plane coordinates (x/z, y/z; orthographic x, y) of a world point
+ * through the reference view matrix; 0 when not in front of the eye. */
+static int ref_tangent(const dr_camera *c, const ld v[16], ld x, ld y, ld z, ld *a, ld *b)
+{
+    ld vx = v[0] * x + v[4] * y + v[8] * z + v[12];
+    ld vy = v[1] * x + v[5] * y + v[9] * z + v[13];
+    ld vz = -(v[2] * x + v[6] * y + v[10] * z + v[14]); /* depth */
+    if (c->type == DR_CAMERA_ORTHOGRAPHIC) {
+        *a = vx, *b = vy;
+        return 1;
+    }
+    if (!(vz > 0))
+        return 0;
+    *a = vx / vz, *b = vy / vz;
+    return 1;
+}
+
+typedef struct bound_stats {
+    double outside, slack, axis;
+    long spheres, unbounded;
+} bound_stats;
+
+typedef struct outline_frame {
+    ld c[3], r, px, py, pz, qx, qy, qz, ax, ay;
+} outline_frame;
+
+/* The outline point at angle phi, in the bound's (ρ, σ) coordinates. */
+static int outline_point(const dr_camera *c, const ld v[16], const outline_frame *f, ld phi, ld *rho,
+                         ld *sigma)
+{
+    ld a, b;
+    if (!ref_tangent(c, v, f->c[0] + f->r * (cosl(phi) * f->px + sinl(phi) * f->qx),
+                     f->c[1] + f->r * (cosl(phi) * f->py + sinl(phi) * f->qy),
+                     f->c[2] + f->r * (cosl(phi) * f->pz + sinl(phi) * f->qz), &a, &b))
+        return 0;
+    *rho = a * f->ax + b * f->ay;
+    *sigma = -a * f->ay + b * f->ax;
+    return 1;
+}
+
+/* One sphere: every sampled point of its projection inside the rectangle
+ * (outside: how far past a side, relative to the rectangle's size), each
+ * side reached by the outline (slack: the gap between a side and the
+ * farthest sample toward it, relative). */
+static void check_bound(const dr_camera *c, dr_vec3 centre, double radius, th_rng *rng, bound_stats *st)
+{
+    ld v[16];
+    ref_view(c, v);
+    dr_screen_bound b;
+    memset(&b, 0, sizeof b);
+    dr_sphere_screen_bound(c, centre, radius, &b);
+    ld cx = v[0] * centre.x + v[4] * centre.y + v[8] * centre.z + v[12];
+    ld cy = v[1] * centre.x + v[5] * centre.y + v[9] * centre.z + v[13];
+    ld cz = -(v[2] * centre.x + v[6] * centre.y + v[10] * centre.z + v[14]);
+    int want_bounded = c->type == DR_CAMERA_ORTHOGRAPHIC || cz > radius;
+    th_check(b.bounded == want_bounded, "sphere (%g %g %g, r %g), view depth %g: bounded %d, want %d",
+             centre.x, centre.y, centre.z, radius, (double)cz, b.bounded, want_bounded);
+    if (!b.bounded || !want_bounded) {
+        st->unbounded += !b.bounded;
+        return;
+    }
+    st->spheres++;
+    /* The axis: the direction of the centre's (x, y), conditioned like
+     * |C − E| / h (rounding of x, y is relative to the whole distance). */
+    ld h = sqrtl(cx * cx + cy * cy), dist = sqrtl(cx * cx + cy * cy + cz * cz);
+    if (h > 0) {
+        double e = fmax(fabs((double)(b.axis[0] - cx / h)), fabs((double)(b.axis[1] - cy / h)));
+        e *= (double)(h / dist);
+        if (e > st->axis)
+            st->axis = e;
+    }
+    ld size = (ld)b.rho_max - (ld)b.rho_min + 2 * (ld)b.tau;
+    ld ax = b.axis[0], ay = b.axis[1];
+    /* The tangent circle seen from the eye (orthographic: the great circle
+     * across the view axis), built here from cross products. */
+    ld ex = c->position.x, ey = c->position.y, ez = c->position.z;
+    ld ux, uy, uz, cc[3], rr;
+    if (c->type == DR_CAMERA_ORTHOGRAPHIC) {
+        ux = v[2], uy = v[6], uz = v[10]; /* toward the viewer */
+        cc[0] = centre.x, cc[1] = centre.y, cc[2] = centre.z;
+        rr = radius;
+    } else {
+        ux = ex - centre.x, uy = ey - centre.y, uz = ez - centre.z;
+        ld d = sqrtl(ux * ux + uy * uy + uz * uz);
+        ux /= d, uy /= d, uz /= d;
+        cc[0] = centre.x + ux * radius * radius / d;
+        cc[1] = centre.y + uy * radius * radius / d;
+        cc[2] = centre.z + uz * radius * radius / d;
+        rr = radius * sqrtl(1 - (ld)radius * radius / (d * d));
+    }
+    /* p ⟂ u from u × (a non-parallel axis), q = u × p */
+    ld tx = fabsl(ux) < 0.6L ? 1 : 0, ty = tx ? 0 : 1, tz = 0;
+    outline_frame f;
+    f.px = uy * tz - uz * ty, f.py = uz * tx - ux * tz, f.pz = ux * ty - uy * tx;
+    ld pl = sqrtl(f.px * f.px + f.py * f.py + f.pz * f.pz);
+    f.px /= pl, f.py /= pl, f.pz /= pl;
+    f.qx = uy * f.pz - uz * f.py, f.qy = uz * f.px - ux * f.pz, f.qz = ux * f.py - uy * f.px;
+    f.c[0] = cc[0], f.c[1] = cc[1], f.c[2] = cc[2], f.r = rr, f.ax = ax, f.ay = ay;
+    enum { OUTLINE = 1024, SURFACE = 1000, REFINE = 1024 };
+    const ld two_pi = 2 * 3.14159265358979323846264338327950288L;
+    ld best_phi[4] = {0, 0, 0, 0}, best[4] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < OUTLINE + SURFACE; k++) {
+        ld rho, sigma;
+        ld phi = two_pi * k / OUTLINE;
+        int ok;
+        if (k < OUTLINE) {
+            ok = outline_point(c, v, &f, phi, &rho, &sigma);
+        } else {
+            ld zz = 2 * th_uniform(rng) - 1, ph = 6.283185307179586L * th_uniform(rng);
+            ld sxy = sqrtl(1 - zz * zz), a, bb;
+            ok = ref_tangent(c, v, centre.x + radius * sxy * cosl(ph), centre.y + radius * sxy * sinl(ph),
+                             centre.z + radius * zz, &a, &bb);
+            rho = a * ax + bb * ay, sigma = -a * ay + bb * ax;
+        }
+        if (!ok)
+            continue;
+        double out = (double)fmaxl(fmaxl((ld)b.rho_min - rho, rho - (ld)b.rho_max),
+                                   fmaxl(-(ld)b.tau - sigma, sigma - (ld)b.tau)) / (double)size;
+        if (out > st->outside)
+            st->outside = out;
+        const ld value[4] = {rho, -rho, sigma, -sigma};
+        for (int e = 0; k < OUTLINE && e < 4; e++)
+            if (value[e] > best[e])
+                best[e] = value[e], best_phi[e] = phi;
+    }
+    /* Each extreme refined around its best sample. */
+    for (int e = 0; e < 4; e++)
+        for (int k = -REFINE; k <= REFINE; k++) {
+            ld rho, sigma;
+            if (!outline_point(c, v, &f, best_phi[e] + two_pi / OUTLINE * k / REFINE, &rho, &sigma))
+                continue;
+            const ld value[4] = {rho, -rho, sigma, -sigma};
+            if (value[e] > best[e])
+                best[e] = value[e];
+        }
+    ld hi_rho = best[0], lo_rho = -best[1], hi_sigma = best[2], lo_sigma = -best[3];
+    double slack = (double)fmaxl(fmaxl((ld)b.rho_max - hi_rho, lo_rho - (ld)b.rho_min),
+                                 fmaxl((ld)b.tau - hi_sigma, lo_sigma + (ld)b.tau)) / (double)size;
+    if (slack > st->slack)
+        st->slack = slack;
+}
+
+static void check_bounds(const char *label, const dr_camera *c, th_rng *rng)
+{
+    bound_stats st;
+    memset(&st, 0, sizeof st);
+    ld v[16];
+    ref_view(c, v);
+    /* Spheres in every direction up to 70° off the view axis, R/d from 1e-4
+     * to 0.98, the centre exactly on the axis, and some reaching the eye
+     * plane. */
+    for (int i = 0; i < 200; i++) {
+        ld th = (i == 0 ? 0.0 : 70.0 * th_uniform(rng)) * 3.14159265358979323846L / 180;
+        ld ph = 6.283185307179586L * th_uniform(rng);
+        ld d = c->type == DR_CAMERA_ORTHOGRAPHIC ? 5 : powl(10, -1 + 3 * th_uniform(rng));
+        ld q = i % 5 == 0 ? 0.98L * th_uniform(rng) : powl(10, -4 + 4 * th_uniform(rng)) * 0.98L;
+        if (i % 37 == 0)
+            th = (80.0 + 9.0 * th_uniform(rng)) * 3.14159265358979323846L / 180, q = 0.6; /* reaches the eye plane */
+        ld dir_view[3] = {sinl(th) * cosl(ph), sinl(th) * sinl(ph), -cosl(th)};
+        /* view → world: the rows of the view matrix are the basis */
+        dr_vec3 centre;
+        ld w[3];
+        for (int r = 0; r < 3; r++)
+            w[r] = v[r * 4 + 0] * dir_view[0] + v[r * 4 + 1] * dir_view[1] + v[r * 4 + 2] * dir_view[2];
+        centre.x = (double)(c->position.x + d * w[0]);
+        centre.y = (double)(c->position.y + d * w[1]);
+        centre.z = (double)(c->position.z + d * w[2]);
+        check_bound(c, centre, (double)(q * d), rng, &st);
+    }
+    char name[160];
+    printf("%s: sphere screen bound, %ld spheres (%ld reaching the eye plane: unbounded)\n", label,
+           st.spheres, st.unbounded);
+    snprintf(name, sizeof name, "%s: bound axis vs the centre's direction × h/|C − E|", label);
+    th_measure_le(name, st.axis, 64 * 2.220446049250313e-16);
+    snprintf(name, sizeof name, "%s: projection outside the bound / its size", label);
+    th_measure_le(name, st.outside, 1e-12);
+    /* 1024 outline samples, each extreme refined 1024-fold around its best
+     * one: the bound is the tightest rectangle, to the sampling. */
+    snprintf(name, sizeof name, "%s: bound side past the farthest outline sample / its size", label);
+    th_measure_le(name, st.slack, 1e-9);
+}
+
 int main(void)
 {
     th_rng rng = th_rng_seeded(20240611);
@@ -240,6 +426,9 @@ int main(void)
     dr_camera ortho = {DR_CAMERA_ORTHOGRAPHIC, {2.0, 3.0, 4.0}, {0.0, 0.5, 0.0},
                        {0, 1, 0}, 0.0, 2.5, 0.1, 50.0, 640, 480};
     check_camera("orthographic 640x480", &ortho, &rng);
+    check_bounds("perspective 1280x720", &persp, &rng);
+    check_bounds("perspective tilted 333x517", &tilted, &rng);
+    check_bounds("orthographic 640x480", &ortho, &rng);
 
     /* Pixel centres: the ray through (i + 0.5, j + 0.5) of a 2x2 image hits
      * the quadrant centres; (0.5, 0.5) is top-left (x < 0, y > 0 in view). */

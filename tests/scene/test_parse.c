@@ -30,7 +30,8 @@ static const char full_scene[] =
     "  \"droplets\": [[0, 1, 2, 0.5], [-1, -2, -3, 0.25]],\n"
     "  \"effects\": {\"front_specular\": false, \"env_refraction\": false, \"fresnel\": true},\n"
     "  \"render\": {\"spp\": 16, \"seed\": \"0xffffffffffffffff\", \"layers\": 6, \"lod_dp\": 0.25,\n"
-    "             \"silhouette\": \"hemisphere\", \"hemisphere_pole\": \"view_axis\"}\n"
+    "             \"silhouette\": \"hemisphere\", \"hemisphere_pole\": \"view_axis\",\n"
+    "             \"gl_geometry\": \"impostor\"}\n"
     "}\n";
 
 static int near_eq(double a, double b)
@@ -107,7 +108,8 @@ static void check_round_trip(tu_dir *dir)
     th_check(d->effects == want_effects, "effects 0x%x, want 0x%x", d->effects, want_effects);
     th_check(d->render.spp == 16 && d->render.seed == UINT64_MAX && d->render.layers == 6 &&
                  d->render.lod_dp == 0.25 && d->render.silhouette == DR_SCENE_SILHOUETTE_HEMISPHERE &&
-                 d->render.hemisphere_pole == DR_SCENE_POLE_VIEW_AXIS,
+                 d->render.hemisphere_pole == DR_SCENE_POLE_VIEW_AXIS &&
+                 d->render.gl_geometry == DR_SCENE_GL_IMPOSTOR,
              "render settings differ");
     th_check(strlen(d->hash_hex) == 16, "hash text \"%s\"", d->hash_hex);
 
@@ -139,7 +141,8 @@ static void check_round_trip(tu_dir *dir)
         th_check(md->effects == DR_EFFECT_ALL && md->render.spp == 4 && md->render.seed == 0 &&
                      md->render.layers == 4 && md->render.lod_dp == 0.5 &&
                      md->render.silhouette == DR_SCENE_SILHOUETTE_EXACT &&
-                     md->render.hemisphere_pole == DR_SCENE_POLE_EYE && md->object_count == 0 &&
+                     md->render.hemisphere_pole == DR_SCENE_POLE_EYE &&
+                     md->render.gl_geometry == DR_SCENE_GL_TESSELLATION && md->object_count == 0 &&
                      md->liquid.roughness == 0.1 && md->liquid.specular_weight == 1 &&
                      md->liquid.absorption.r == 0 && md->camera.up.y == 1 &&
                      md->camera.near_plane == 0.01 && md->camera.far_plane == 1000,
@@ -224,6 +227,8 @@ static const bad_case cases[] = {
      DR_ERR_INVALID, "$.light.direction: must be a non-zero", 0},
     {"bad enum", 0, 0, 0, 0, 0, 0, 0, ", \"render\": {\"silhouette\": \"round\"}", DR_ERR_INVALID,
      "$.render.silhouette: must be one of \"exact\", \"hemisphere\" (got \"round\")", 0},
+    {"bad GL geometry", 0, 0, 0, 0, 0, 0, 0, ", \"render\": {\"gl_geometry\": \"spheres\"}", DR_ERR_INVALID,
+     "$.render.gl_geometry: must be one of \"tessellation\", \"impostor\" (got \"spheres\")", 0},
     {"effect not boolean", 0, 0, 0, 0, 0, 0, 0, ", \"effects\": {\"fresnel\": 1}",
      DR_ERR_INVALID, "$.effects.fresnel: must be true or false", 0},
     {"unknown effect", 0, 0, 0, 0, 0, 0, 0, ", \"effects\": {\"caustics\": true}", DR_ERR_INVALID,

@@ -31,15 +31,6 @@ uniform sampler2D u_layer_id;     // PL_CASCADE: the last peel's target PL_ALPHA
 uniform vec4 u_frustum[6];        // planes (n, d), n·p + d ≥ 0 inside, |n| = 1
 uniform int u_footprint_limit;    // PL_CASCADE: larger footprints are kept
 
-float pl_window_depth(vec3 p, out vec2 pixel, out bool in_front)
-{
-    vec4 clip = u_view_proj * vec4(p, 1.0);
-    in_front = clip.w > 0.0;
-    vec3 ndc = clip.xyz / clip.w;
-    pixel = (ndc.xy * 0.5 + 0.5) * u_viewport;
-    return ndc.z * 0.5 + 0.5;
-}
-
 bool pl_in_frustum(vec4 s)
 {
     for (int i = 0; i < 6; i++)

@@ -105,3 +105,55 @@ dr_lod_t dr_droplet_lod(vec4 s)
 #endif
     return dr_lod_compute(s.w, d, u_viewport, u_proj_scale, u_lod_dp, ortho, u_lod_cap);
 }
+
+// The window depth (GL's default depth range) of world point p, its GL
+// window position and whether it lies in front of the eye.
+float pl_window_depth(vec3 p, out vec2 pixel, out bool in_front)
+{
+    vec4 clip = u_view_proj * vec4(p, 1.0);
+    in_front = clip.w > 0.0;
+    vec3 ndc = clip.xyz / clip.w;
+    pixel = (ndc.xy * 0.5 + 0.5) * u_viewport;
+    return ndc.z * 0.5 + 0.5;
+}
+
+// **Sphere screen bound** (docs/model.md §12; C: dr_sphere_screen_bound in
+// src/scene/sphere_bound.c): the smallest rectangle of the camera's tangent
+// plane — (x/z, y/z) of the view coordinates in perspective, (x, y)
+// orthographic — holding the projection of sphere s: ρ along `axis` (the
+// direction of the centre's (x, y)) in [rho_min, rho_max], |σ| ≤ tau across
+// it. bounded = false when the sphere reaches the eye plane (perspective
+// z ≤ R): the projection is unbounded there.
+struct dr_screen_bound_t {
+    bool bounded;
+    vec2 axis;
+    float rho_min, rho_max, tau;
+};
+
+dr_screen_bound_t dr_sphere_screen_bound(vec4 s)
+{
+    dr_screen_bound_t b;
+    vec3 rel = s.xyz - u_eye;
+    float x = dot(rel, u_cam_side), y = dot(rel, u_cam_up), z = dot(rel, u_cam_forward);
+    float h = length(vec2(x, y));
+    b.axis = h > 0.0 ? vec2(x, y) / h : vec2(1.0, 0.0);
+#if PL_CAMERA_ORTHO
+    b.bounded = true;
+    b.rho_min = h - s.w;
+    b.rho_max = h + s.w;
+    b.tau = s.w;
+#else
+    float g = (z - s.w) * (z + s.w);
+    b.bounded = z > s.w && g > 0.0;
+    b.rho_min = 0.0;
+    b.rho_max = 0.0;
+    b.tau = 0.0;
+    if (b.bounded) {
+        float big = h * z + s.w * sqrt(h * h + g);
+        b.rho_max = big / g;
+        b.rho_min = (h - s.w) * (h + s.w) / big;
+        b.tau = s.w / sqrt(g);
+    }
+#endif
+    return b;
+}

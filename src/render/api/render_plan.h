@@ -2,8 +2,8 @@
  *
  * dr_render (src/library/backends.c) fills the zero fields of a dr_render_desc with
  * their defaults and works out, once, what every backend must agree on: the
- * samples per pixel and seed (with the sampler's strata), the silhouette and
- * hemisphere pole, the K layers and how many of them are shaded, the worker
+ * samples per pixel and seed (with the sampler's strata), the GL geometry,
+ * the silhouette and hemisphere pole, the K layers and how many of them are shaded, the worker
  * threads, the camera's ray set-up. A backend renders from the plan and
  * builds its result from it (render_result.h), so the channels and the
  * metadata are the same decision for all of them.
@@ -12,6 +12,7 @@
 #define DROPREF_RENDER_PLAN_H
 
 #include "dropref/dr_camera.h"
+#include "dropref/dr_gl.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_trace.h"
 #include "render_sampler.h"
@@ -21,6 +22,7 @@ enum { RENDER_MAX_THREADS = 256 };
 typedef struct render_plan {
     const dr_scene_data *scene;
     dr_backend backend;
+    dr_gl_geometry gl_geometry; /* GL: what the draw pass rasterises (never _SCENE) */
     render_sampler sampler;    /* spp, seed, strata (docs/model.md §11) */
     dr_silhouette silhouette;  /* mode; pole toward the eye or −view axis (§3) */
     int layers;                /* K */
