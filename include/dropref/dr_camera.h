@@ -91,11 +91,12 @@ dr_vec3 dr_camera_forward(const dr_camera *cam);
 
 /* **Droplet LOD level** (docs/model.md §2, §12): the LOD sector formula
  * (dr_lod_compute) for droplet d seen by cam — R its radius, d the distance
- * from the eye to its centre (1 for an orthographic camera), sx, sy the
- * projection's diagonal, the image's width and height — with the allowed
- * error dp pixels and the level cap (0: none). What the GL path's
- * tessellation control shader emits for the droplet (GLSL: dr_droplet_lod).
- * Fails like dr_lod_compute, and when the eye is at the droplet's centre. */
+ * from the eye to its outline, the tangent length sqrt(|E − C|² − R²) (1 for
+ * an orthographic camera), sx, sy the projection's diagonal, the image's
+ * width and height — with the allowed error dp pixels and the level cap (0:
+ * none). What the GL path's tessellation control shader emits for the
+ * droplet (GLSL: dr_droplet_lod). Fails like dr_lod_compute, and when the
+ * eye is inside or on the droplet (it has no outline then). */
 dr_status dr_droplet_lod(const dr_camera *cam, const dr_droplet *d, double dp, int cap,
                          dr_lod *out, dr_error *err);
 

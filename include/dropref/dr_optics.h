@@ -78,6 +78,15 @@ int dr_lod_bound_keeping_level(double alpha);
  * (z along the pole, toward the viewer); |offset| = R, z ≥ 0. */
 dr_vec3 dr_hemisphere_offset(double u, double v, double radius);
 
+/* **Visible cap parametrisation** (model.md §3): (u, v) ∈ [0,1]² → offset
+ * from the centre, in the hemisphere frame, of the point where the ray from
+ * an eye on the pole axis at distance R/q through the hemisphere
+ * parametrisation's disk point (scaled to the outline's angular radius
+ * asin q) meets the sphere. q = R/d in [0, 1): 0 is the hemisphere
+ * (dr_hemisphere_offset, bit for bit); the outer ring lies on the tangent
+ * circle z = R q, and the eye sees the quad's grid undistorted. */
+dr_vec3 dr_cap_offset(double u, double v, double radius, double q);
+
 /* The inverse: an offset with z ≥ 0 on the sphere of the given radius →
  * (u, v). At the pole returns (0.5, 0.5). */
 void dr_hemisphere_uv(dr_vec3 offset, double radius, double *u, double *v);

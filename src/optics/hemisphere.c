@@ -1,5 +1,7 @@
 /* hemisphere.c — model.md §3: the hemisphere parametrisation of a
- * tessellated quad, its inverse, and the hemisphere frame. */
+ * tessellated quad, its inverse, the visible cap parametrisation (the same
+ * quad mapped onto the part of the sphere an eye at a finite distance
+ * sees), and the hemisphere frame. */
 #include <math.h>
 
 #include "dropref/dr_optics.h"
@@ -16,6 +18,24 @@ dr_vec3 dr_hemisphere_offset(double u, double v, double radius)
     double k = radius * r / len;
     /* z = R sqrt(1 − r²), written (1 − r)(1 + r) to keep the rim accurate. */
     return v3(k * up, k * vp, radius * sqrt_one_minus_sq(r));
+}
+
+dr_vec3 dr_cap_offset(double u, double v, double radius, double q)
+{
+    double up = 2.0 * u - 1.0, vp = 2.0 * v - 1.0;
+    double au = fabs(up), av = fabs(vp);
+    double r = au > av ? au : av;
+    double len = hypot(up, vp);
+    if (len == 0.0)
+        return v3(0.0, 0.0, radius); /* the pole */
+    /* w = cos of the hemisphere's polar angle at r; the eye's ray through
+     * the disk point r·tan(asin q) meets the sphere where the polar angle θ
+     * has cos θ = (q + w)/(1 + q w), sin θ = r sqrt(1 − q²)/(1 + q w). At
+     * q = 0 these are the hemisphere's own values, bit for bit. */
+    double w = sqrt_one_minus_sq(r);
+    double den = 1.0 + q * w;
+    double k = radius * r * sqrt_one_minus_sq(q) / (den * len);
+    return v3(k * up, k * vp, radius * (q + w) / den);
 }
 
 void dr_hemisphere_uv(dr_vec3 offset, double radius, double *u, double *v)

@@ -460,7 +460,7 @@ static void test_lod(void)
 /* ---- droplet-lod -------------------------------------------------------- */
 
 /* `droplet-lod` takes the LOD inputs from a scene: the radius, the distance
- * from the eye (1 orthographic), the image size and the projection's
+ * from the eye to the outline (1 orthographic), the image size and the projection's
  * diagonal. The test derives those from the camera by the GL manual's
  * formulas (gluPerspective: P[1][1] = cot(fovy / 2), P[0][0] = P[1][1] /
  * aspect; glOrtho: 2 / (top − bottom), 2 / (right − left)) and holds the
@@ -497,7 +497,9 @@ static void droplet_lod_case(const char *camera_json, int ortho, double fov_y, d
     d.radius = drop[3];
     d.ortho = ortho;
     double dx = drop[0] - eye.x, dy = drop[1] - eye.y, dz = drop[2] - eye.z;
-    d.distance = ortho ? 1.0 : sqrt(dx * dx + dy * dy + dz * dz);
+    /* The eye's distance to the outline: the tangent length (Pythagoras on
+     * the tangent from the eye, docs/model.md §2). */
+    d.distance = ortho ? 1.0 : sqrt(dx * dx + dy * dy + dz * dz - drop[3] * drop[3]);
     d.width = (int)w;
     d.height = (int)h;
     if (ortho) {

@@ -1,6 +1,6 @@
 # Tests of the GL path. Each needs an OpenGL context: without one (no EGL
 # display, no GL 4.x) it exits 77 and meson reports SKIP.
-foreach name : ['optics', 'images', 'culling', 'environment']
+foreach name : ['optics', 'images', 'culling', 'environment', 'outline']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
     include_directories : [inc, test_inc],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],

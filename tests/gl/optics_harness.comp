@@ -58,12 +58,13 @@ void main()
         put(i, 0, dr_diffuse_lobe(arg3(i, 0), arg3(i, 3)));
         put(i, 1, dr_specular_lobe(arg3(i, 0), arg3(i, 3), arg3(i, 6), arg(i, 9)));
         put3(i, 2, dr_beer(arg3(i, 10), arg(i, 13)));
-    } else if (u_function == 7) { // (u, v, radius, pole) → hemisphere
+    } else if (u_function == 7) { // (u, v, radius, pole, q) → hemisphere, visible cap
         vec3 o = dr_hemisphere_offset(vec2(arg(i, 0), arg(i, 1)), arg(i, 2));
         vec3 tx, ty;
         dr_hemisphere_frame(arg3(i, 3), tx, ty);
         vec2 uv = dr_hemisphere_uv(o, arg(i, 2));
         put3(i, 0, o); put3(i, 3, tx); put3(i, 6, ty); put(i, 9, uv.x); put(i, 10, uv.y);
+        put3(i, 11, dr_cap_offset(vec2(arg(i, 0), arg(i, 1)), arg(i, 2), arg(i, 6)));
     } else if (u_function == 8) { // (R, d, w, h, sx, sy, dp, ortho, cap) → LOD
         dr_lod_t lod = dr_lod_compute(arg(i, 0), arg(i, 1), vec2(arg(i, 2), arg(i, 3)),
                                       vec2(arg(i, 4), arg(i, 5)), arg(i, 6), arg(i, 7) != 0.0,

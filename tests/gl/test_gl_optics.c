@@ -543,7 +543,7 @@ static void test_shading(GLuint program)
 
 static void test_hemisphere(GLuint program)
 {
-    printf("hemisphere parametrisation, inverse and frame\n");
+    printf("hemisphere parametrisation, inverse and frame; visible cap parametrisation\n");
     th_rng rng = th_rng_seeded(41);
     batch b = {0};
     for (int i = 0; i <= 100; i++)
@@ -558,6 +558,8 @@ static void test_hemisphere(GLuint program)
                 pole = unit(j < 2 ? 0.0 : 1.0, 0.0, pz[j]);
             }
             put_vec(r + 3, pole);
+            /* q = R/d of the visible cap: 0 (the hemisphere) and 1e-6 … 0.98 */
+            r[6] = (i + j) % 7 == 0 ? 0.0f : fl(0.98 * pow(th_uniform(&rng), 3.0) + 1e-6);
         }
     if (!run_batch(program, FN_HEMISPHERE, &b)) {
         th_check(0, "hemisphere harness run failed");
@@ -566,6 +568,7 @@ static void test_hemisphere(GLuint program)
     STAT(off, "hemisphere offset / radius");
     STAT(fr, "hemisphere frame tx, ty");
     STAT(uv, "hemisphere uv (inverse)");
+    STAT(cap, "visible cap offset / radius");
     for (int i = 0; i < b.count; i++) {
         const float *in = rec_in(&b, i), *out = rec_out(&b, i);
         double radius = in[2];
@@ -574,6 +577,11 @@ static void test_hemisphere(GLuint program)
                            fl(dbl(out[2]) / radius)};
         dr_vec3 o_unit = {o.x / radius, o.y / radius, o.z / radius};
         check_vec(&off, scaled, o_unit, "hemisphere", i);
+        dr_vec3 c = dr_cap_offset(in[0], in[1], radius, in[6]);
+        float cap_scaled[3] = {fl(dbl(out[11]) / radius), fl(dbl(out[12]) / radius),
+                               fl(dbl(out[13]) / radius)};
+        dr_vec3 c_unit = {c.x / radius, c.y / radius, c.z / radius};
+        check_vec(&cap, cap_scaled, c_unit, "visible cap", i);
         dr_hemisphere_frame(vec_of(in + 3), &tx, &ty);
         check_vec(&fr, out + 3, tx, "frame tx", i);
         check_vec(&fr, out + 6, ty, "frame ty", i);
@@ -583,6 +591,9 @@ static void test_hemisphere(GLuint program)
         stat_check(&uv, out[10], v, 0, "u=%.9g v=%.9g", dbl(in[0]), dbl(in[1]));
     }
     stat_report(&off, 1e-6, 0.0);
+    /* the hemisphere's bound: (q + w)/(1 + q w) and sqrt((1 − q)(1 + q)) add
+     * a few float ulps to its */
+    stat_report(&cap, 1e-6, 0.0);
     stat_report(&fr, 1e-6, 0.0);
     stat_report(&uv, 1e-5, 0.0);
     batch_free(&b);

@@ -312,13 +312,22 @@ static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *l
         return;
     dr_camera fc = float_camera(cam);
     STAT(al, "droplet LOD alpha");
-    long discrete = 0, band = 0;
+    long discrete = 0, band = 0, eye_inside = 0;
+    int ortho = cam->type == DR_CAMERA_ORTHOGRAPHIC;
     for (int i = 0; i < b.count; i++) {
         const float *in = rec_in(&b, i), *out = rec_out(&b, i);
         dr_droplet d = {vec_of(in), in[3]};
         dr_lod lod;
-        if (!th_check(dr_droplet_lod(&fc, &d, dp, cap, &lod, NULL) == DR_OK,
-                      "dr_droplet_lod rejected record %d", i))
+        dr_vec3 e = {d.center.x - fc.position.x, d.center.y - fc.position.y, d.center.z - fc.position.z};
+        int inside = !ortho && sqrt(e.x * e.x + e.y * e.y + e.z * e.z) <= d.radius;
+        dr_status st = dr_droplet_lod(&fc, &d, dp, cap, &lod, NULL);
+        if (inside) {
+            /* No outline: C refuses, the culling pass drops the droplet. */
+            th_check(st == DR_ERR_INVALID, "dr_droplet_lod accepted record %d (eye inside)", i);
+            eye_inside++;
+            continue;
+        }
+        if (!th_check(st == DR_OK, "dr_droplet_lod rejected record %d", i))
             continue;
         stat_check(&al, out[0], lod.alpha, 0, "record %d (R %.3g)", i, d.radius);
         int same = (out[1] != 0.0f) == (lod.below_tolerance != 0) && (int)out[2] == lod.sectors &&
@@ -334,8 +343,8 @@ static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *l
         }
     }
     printf("droplet LOD level (%s), %d droplets, dp %.2g, cap %d: %ld differ at a level "
-           "boundary\n",
-           label, b.count, dp, cap, band);
+           "boundary, %ld hold the eye (no outline)\n",
+           label, b.count, dp, cap, band, eye_inside);
     /* The distance and the projection scale are float: a few ulps relative,
      * through the 4 asin(sqrt(q/2)) form. */
     stat_report(&al, 0.0, 1e-5);

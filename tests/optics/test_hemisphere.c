@@ -1,6 +1,8 @@
 /* test_hemisphere.c — the hemisphere parametrisation (method §4) against
- * its definition evaluated in __float128, and the hemisphere frame against
- * the definition of a right-handed orthonormal basis.
+ * its definition evaluated in __float128, the visible cap parametrisation
+ * against a direct trace (the eye's ray through the quad's disk point, met
+ * with the sphere in __float128), and the hemisphere frame against the
+ * definition of a right-handed orthonormal basis.
  *
  * Reference map: u' = 2u − 1, v' = 2v − 1, r = max(|u'|, |v'|),
  * (x, y) = R r (u', v') / |(u', v')|, z = R sqrt(1 − r²).
@@ -160,8 +162,112 @@ static dr_vec3 unit(double x, double y, double z)
     return p;
 }
 
+/* ---- the visible cap ----------------------------------------------------- */
+
+/* The reference of dr_cap_offset by its definition, not its closed form:
+ * the eye sits on the pole axis at distance D = R/q; the disk point of
+ * (u, v) is r (u', v')/|(u', v')| scaled to the outline's angular radius
+ * asin q; the ray from the eye toward it meets the sphere at its front hit
+ * (the discriminant in the form R² − |E − (E·d) d|², in __float128). */
+static qv3 ref_cap(double u, double v, double R, double q)
+{
+    quad up = 2 * (quad)u - 1, vp = 2 * (quad)v - 1;
+    quad au = fabsq(up), av = fabsq(vp);
+    quad r = au > av ? au : av;
+    quad len = sqrtq(up * up + vp * vp);
+    quad qq = q, D = (quad)R / qq;
+    quad tan_beta = qq / sqrtq(1 - qq * qq);
+    quad ex = len == 0 ? 0 : r * tan_beta * up / len, ey = len == 0 ? 0 : r * tan_beta * vp / len;
+    quad dl = sqrtq(ex * ex + ey * ey + 1);
+    quad dx = ex / dl, dy = ey / dl, dz = -1 / dl;
+    quad b = D * dz; /* E·d with E = (0, 0, D) */
+    quad px = -b * dx, py = -b * dy, pz = D - b * dz; /* E − (E·d) d */
+    quad disc = (quad)R * R - (px * px + py * py + pz * pz);
+    if (disc < 0)
+        disc = 0;
+    quad t = -b - sqrtq(disc);
+    qv3 p = {t * dx, t * dy, D + t * dz};
+    return p;
+}
+
+typedef struct cap_stats {
+    double sphere, ref_ratio, below_rim, rim_z, hemi_bits;
+} cap_stats;
+
+static void check_cap(double u, double v, double R, double q, cap_stats *s)
+{
+    dr_vec3 p = dr_cap_offset(u, v, R, q);
+    double e_sph = fabs((double)(qlen3(p) - (quad)R)) / R;
+    UPD(s->sphere, e_sph);
+    /* Only what the eye sees: (P − C)·(E − C) ≥ R², i.e. z ≥ R q. */
+    UPD(s->below_rim, (R * q - p.z) / R);
+    if (q == 0) {
+        dr_vec3 h = dr_hemisphere_offset(u, v, R);
+        UPD(s->hemi_bits, (h.x != p.x || h.y != p.y || h.z != p.z) ? 1.0 : 0.0);
+        return;
+    }
+    qv3 ref = ref_cap(u, v, R, q);
+    /* Error budget: r and w = sqrt((1 − r)(1 + r)) carry the hemisphere's
+     * error (δ/(w + √δ) for w, δ = 2 eps); z moves by at most that
+     * (dz/dw = (1 − q²)/(1 + qw)² ≤ 1), the lateral part by q times it;
+     * plus a few roundings of the quotients. */
+    double up = 2 * u - 1, vp = 2 * v - 1;
+    double r = fabs(up) > fabs(vp) ? fabs(up) : fabs(vp);
+    double w = sqrt((1 - r) * (1 + r));
+    double delta = 2 * eps, werr = 2 * delta / (w + sqrt(delta));
+    double bxy = R * (8 * eps + q * werr), bz = R * (6 * eps + werr);
+    double ex = fabs((double)((quad)p.x - ref.x)), ey = fabs((double)((quad)p.y - ref.y));
+    double ez = fabs((double)((quad)p.z - ref.z));
+    double ratio = fmax(fmax(ex, ey) / bxy, ez / bz);
+    UPD(s->ref_ratio, ratio);
+    if (ratio > 1 && printed++ < 10)
+        th_check(0, "cap u=%.17g v=%.17g R=%g q=%g: (%.17g %.17g %.17g) vs trace (%.17g %.17g %.17g)", u,
+                 v, R, q, p.x, p.y, p.z, (double)ref.x, (double)ref.y, (double)ref.z);
+}
+
+static void test_cap(void)
+{
+    static const double qs[] = {0.0, 1e-8, 1e-3, 0.05, 0.2, 0.5, 0.9, 0.999};
+    for (size_t k = 0; k < sizeof qs / sizeof qs[0]; k++) {
+        cap_stats s = {0};
+        double q = qs[k];
+        for (size_t m = 0; m < sizeof radii / sizeof radii[0]; m++) {
+            double R = radii[m];
+            for (int i = 0; i <= 128; i++)
+                for (int j = 0; j <= 128; j++)
+                    check_cap(i / 128.0, j / 128.0, R, q, &s);
+            for (int i = 0; i <= 37; i++)
+                for (int j = 0; j <= 37; j++)
+                    check_cap(i / 37.0, j / 37.0, R, q, &s);
+            /* the outer ring lies on the tangent circle z = R q */
+            for (int i = 0; i <= 1024; i++) {
+                double t = i / 1024.0;
+                double pts[4][2] = {{0, t}, {1, t}, {t, 0}, {t, 1}};
+                for (int c = 0; c < 4; c++) {
+                    dr_vec3 p = dr_cap_offset(pts[c][0], pts[c][1], R, q);
+                    UPD(s.rim_z, fabs(p.z - R * q) / R);
+                }
+            }
+        }
+        char name[160];
+        snprintf(name, sizeof name, "cap q=%g: max | |p| - R | / R", q);
+        th_measure_le(name, s.sphere, 6 * eps);
+        snprintf(name, sizeof name, "cap q=%g: max depth below the tangent circle / R", q);
+        th_measure_le(name, s.below_rim, 4 * eps);
+        snprintf(name, sizeof name, "cap q=%g: outer ring max |z - R q| / R", q);
+        th_measure_le(name, s.rim_z, 4 * eps);
+        if (q == 0) {
+            th_measure_le("cap q=0: points differing from the hemisphere's (bits)", s.hemi_bits, 0.0);
+        } else {
+            snprintf(name, sizeof name, "cap q=%g: max err / bound vs the eye's ray traced in quad", q);
+            th_measure_le(name, s.ref_ratio, 1.0);
+        }
+    }
+}
+
 int main(void)
 {
+    test_cap();
     stats s = {0};
     const int G = 256; /* power of two: u = i/G and u' = 2u − 1 are exact */
     for (size_t k = 0; k < sizeof radii / sizeof radii[0]; k++) {

@@ -169,6 +169,23 @@ vec3 dr_hemisphere_offset(vec2 uv, float radius)
     return vec3(k * up, k * vp, radius * dr_sqrt_one_minus_sq(r));
 }
 
+// **Visible cap parametrisation** (model.md §3; C: dr_cap_offset): the
+// point where the ray from an eye on the pole axis at distance radius/q
+// through the disk point of (u, v) meets the sphere; q = 0 is
+// dr_hemisphere_offset, the outer ring lies on the tangent circle z = R q.
+vec3 dr_cap_offset(vec2 uv, float radius, float q)
+{
+    float up = 2.0 * uv.x - 1.0, vp = 2.0 * uv.y - 1.0;
+    float r = max(abs(up), abs(vp));
+    float len = length(vec2(up, vp));
+    if (len == 0.0)
+        return vec3(0.0, 0.0, radius); // the pole
+    float w = dr_sqrt_one_minus_sq(r);
+    float den = 1.0 + q * w;
+    float k = radius * r * dr_sqrt_one_minus_sq(q) / (den * len);
+    return vec3(k * up, k * vp, radius * (q + w) / den);
+}
+
 // The inverse of dr_hemisphere_offset; (0.5, 0.5) at the pole.
 vec2 dr_hemisphere_uv(vec3 offset, float radius)
 {

@@ -91,16 +91,18 @@ uniform float u_lod_dp;   // Δp
 uniform int u_lod_cap;    // GL_MAX_TESS_GEN_LEVEL
 
 // **Droplet LOD level** (docs/model.md §2, §12; C: dr_droplet_lod in
-// src/scene/camera.c): the LOD of sphere s (centre, radius) seen by this
-// pass's camera — d the eye–centre distance (1 orthographic), the
-// projection's scale — with Δp and the cap.
+// src/scene/droplet_lod.c): the LOD of sphere s (centre, radius) seen by
+// this pass's camera — d the eye's distance to the outline, the tangent
+// length sqrt(|E − C|² − R²) (1 orthographic), the projection's scale —
+// with Δp and the cap.
 dr_lod_t dr_droplet_lod(vec4 s)
 {
 #if PL_CAMERA_ORTHO
     float d = 1.0;
     bool ortho = true;
 #else
-    float d = length(s.xyz - u_eye);
+    float centre = length(s.xyz - u_eye);
+    float d = sqrt(max((centre - s.w) * (centre + s.w), 0.0));
     bool ortho = false;
 #endif
     return dr_lod_compute(s.w, d, u_viewport, u_proj_scale, u_lod_dp, ortho, u_lod_cap);
