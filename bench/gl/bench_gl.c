@@ -1,35 +1,57 @@
-/* bench_gl.c — frame time of the GL path by pass, against a naive baseline.
+/* bench_gl.c — the GL path's geometries side by side: the paper's
+ * tessellated cap, the ray-cast impostor and a naive instanced sphere, at
+ * equal silhouette error, by pass.
  *
  * How to run (built with the project, never by `meson test`):
  *
  *     ninja -C build bench/gl/bench_gl
- *     ./build/bench/gl/bench_gl [--max-n N] [--million]
+ *     ./build/bench/gl/bench_gl [--quick] [--max-n N] [--repeat R] [--no-accuracy]
  *
- * For N = 10^3, 10^4, 10^5 (up to --max-n, default 10^5; --million adds
- * 10^6 — slow on llvmpipe) droplets of a splash-like cloud over a ground
- * plane at 1280×720, one shaded layer (env_refraction on), Δp = 0.5, it
- * renders three ways and prints a markdown table of per-pass milliseconds:
+ * For N = 10^3, 10^4, 10^5, 10^6 droplets (up to --max-n, default 10^6;
+ * --quick: 10^3 and 10^4) of a splash-like cloud over a ground plane at
+ * 1280×720, one shaded layer (env_refraction on), Δp = 0.5, every droplet
+ * goes through the same culling pass and is drawn three ways, shaded by
+ * the same fragment shader:
  *
- *  - "tess + cull": the method (culling pass, tessellated hemispheres);
- *  - "tess": the same without the culling pass;
- *  - "naive": every droplet as an instanced full UV sphere, no LOD, no
- *    culling, with as many segments around as the LOD formula asks for the
- *    largest projected droplet (the same silhouette error for that droplet,
- *    smaller for the others), shaded by the same fragment shader.
+ *  - "tessellation": the method (docs/model.md §2, §3): the visible cap at
+ *    the bound-keeping LOD level, outline within Δp;
+ *  - "impostor": one quad per droplet bounding its projection, the
+ *    fragment shader meets the ray with the sphere (§12): the outline is
+ *    the sphere's, up to float rounding;
+ *  - "naive sphere": every droplet as an instanced full UV sphere with as
+ *    many segments around as the LOD formula asks for the largest
+ *    projected droplet (within Δp for that one, smaller for the others).
+ *
+ * It prints one markdown table: the pixels a droplet covers (each is shaded
+ * once: on a software renderer that is most of the draw), per-pass
+ * milliseconds of a warm frame, the
+ * best of R runs (--repeat, default 3; the three geometries take turns, so
+ * a load that drifts during the run weighs on all of them), then the draw
+ * and frame times as ratios (the tessellation's time over this geometry's:
+ * above 1 is faster than the method). For the smallest N
+ * (unless --no-accuracy) it also measures each geometry's outline against
+ * the oracle (dr_render, exact silhouette, spp 1) on the same droplets
+ * without the ground and with culling off: the largest distance from a
+ * pixel centre covered by one image only to the exact projected outline
+ * (gl_compare.h), the "equal silhouette error" the comparison rests on.
  *
  * One warm-up pass precedes each timed pass (llvmpipe compiles shaders on
- * first use). Context creation, shader builds and uploads are reported as
- * setup, not frame time. The same binary runs on a GPU machine (the GL
- * context falls back to an EGL device there).
+ * first use); context creation, shader builds and uploads are setup, not
+ * frame time. The same binary runs on a GPU machine (the GL context falls
+ * back to an EGL device there); the renderer is named in the output, and
+ * a software renderer (llvmpipe) is called out as such. Progress goes to
+ * stderr on a terminal.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "dropref/dr_gl.h"
 #include "dropref/dr_optics.h"
 #include "dropref/dr_scene.h"
+#include "gl_compare.h"
 #include "pipeline_internal.h"
 
 static const char naive_vertex_stage[] =
@@ -117,7 +139,18 @@ static void naive_draw(void *user, GLuint droplets, GLsizei count)
     glBindVertexArray(0);
 }
 
-static char *scene_json(size_t n)
+/* The GL objects of the mesh belong to one render's context: forget them
+ * before the next render. */
+static void naive_mesh_reset(naive_mesh *m)
+{
+    m->vao = m->vbo = 0;
+    m->bound_droplets = 0;
+}
+
+/* The bench scene: a cloud 3 × 1.5 × 3 with the radius shrinking as N grows
+ * (constant filled volume, about 2 %), some below the ground (culled);
+ * ground = 0: the same droplets over the sky alone (the accuracy runs). */
+static char *scene_json(size_t n, int ground)
 {
     size_t cap = 1024 + n * 64;
     char *s = malloc(cap);
@@ -133,11 +166,11 @@ static char *scene_json(size_t n)
         " \"light\": {\"direction\": [-0.3, -0.8, -0.5], \"intensity\": [2.5, 2.4, 2.2]},"
         " \"environment\": {\"type\": \"sky\", \"zenith\": [0.15, 0.3, 0.8], \"horizon\": [0.8, 0.85, 0.9],"
         "  \"ground\": [0.25, 0.22, 0.2]},"
-        " \"objects\": [{\"type\": \"ground\", \"height\": 0, \"extent\": 20, \"albedo\": [0.35, 0.33, 0.3]}],"
+        "%s"
         " \"render\": {\"spp\": 1, \"layers\": 1, \"lod_dp\": 0.5},"
-        " \"droplets\": [");
-    /* A cloud 3 × 1.5 × 3 with the radius shrinking as N grows (constant
-     * filled volume, about 2%), some below the ground (culled). */
+        " \"droplets\": [",
+        ground ? " \"objects\": [{\"type\": \"ground\", \"height\": 0, \"extent\": 20, \"albedo\": [0.35, 0.33, 0.3]}],"
+               : "");
     double r0 = 0.6 * pow((double)n, -1.0 / 3.0) * 0.5;
     unsigned long long x = 12345;
     for (size_t i = 0; i < n; i++) {
@@ -151,6 +184,17 @@ static char *scene_json(size_t n)
     }
     snprintf(s + len, cap - len, "]}");
     return s;
+}
+
+static dr_scene *load_scene(size_t n, int ground)
+{
+    char *json = scene_json(n, ground);
+    dr_scene *scene = NULL;
+    dr_error err = {0};
+    if (!json || dr_scene_from_string(json, "bench scene", NULL, NULL, &scene, &err) != DR_OK)
+        fprintf(stderr, "bench_gl: %s\n", json ? err.message : "no memory for the scene");
+    free(json);
+    return scene;
 }
 
 /* Segments around for the naive sphere: the LOD formula's N for the
@@ -167,16 +211,22 @@ static int naive_segments(const dr_scene_data *s)
     return worst;
 }
 
+enum { TESSELLATION, IMPOSTOR, NAIVE, VARIANTS };
+static const char *const variant_names[VARIANTS] = {"tessellation", "impostor", "naive sphere"};
+
 typedef struct run {
     dr_gl_stats st;
+    dr_render_result *image; /* kept when asked for */
+    size_t covered;          /* pixels with a droplet fragment (what is shaded) */
     int ok;
 } run;
 
-static run render(const dr_scene *scene, int no_cull, const pl_geometry_hook *hook)
+static run render(const dr_scene *scene, int variant, naive_mesh *mesh, int no_cull, int keep_image)
 {
     run r;
     memset(&r, 0, sizeof r);
     dr_gl_options gl = {0};
+    gl.geometry = variant == IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
     gl.no_cull = no_cull;
     gl.no_cascade = 1;
     gl.stats = &r.st;
@@ -185,16 +235,23 @@ static run render(const dr_scene *scene, int no_cull, const pl_geometry_hook *ho
     d.backend = DR_BACKEND_GL;
     d.spp = 1;
     d.gl = &gl;
-    pl_render_options opt = {hook, 1};
+    pl_geometry_hook hook = {naive_vertex_stage, naive_draw, mesh};
+    naive_mesh_reset(mesh);
+    pl_render_options opt = {variant == NAIVE ? &hook : NULL, 1};
     dr_error err = {0};
-    dr_render_result *res = NULL;
     render_plan plan;
-    if (render_plan_make(&d, &plan, &err) != DR_OK ||
-        pl_render(&plan, &gl, &opt, &res, &err) != DR_OK) {
-        fprintf(stderr, "bench_gl: %s\n", err.message);
+    if (render_plan_make(&d, &plan, &err) != DR_OK || pl_render(&plan, &gl, &opt, &r.image, &err) != DR_OK) {
+        fprintf(stderr, "bench_gl: %s: %s\n", variant_names[variant], err.message);
         return r;
     }
-    dr_render_result_destroy(res);
+    const float *alpha = dr_render_result_channel(r.image, "A");
+    size_t pixels = (size_t)dr_render_result_width(r.image) * (size_t)dr_render_result_height(r.image);
+    for (size_t p = 0; alpha && p < pixels; p++)
+        r.covered += alpha[p] > 0.0f;
+    if (!keep_image) {
+        dr_render_result_destroy(r.image);
+        r.image = NULL;
+    }
     r.ok = 1;
     return r;
 }
@@ -204,65 +261,198 @@ static double frame_ms(const dr_gl_stats *s)
     return s->opaque_ms + s->cull_ms + s->cascade_ms + s->draw_total_ms + s->readback_ms + s->composite_ms;
 }
 
+/* How far the image's droplet outline strays from the exact one: the
+ * largest distance from a pixel centre covered by one image only to the
+ * nearest exact outline, and how many such pixels. */
+typedef struct accuracy {
+    double worst_px;
+    long mismatched;
+    int measured;
+} accuracy;
+
+static accuracy outline_error(const dr_scene_data *s, const gc_outlines *o, const dr_render_result *oracle,
+                              const dr_render_result *gl)
+{
+    accuracy a = {0.0, 0, 1};
+    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
+    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    int w = (int)s->camera.width, h = (int)s->camera.height;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            size_t p = (size_t)j * (size_t)w + (size_t)i;
+            if (gc_covered(ao, io, p) == gc_covered(ag, ig, p))
+                continue;
+            a.mismatched++;
+            size_t which;
+            double d = gc_outline_distance(o, i + 0.5, j + 0.5, &which);
+            if (d > a.worst_px)
+                a.worst_px = d;
+        }
+    return a;
+}
+
+/* The accuracy runs at N droplets without the ground, culling off. */
+static int measure_accuracy(size_t n, accuracy out[VARIANTS])
+{
+    dr_scene *scene = load_scene(n, 0);
+    if (!scene)
+        return 0;
+    const dr_scene_data *s = dr_scene_get(scene);
+    dr_render_desc d = {0};
+    d.scene = scene;
+    d.spp = 1;
+    d.silhouette = DR_RENDER_SILHOUETTE_EXACT;
+    dr_render_result *oracle = NULL;
+    dr_error err = {0};
+    if (dr_render(&d, &oracle, &err) != DR_OK) {
+        fprintf(stderr, "bench_gl: oracle: %s\n", err.message);
+        dr_scene_destroy(scene);
+        return 0;
+    }
+    gc_outlines o = gc_outlines_make(s);
+    naive_mesh mesh;
+    int ok = naive_mesh_make(&mesh, naive_segments(s));
+    for (int v = 0; ok && v < VARIANTS; v++) {
+        run r = render(scene, v, &mesh, 1, 1);
+        if (!r.ok) {
+            ok = 0;
+            break;
+        }
+        out[v] = outline_error(s, &o, oracle, r.image);
+        dr_render_result_destroy(r.image);
+    }
+    free(mesh.unit);
+    gc_outlines_free(&o);
+    dr_render_result_destroy(oracle);
+    dr_scene_destroy(scene);
+    return ok;
+}
+
+static void progress(const char *what, size_t n, int round, int rounds)
+{
+    if (isatty(STDERR_FILENO))
+        fprintf(stderr, "\rbench_gl: N = %zu, %-36s run %d of %d", n, what, round + 1, rounds);
+}
+
+/* Keeps the best (smallest) time of each pass over the runs. */
+static void keep_best(dr_gl_stats *best, const dr_gl_stats *s, int first)
+{
+    if (first) {
+        *best = *s;
+        return;
+    }
+    double *b[] = {&best->opaque_ms, &best->cull_ms, &best->cascade_ms, &best->draw_total_ms,
+                   &best->readback_ms, &best->composite_ms};
+    const double *v[] = {&s->opaque_ms, &s->cull_ms, &s->cascade_ms, &s->draw_total_ms,
+                         &s->readback_ms, &s->composite_ms};
+    for (size_t k = 0; k < sizeof b / sizeof b[0]; k++)
+        if (*v[k] < *b[k])
+            *b[k] = *v[k];
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: bench_gl [--quick] [--max-n N] [--repeat R] [--no-accuracy]\n"
+                    "  --quick        N = 10^3 and 10^4 only, 2 runs each\n"
+                    "  --max-n N      the largest N (default 10^6; powers of ten from 10^3)\n"
+                    "  --repeat R     runs per geometry and N, the best kept (default 3)\n"
+                    "  --no-accuracy  skip the outline measurement against the oracle\n");
+    return 2;
+}
+
 int main(int argc, char **argv)
 {
-    size_t max_n = 100000;
-    int million = 0;
+    size_t max_n = 1000000;
+    int accuracy_on = 1, rounds = 3, rounds_given = 0, quick = 0;
     for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--max-n") == 0 && i + 1 < argc)
-            max_n = (size_t)strtoull(argv[++i], NULL, 10);
-        else if (strcmp(argv[i], "--million") == 0)
-            million = 1;
-        else {
-            fprintf(stderr, "usage: bench_gl [--max-n N] [--million]\n");
-            return 2;
+        if (strcmp(argv[i], "--max-n") == 0 && i + 1 < argc) {
+            char *end = NULL;
+            unsigned long long v = strtoull(argv[++i], &end, 10);
+            if (!end || *end || v < 1000)
+                return usage();
+            max_n = (size_t)v;
+        } else if (strcmp(argv[i], "--quick") == 0) {
+            max_n = 10000;
+            quick = 1;
+        } else if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
+            char *end = NULL;
+            long v = strtol(argv[++i], &end, 10);
+            if (!end || *end || v < 1 || v > 100)
+                return usage();
+            rounds = (int)v;
+            rounds_given = 1;
+        } else if (strcmp(argv[i], "--no-accuracy") == 0) {
+            accuracy_on = 0;
+        } else {
+            return usage();
         }
     }
-    if (million && max_n < 1000000)
-        max_n = 1000000;
+    if (quick && !rounds_given)
+        rounds = 2;
+    accuracy acc[VARIANTS];
+    memset(acc, 0, sizeof acc);
+    if (accuracy_on) {
+        progress("outline accuracy against the oracle", 1000, 0, 1);
+        if (!measure_accuracy(1000, acc))
+            return 1;
+    }
     int header = 0;
     for (size_t n = 1000; n <= max_n; n *= 10) {
-        char *json = scene_json(n);
-        dr_scene *scene = NULL;
-        dr_error err = {0};
-        if (!json || dr_scene_from_string(json, "bench scene", NULL, NULL, &scene, &err) != DR_OK) {
-            fprintf(stderr, "bench_gl: %s\n", json ? err.message : "no memory");
-            free(json);
+        progress("loading the scene", n, 0, 1);
+        dr_scene *scene = load_scene(n, 1);
+        if (!scene)
             return 1;
-        }
-        free(json);
         naive_mesh mesh;
         int segments = naive_segments(dr_scene_get(scene));
         if (!naive_mesh_make(&mesh, segments)) {
             fprintf(stderr, "bench_gl: no memory for the sphere mesh\n");
             return 1;
         }
-        pl_geometry_hook hook = {naive_vertex_stage, naive_draw, &mesh};
-        run tc = render(scene, 0, NULL);
-        run t = render(scene, 1, NULL);
-        run nv = render(scene, 1, &hook);
-        if (!tc.ok || !t.ok || !nv.ok)
-            return 1;
+        run runs[VARIANTS];
+        for (int round = 0; round < rounds; round++)
+            for (int v = 0; v < VARIANTS; v++) {
+                progress(variant_names[v], n, round, rounds);
+                run r = render(scene, v, &mesh, 0, 0);
+                if (!r.ok)
+                    return 1;
+                if (round == 0)
+                    runs[v] = r;
+                keep_best(&runs[v].st, &r.st, round == 0);
+            }
+        if (isatty(STDERR_FILENO))
+            fprintf(stderr, "\r%70s\r", "");
         if (!header) {
-            printf("GL: %s, %s; 1280x720, 1 layer, Δp 0.5, ms per frame (warm)\n\n", tc.st.renderer,
-                   tc.st.version);
-            printf("| N | variant | kept | levels | opaque | cull | draw | readback | composite | frame | "
-                   "naive / this |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+            const dr_gl_stats *t = &runs[TESSELLATION].st;
+            int software = strstr(t->renderer, "llvmpipe") || strstr(t->renderer, "softpipe");
+            printf("GL: %s, %s%s\n", t->renderer, t->version,
+                   software ? " — a software renderer: no GPU was available to this run" : "");
+            printf("1280x720, 1 layer, Δp 0.5, culling on, ms of a warm frame (best of %d runs); ratios = "
+                   "tessellation's time / this geometry's\n",
+                   rounds);
+            if (accuracy_on)
+                printf("outline error: N = 1000 without the ground, culling off, against the oracle's exact "
+                       "outline (max px from it over the pixels covered by one image only)\n");
+            printf("\n| N | geometry | kept | per droplet | covered px | cull | draw | frame | draw ratio | "
+                   "frame ratio | outline error |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
             header = 1;
         }
-        const run *all[3] = {&tc, &t, &nv};
-        const char *names[3] = {"tess + cull", "tess", "naive"};
-        for (int k = 0; k < 3; k++) {
-            const dr_gl_stats *s = &all[k]->st;
-            char levels[64];
-            if (k == 2)
-                snprintf(levels, sizeof levels, "UV %d×%d (%d tri)", segments, segments / 2,
+        for (int v = 0; v < VARIANTS; v++) {
+            const dr_gl_stats *s = &runs[v].st;
+            char detail[64], err_text[64] = "";
+            if (v == NAIVE)
+                snprintf(detail, sizeof detail, "UV %d×%d (%d tri)", segments, segments / 2,
                          (int)mesh.vertices / 3);
+            else if (v == IMPOSTOR)
+                snprintf(detail, sizeof detail, "1 quad (2 tri)");
             else
-                snprintf(levels, sizeof levels, "%d..%d", s->level_min, s->level_max);
-            printf("| %zu | %s | %zu | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n", n, names[k],
-                   k == 0 ? s->kept_after_cull : n, levels, s->opaque_ms, s->cull_ms, s->draw_total_ms,
-                   s->readback_ms, s->composite_ms, frame_ms(s), frame_ms(&nv.st) / frame_ms(s));
+                snprintf(detail, sizeof detail, "level %d..%d (%d..%d tri)", s->level_min, s->level_max,
+                         2 * s->level_min * s->level_min, 2 * s->level_max * s->level_max);
+            if (accuracy_on && n == 1000)
+                snprintf(err_text, sizeof err_text, "%.3f px (%ld px differ)", acc[v].worst_px, acc[v].mismatched);
+            const dr_gl_stats *t = &runs[TESSELLATION].st;
+            printf("| %zu | %s | %zu | %s | %zu | %.1f | %.1f | %.1f | %.2f | %.2f | %s |\n", n, variant_names[v],
+                   s->kept_after_cull, detail, runs[v].covered, s->cull_ms, s->draw_total_ms, frame_ms(s),
+                   t->draw_total_ms / s->draw_total_ms, frame_ms(t) / frame_ms(s), err_text);
         }
         fflush(stdout);
         free(mesh.unit);
