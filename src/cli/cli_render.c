@@ -29,8 +29,8 @@ static const cli_option render_options[] = {
                                       "(default: the scene's)"},
     {"--silhouette", CLI_OPTION_VALUE, "exact|hemisphere",
      "droplet outline: the sphere, or the GL path's front\n"
-     "hemisphere (default: the scene's); gl draws hemispheres\n"
-     "only"},
+     "hemisphere (default: the scene's); gl's tessellation\n"
+     "draws hemispheres only"},
     {"--entry-iterations", CLI_OPTION_VALUE, "K|exact",
      "the entry solve of refracted light: exact (default;\n"
      "Newton on the residual to convergence) or K in 1..64\n"
@@ -49,6 +49,11 @@ static const cli_option render_options[] = {
     {"--no-cascade", CLI_OPTION_FLAG, NULL, "gl only: no cascade culling between layers"},
     {"--exact-normal", CLI_OPTION_FLAG, NULL, "gl only: the normal from the view ray and the sphere\n"
                                              "instead of the interpolated hemisphere offset"},
+    {"--geometry", CLI_OPTION_VALUE, "tessellation|impostor",
+     "gl only: what the draw pass rasterises per droplet:\n"
+     "the paper's tessellated cap, or a quad ray-cast\n"
+     "against the sphere (default: the scene's\n"
+     "render.gl_geometry)"},
     {"--droplets", CLI_OPTION_VALUE, "N", "demo only: droplet count (default 200000)"},
     {"--width", CLI_OPTION_VALUE, "W", "demo only: image width (default 1280)"},
     {"--height", CLI_OPTION_VALUE, "H", "demo only: image height (default 720)"},
@@ -71,6 +76,7 @@ void cli_render_print_overview(FILE *out)
     fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
           "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
           "                 [--backend model|gl] [--no-cull] [--no-cascade] [--exact-normal]\n"
+          "                 [--geometry tessellation|impostor]\n"
           "             dropref render --demo -o OUT.exr [...]\n"
           "             dropref render SCENE.json --frames A:B -o OUT.%04d.exr [...]\n"
           "             mpirun -np N dropref render SCENE.json -o OUT.exr [...]\n",
@@ -160,8 +166,11 @@ static void print_gl_summary(const dr_gl_stats *g, unsigned max_layers)
            g->passes, g->layers, max_layers, g->shaded_layers, g->droplets, g->kept_after_cull);
     for (int k = 1; k < g->layers; k++)
         printf(k == 1 ? ", per layer %zu" : " %zu", g->kept_after_cascade[k]);
-    printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
-           g->level_min, g->level_max, g->level_cap, g->bound_broken);
+    if (g->geometry == DR_GL_GEOMETRY_IMPOSTOR)
+        printf("\n  geometry: impostor (one quad per droplet, ray-cast)\n");
+    else
+        printf("\n  tessellation levels %d..%d (cap %d), bound broken at the cap for %zu droplets\n",
+               g->level_min, g->level_max, g->level_cap, g->bound_broken);
     printf("  ms: setup %.1f, opaque %.1f, cull %.1f, cascade %.1f, draw %.1f (", g->setup_ms,
            g->opaque_ms, g->cull_ms, g->cascade_ms, g->draw_total_ms);
     for (int k = 0; k < g->layers; k++)
@@ -336,6 +345,16 @@ static int render_frame(render_run *run, int64_t frame)
     dr_status st = load_scene(run->args, run->scene_path, frame, &scene, &err);
     if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
         return usage_error(err.message); /* the same on every rank */
+    /* The GL path's tessellation draws hemispheres; its impostors (asked for,
+     * or the scene's render.gl_geometry) the exact outline too. */
+    if (st == DR_OK && run->desc.gl && run->desc.silhouette == DR_RENDER_SILHOUETTE_EXACT &&
+        !(run->gl.geometry == DR_GL_GEOMETRY_IMPOSTOR ||
+          (run->gl.geometry == DR_GL_GEOMETRY_SCENE &&
+           dr_scene_get(scene)->render.gl_geometry == DR_SCENE_GL_IMPOSTOR))) {
+        dr_scene_destroy(scene);
+        return usage_error("--silhouette exact applies to --backend model and to --geometry "
+                           "impostor (the GL path's tessellation draws hemispheres)");
+    }
     if (st == DR_OK && frame >= 0 && !dr_scene_get(scene)->frame_dependent)
         st = dr_error_set(&err, DR_ERR_INVALID,
                           "%s: no key of the scene depends on the frame (docs/scene.md \"Frames\"): "
@@ -358,9 +377,10 @@ static int render_frame(render_run *run, int64_t frame)
         st = cli_dist_agree(run->dist, st, &err);
     }
     if (st == DR_OK && root && run->desc.gl) {
-        printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
-               dr_render_result_height(result),
-               run->gl_stats.passes > 1 ? run->gl_stats.passes - 1 : 1);
+        const char *geometry = dr_gl_geometry_name(run->gl_stats.geometry);
+        printf("wrote %s: %dx%d, %u spp, backend gl (%s)\n", out_path,
+               dr_render_result_width(result), dr_render_result_height(result),
+               run->gl_stats.passes > 1 ? run->gl_stats.passes - 1 : 1, geometry ? geometry : "?");
         print_gl_summary(&run->gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
     } else if (st == DR_OK && root) {
         print_summary(result, out_path, cli_dist_wall_seconds(run->dist));
@@ -449,13 +469,16 @@ int cli_render_run(int argc, char **argv)
         return usage_error(err.message);
     int use_gl = backend == DR_BACKEND_GL;
     if (!use_gl && (cli_args_given(&args, "--no-cull") || cli_args_given(&args, "--no-cascade") ||
-                    cli_args_given(&args, "--exact-normal")))
-        return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
+                    cli_args_given(&args, "--exact-normal") || cli_args_given(&args, "--geometry")))
+        return usage_error("--no-cull, --no-cascade, --exact-normal and --geometry apply to "
+                           "--backend gl only");
     if (use_gl && cli_args_given(&args, "--threads"))
         return usage_error("--threads applies to --backend model only");
-    if (use_gl && desc.silhouette == DR_RENDER_SILHOUETTE_EXACT)
-        return usage_error("--silhouette exact applies to --backend model only (the GL path draws "
-                           "tessellated hemispheres)");
+    static const char *const geometries[] = {"tessellation", "impostor"};
+    int geometry = -1;
+    if (cli_args_given(&args, "--geometry") &&
+        cli_args_choice(&args, "--geometry", geometries, 2, 0, &geometry, &err) != DR_OK)
+        return usage_error(err.message);
 
     cli_frames frames;
     if (cli_frames_read(&args, &frames, &err) != DR_OK)
@@ -484,6 +507,9 @@ int cli_render_run(int argc, char **argv)
     run.gl.no_cull = cli_args_given(&args, "--no-cull");
     run.gl.no_cascade = cli_args_given(&args, "--no-cascade");
     run.gl.exact_normal = cli_args_given(&args, "--exact-normal");
+    run.gl.geometry = geometry < 0    ? DR_GL_GEOMETRY_SCENE
+                      : geometry == 1 ? DR_GL_GEOMETRY_IMPOSTOR
+                                      : DR_GL_GEOMETRY_TESSELLATION;
     run.gl.stats = &run.gl_stats;
     if (use_gl)
         run.desc.gl = &run.gl;

@@ -6,15 +6,19 @@
 #include "dropref/dr_gl.h"
 #include "suite_internal.h"
 
-/* The GL rows draw hemispheres, the model rows name their outline; the
- * plain "gl" has the paper's interpolated normals, "gl-exact-normal" the
- * per-fragment sphere normal (docs/model.md §12): what is left of the
- * difference then is the outline and float arithmetic. */
+/* The tessellated GL rows draw hemispheres, the model rows name their
+ * outline; the plain "gl" has the paper's interpolated normals,
+ * "gl-exact-normal" the per-fragment sphere normal (docs/model.md §12):
+ * what is left of the difference then is the outline and float arithmetic;
+ * "gl-impostor" draws ray-cast sphere impostors, the scene's outline with
+ * the exact normal: float arithmetic only. */
 static const suite_backend backends[] = {
-    {"gl", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0},
-    {"gl-exact-normal", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 1},
-    {"model", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0},
-    {"model-exact", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_EXACT, 0},
+    {"gl", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0, DR_GL_GEOMETRY_TESSELLATION},
+    {"gl-exact-normal", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 1,
+     DR_GL_GEOMETRY_TESSELLATION},
+    {"gl-impostor", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_SCENE, 0, DR_GL_GEOMETRY_IMPOSTOR},
+    {"model", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0, DR_GL_GEOMETRY_SCENE},
+    {"model-exact", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_EXACT, 0, DR_GL_GEOMETRY_SCENE},
 };
 enum { BACKEND_COUNT = sizeof backends / sizeof backends[0] };
 
@@ -23,6 +27,7 @@ dr_status suite_backend_render(const suite_backend *b, const dr_scene *scene, ui
 {
     dr_gl_options gl = {0};
     gl.exact_normal = b->gl_exact_normal;
+    gl.geometry = b->gl_geometry;
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.backend = b->backend;

@@ -7,6 +7,7 @@
 
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
+#include "dropref/dr_gl.h"
 #include "dropref/dr_suite.h"
 
 /* ---- backends (suite_backends.c) ----------------------------------------- */
@@ -17,6 +18,7 @@ typedef struct suite_backend {
     dr_backend backend;
     dr_render_silhouette silhouette;
     int gl_exact_normal; /* DR_BACKEND_GL: the per-fragment sphere normal */
+    dr_gl_geometry gl_geometry; /* DR_BACKEND_GL: what the draw pass rasterises */
 } suite_backend;
 
 /* The backend named `name`, or NULL. */

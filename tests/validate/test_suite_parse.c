@@ -149,8 +149,8 @@ static void test_malformed(void)
     refused_case("\"backends\": [3, \"model\"]",
                  "$.cases[0].backends[0]: must be a string (got an integer)");
     refused_case("\"backends\": [\"gl\", \"oracle\"]",
-                 "$.cases[0].backends[1]: must be one of \"gl\", \"gl-exact-normal\", \"model\", "
-                 "\"model-exact\" (got \"oracle\")");
+                 "$.cases[0].backends[1]: must be one of \"gl\", \"gl-exact-normal\", "
+                 "\"gl-impostor\", \"model\", \"model-exact\" (got \"oracle\")");
     refused_case("\"spp\": 0", "$.cases[0].spp: must be in [1, 1048576] (got 0)");
     refused_case("\"spp\": 1048577", "$.cases[0].spp: must be in [1, 1048576] (got 1048577)");
     refused_case("\"spp\": 2.0", "$.cases[0].spp: must be an integer (got a number)");
@@ -294,10 +294,11 @@ static void test_good(void)
         th_check(chdir(cwd) == 0, "chdir back");
     }
 
-    th_check(dr_suite_backend_count() == 4 && strcmp(dr_suite_backend_name(0), "gl") == 0 &&
-                 strcmp(dr_suite_backend_name(3), "model-exact") == 0 &&
-                 dr_suite_backend_name(4) == NULL,
-             "four backends");
+    th_check(dr_suite_backend_count() == 5 && strcmp(dr_suite_backend_name(0), "gl") == 0 &&
+                 strcmp(dr_suite_backend_name(2), "gl-impostor") == 0 &&
+                 strcmp(dr_suite_backend_name(4), "model-exact") == 0 &&
+                 dr_suite_backend_name(5) == NULL,
+             "five backends");
 }
 
 static void test_golden(const char *source_root)
