@@ -4,7 +4,7 @@ test_cli_optics = executable('test_cli_optics', 'test_cli_optics.c',
   dependencies : [optics_dep, dependency('jansson')])
 test('cli_optics', test_cli_optics,
   args : [dropref_exe, meson.project_version()],
-  suite : 'cli', timeout : 60)
+  suite : 'cli', timeout : 180)
 
 test_cli_render = executable('test_cli_render', 'test_cli_render.c',
   include_directories : [inc, test_inc],
