@@ -124,12 +124,18 @@ typedef struct dr_fresnel {
     double r;      /* (rs + rp) / 2 */
     double t;      /* unpolarised transmittance, computed from the
                       transmission amplitudes (so r + t = 1 is a check) */
+    double ts, tp; /* s- and p-polarised transmittances (model.md §13
+                      "Fresnel s/p"), from the amplitudes: t = (ts + tp)/2 */
     double cos_t;  /* cosine of the transmission angle; 0 on TIR */
     int tir;       /* total internal reflection: r = 1, t = 0 */
 } dr_fresnel;
 
 /* cos_i ∈ [0, 1] is the cosine of the incidence angle, n > 0. */
 dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side);
+
+/* **Fresnel s/p** (model.md §13): the same evaluation, named for the
+ * callers that carry the two polarisations separately (rs, rp, ts, tp). */
+dr_fresnel dr_fresnel_sp(double n, double cos_i, dr_side side);
 
 /* ------------------------------------------------------------------------ */
 /* Entry-point solve for refracted directional light — model.md §6       */
@@ -178,6 +184,53 @@ double dr_entry_deviation(double n, double phi);        /* ξ(φ) */
 /* sin β at the turning point of ξ(φ); returns 0 when n ≥ 2 (no turning
  * point) and 1/n when n ≤ 1. */
 double dr_entry_turning_t(double n);
+
+/* ------------------------------------------------------------------------ */
+/* Sun connections through one sphere — model.md §13                       */
+/* ------------------------------------------------------------------------ */
+
+/* DR_CONNECTION_MAX_PATHS (room for the paths of one order to one point)
+ * is a limit of dr_tables.h. */
+
+/* One light path from a directional light through the unit sphere to a
+ * point: in at the entry point, `order` internal reflections, out at the
+ * exit point toward the point. All in the plane of the light direction,
+ * the centre and the point. */
+typedef struct dr_sphere_path {
+    double phi;           /* signed incidence angle at entry, [−π/2, π/2] */
+    double beta;          /* signed refraction angle, sin β = sin φ / n */
+    int order;            /* k, internal reflections */
+    dr_vec3 entry_point;  /* = its outer normal (unit sphere) */
+    dr_vec3 exit_point;   /* = its outer normal */
+    dr_vec3 exit_dir;     /* unit direction of the light leaving the sphere */
+    double distance;      /* from the exit point to the point (unit sphere) */
+    double length;        /* inside, (k + 1) · 2 cos β (unit sphere) */
+    double ws, wp;        /* Fresnel products Ts² Rs^k and Tp² Rp^k */
+    double w;             /* the per-interface unpolarised product T² R^k */
+    double jacobian;      /* **Path density** dω_point / dω_light */
+    double residual;      /* the miss h(φ) at the returned φ */
+} dr_sphere_path;
+
+typedef struct dr_connection_result {
+    int count; /* paths found, sorted by φ */
+    dr_sphere_path paths[DR_CONNECTION_MAX_PATHS];
+} dr_connection_result;
+
+/* **Sphere path map** (model.md §13): for the signed incidence angle φ of a
+ * ray of direction `light` (unit, propagation) at the unit sphere, the
+ * polar angle θe of its exit point and α of its exit direction after k
+ * internal reflections, in the plane frame (e1 = light, e2 ⊥ light):
+ *   θe = π − φ − (k + 1)(π − 2β),   α = −(2(φ − β) + k(π − 2β)). */
+void dr_sphere_path_map(double n, int order, double phi, double *theta_exit,
+                        double *alpha_exit);
+
+/* **External connection** (model.md §13): every path of `order` internal
+ * reflections that carries light of unit propagation direction `light`
+ * through the unit sphere (index n ≥ 1, centre at the origin) to the point
+ * `point` (|point| > 1, sphere units). A point on the axis through the
+ * centre along `light` (a focus, where the density is infinite) gets none. */
+dr_connection_result dr_connect_external(double n, dr_vec3 light, dr_vec3 point,
+                                         int order);
 
 /* ------------------------------------------------------------------------ */
 /* Shading — model.md §7                                     */

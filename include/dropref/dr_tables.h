@@ -54,7 +54,9 @@
     X(ENTRY_MAX_PATHS, 4)                                                                      \
     X(ENTRY_EXACT, -1)                                                                         \
     X(GL_ID_EXACT_LIMIT, 16777216)                                                             \
-    X(GL_FOOTPRINT_LIMIT, 65536)
+    X(GL_FOOTPRINT_LIMIT, 65536)                                                               \
+    X(CONNECTION_MAX_PATHS, 8)                                                                 \
+    X(PHYSICAL_MAX_ORDERS, 8)
 /* MAX_LAYERS          depth-peeling layers K a scene may ask for (model)
  * GL_MAX_LAYERS       layers the GL path peels at most
  * ENTRY_MAX_PATHS     room for the refracted light paths of one point (the
@@ -65,7 +67,11 @@
  *                     exactly (2^24)
  * GL_FOOTPRINT_LIMIT  projected bounding boxes (pixels) up to which cascade
  *                     culling tests a droplet's footprint; larger ones are
- *                     kept untested (docs/model.md §12) */
+ *                     kept untested (docs/model.md §12)
+ * CONNECTION_MAX_PATHS room for the paths of one order from a directional
+ *                     light through one sphere to one point (model.md §13)
+ * PHYSICAL_MAX_ORDERS the most internal-reflection orders an exact sun
+ *                     connection solves (model.md §13) */
 
 enum {
 #define DR_LIMIT_ROW(NAME, value) DR_##NAME = (value),

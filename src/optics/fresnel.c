@@ -20,7 +20,7 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
         /* Past the critical angle; from outside only at exact grazing
          * incidence with n = 1, which reflects everything but is no TIR. */
         f.rs = f.rp = f.r = 1.0;
-        f.t = 0.0;
+        f.t = f.ts = f.tp = 0.0;
         f.cos_t = 0.0;
         f.tir = side == DR_FROM_INSIDE;
         return f;
@@ -39,8 +39,15 @@ dr_fresnel dr_fresnel_unpolarized(double n, double cos_i, dr_side side)
     double prod = 4.0 * n1 * cos_i * n2 * cos_t;
     double ts = prod / ((a + b) * (a + b));
     double tp = prod / ((c + d) * (c + d));
+    f.ts = ts;
+    f.tp = tp;
     f.t = 0.5 * (ts + tp);
     f.cos_t = cos_t;
     f.tir = 0;
     return f;
+}
+
+dr_fresnel dr_fresnel_sp(double n, double cos_i, dr_side side)
+{
+    return dr_fresnel_unpolarized(n, cos_i, side);
 }
