@@ -159,6 +159,42 @@ int dr_tracer_droplet_layers(const dr_tracer *tracer, const dr_ray *ray,
 int dr_tracer_droplet_occluded(const dr_tracer *tracer, const dr_ray *ray,
                                const dr_silhouette *sil);
 
+/* ------------------------------------------------------------------------ */
+/* Light paths (the physical backend, docs/model.md §13)                   */
+/* ------------------------------------------------------------------------ */
+
+/* "No droplet" for the exclusions below. */
+#define DR_NO_DROPLET UINT32_MAX
+
+/* The nearest droplet front hit with t in [tmin, tmax], every droplet but
+ * `exclude` (DR_NO_DROPLET: none) taking part: returns 1 and fills *hit, or
+ * 0. A path that leaves a droplet (reflected off it from outside, or out
+ * through its surface) passes that droplet's index: a ray leaving a convex
+ * surface outward cannot meet it again, so the exclusion only removes the
+ * rounding of the spawn point (which can make a grazing ray re-enter the
+ * sphere it left at t ≈ 0) and no real hit. A ray whose origin lies inside
+ * another droplet does not see that droplet (docs/model.md §13, overlapping
+ * droplets). */
+int dr_tracer_droplet_nearest(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude,
+                              dr_droplet_hit *hit);
+
+/* 1 when a droplet other than `exclude` has a front hit with t in
+ * [tmin, tmax] (shadow rays of the physical backend). */
+int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude);
+
+/* **Sphere exit** (docs/model.md §13): the ray from a point of droplet `d`
+ * with outer unit normal `normal` going inward along the unit `dir`
+ * ((normal, dir) < 0) leaves the sphere at the far root of the same sphere,
+ * t = −2R (normal, dir), at the outer normal normal − 2 (normal, dir) dir
+ * (unit by construction); point = centre + R · exit normal. No epsilon and
+ * no search: the chord of a sphere is known in closed form. */
+typedef struct dr_sphere_exit {
+    double t;
+    dr_vec3 point, normal;
+} dr_sphere_exit;
+
+dr_sphere_exit dr_droplet_exit(const dr_droplet *d, dr_vec3 normal, dr_vec3 dir);
+
 #ifdef __cplusplus
 }
 #endif

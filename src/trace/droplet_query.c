@@ -28,6 +28,7 @@ typedef struct dr_droplet_query {
     int hemisphere;           /* DR_SILHOUETTE_HEMISPHERE */
     int pole_is_axis;         /* DR_POLE_AXIS */
     dr_vec3 eye, axis;
+    uint32_t exclude;         /* a droplet that takes no part (DR_NO_DROPLET) */
     int capacity;             /* K */
     int count;                /* hits held, ≤ K */
     dr_droplet_hit *hits;     /* the K-buffer: the caller's array, sorted */
@@ -65,7 +66,8 @@ static int front_hit(const dr_droplet_query *q, const dr_droplet *d,
                      uint32_t index, dr_droplet_hit *hit)
 {
     double t;
-    if (!dr_sphere_front_t(q->origin, q->dir, d->center, d->radius, &t))
+    if (index == q->exclude ||
+        !dr_sphere_front_t(q->origin, q->dir, d->center, d->radius, &t))
         return 0;
     if (!(t >= q->tmin && t <= q->tmax))
         return 0;
@@ -190,6 +192,7 @@ static int query_begin(const dr_tracer *tracer, const dr_ray *ray,
         q->eye = sil->eye;
         q->axis = sil->axis;
     }
+    q->exclude = DR_NO_DROPLET;
     q->capacity = 0;
     q->count = 0;
     q->hits = NULL;
@@ -220,6 +223,34 @@ int dr_tracer_droplet_occluded(const dr_tracer *tracer, const dr_ray *ray,
     struct RTCRay float_ray;
     if (!query_begin(tracer, ray, sil, &q, &float_ray))
         return 0;
+    rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
+    return float_ray.tfar == -INFINITY;
+}
+
+int dr_tracer_droplet_nearest(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude,
+                              dr_droplet_hit *hit)
+{
+    dr_droplet_query q = {0};
+    struct RTCRayHit rayhit;
+    if (!query_begin(tracer, ray, NULL, &q, &rayhit.ray))
+        return 0;
+    q.exclude = exclude;
+    q.capacity = 1;
+    q.hits = hit;
+    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(tracer->droplet_scene, &q.base, &rayhit);
+    return q.count;
+}
+
+int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude)
+{
+    dr_droplet_query q = {0};
+    struct RTCRay float_ray;
+    if (!query_begin(tracer, ray, NULL, &q, &float_ray))
+        return 0;
+    q.exclude = exclude;
     rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
     return float_ray.tfar == -INFINITY;
 }

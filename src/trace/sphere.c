@@ -14,6 +14,8 @@
  */
 #include "sphere.h"
 
+#include "dropref/dr_trace.h"
+
 #include <math.h>
 
 static double dot3(dr_vec3 a, dr_vec3 b)
@@ -53,4 +55,21 @@ void dr_sphere_project(dr_vec3 origin, dr_vec3 dir, double t, dr_vec3 centre,
     point->x = centre.x + radius * n.x;
     point->y = centre.y + radius * n.y;
     point->z = centre.z + radius * n.z;
+}
+
+dr_sphere_exit dr_droplet_exit(const dr_droplet *d, dr_vec3 normal, dr_vec3 dir)
+{
+    /* From a point on the sphere the two roots are 0 and −2R (n, d): the
+     * chord is the far root itself, with no subtraction of close numbers.
+     * n' = n − 2 (n, d) d has |n'|² = 1 − 4(n, d)² + 4(n, d)² = 1. */
+    double nd = dot3(normal, dir);
+    dr_sphere_exit e;
+    e.t = -2.0 * d->radius * nd;
+    e.normal.x = normal.x - 2.0 * nd * dir.x;
+    e.normal.y = normal.y - 2.0 * nd * dir.y;
+    e.normal.z = normal.z - 2.0 * nd * dir.z;
+    e.point.x = d->center.x + d->radius * e.normal.x;
+    e.point.y = d->center.y + d->radius * e.normal.y;
+    e.point.z = d->center.z + d->radius * e.normal.z;
+    return e;
 }

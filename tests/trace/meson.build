@@ -3,7 +3,7 @@
 quadmath_trace = cc.find_library('quadmath', required : true)
 threads_trace = dependency('threads')
 fs_trace = import('fs')
-foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads']
+foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads', 'reintersect']
   src = 'test_' + name + '.c'
   if fs_trace.exists(src)
     exe = executable('test_trace_' + name, src,
