@@ -7,6 +7,8 @@
 #   render — the render set-up every backend shares (plan, result, sampler,
 #            environment lookup, layer stack, threaded rows)
 #   model  — the model backend: the double-precision reference
+#   physical — the physical backend: path-traced droplets, exact sun
+#            connections (docs/model.md §13)
 #   compare — image comparison (metrics, masks, z-test, heatmaps)
 #   gl     — the GL backend: EGL + libepoxy, the paper's pipeline (OpenGL 4)
 #   backends — dr_render: the backend table
@@ -18,6 +20,7 @@ subdir('io')
 subdir('trace')
 subdir('render')
 subdir('model')
+subdir('physical')
 subdir('compare')
 subdir('gl')
 subdir('backends')

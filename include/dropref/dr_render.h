@@ -6,6 +6,10 @@
  *    other pixel: the image bits are the same for any thread count.
  *  - gl: the method itself on OpenGL 4, headless (dr_gl.h, docs/model.md
  *    §12), in float.
+ *  - physical: what physics says — droplets as exact dielectric spheres,
+ *    path traced with exact sun connections (dr_physical.h, docs/model.md
+ *    §13); its channels are beauty, variance, the path classes and the
+ *    auxiliary layers, not the model's terms.
  *
  * Every backend goes through one set-up: the spp and seed, the silhouette
  * and hemisphere pole, the K layers, the channels and the metadata are
@@ -43,10 +47,11 @@ const char *dr_term_name(int term);
 typedef enum dr_backend {
     DR_BACKEND_MODEL = 0, /* the double-precision reference */
     DR_BACKEND_GL = 1,    /* the paper's OpenGL 4 pipeline (dr_gl.h) */
+    DR_BACKEND_PHYSICAL = 2, /* path-traced physics (dr_physical.h) */
     DR_BACKEND_COUNT
 } dr_backend;
 
-/* "model", "gl"; NULL when out of range. */
+/* "model", "gl", "physical"; NULL when out of range. */
 const char *dr_backend_name(dr_backend backend);
 
 /* The backend called `name`. Fails with DR_ERR_INVALID naming the known
@@ -61,6 +66,8 @@ typedef enum dr_render_silhouette {
 
 /* The options only the GL backend has (dr_gl.h). */
 typedef struct dr_gl_options dr_gl_options;
+/* The options only the physical backend has (dr_physical.h). */
+typedef struct dr_physical_options dr_physical_options;
 
 /* Zero fields mean "the scene's value" or the default named. */
 typedef struct dr_render_desc {
@@ -75,13 +82,16 @@ typedef struct dr_render_desc {
     /* SCENE: the scene's. The GL backend draws hemispheres: it takes a
      * scene's "exact" as the hemisphere outline (with the eye pole the two
      * coincide, docs/model.md §3) and refuses an explicit EXACT with
-     * DR_ERR_UNSUPPORTED. */
+     * DR_ERR_UNSUPPORTED. The physical backend draws exact spheres: a
+     * scene's "hemisphere" is drawn exact, an explicit HEMISPHERE is
+     * refused the same way. */
     dr_render_silhouette silhouette;
     /* Called from the calling thread, about ten times a second, with the
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);
     void *progress_user;
     const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
+    const dr_physical_options *physical; /* DR_BACKEND_PHYSICAL: NULL = the defaults */
 } dr_render_desc;
 
 typedef struct dr_render_result dr_render_result;
@@ -89,7 +99,8 @@ typedef struct dr_render_result dr_render_result;
 typedef struct dr_render_stats {
     double seconds;        /* wall time of the pixel loop */
     double build_seconds;  /* Embree BVH build */
-    uint64_t rays;         /* primary rays traced */
+    uint64_t rays;         /* rays traced (model: primary rays; physical:
+                              every path segment and shadow ray) */
     size_t droplets;
     size_t triangles;
     long long embree_peak_bytes; /* the most Embree held during the render */

@@ -53,10 +53,19 @@ typedef struct dr_liquid {
     double specular_weight; /* scale of the Cook-Torrance term, >= 0 */
 } dr_liquid;
 
+/* The sun's mean angular radius in degrees: the default of a light's
+ * angular_radius_degrees. */
+#define DR_SUN_ANGULAR_RADIUS_DEGREES 0.2665
+
 /* One directional light. */
 typedef struct dr_light {
     dr_vec3 direction; /* propagation direction (from the light), unit length */
     dr_rgb intensity;  /* irradiance on a surface facing the light, >= 0 */
+    /* Angular radius of the light's disc, [0, 90) degrees (default the
+     * sun's). The model and GL backends treat the light as a delta (the
+     * method's directional light); the physical backend draws a disc of
+     * uniform radiance E / (π sin² radius), 0 = a delta there too. */
+    double angular_radius_degrees;
 } dr_light;
 
 typedef enum dr_environment_type {

@@ -1,9 +1,9 @@
 # dr_render: the backend table over the render set-up (src/render), the
-# model (src/model) and the GL path (src/gl).
+# model (src/model), the GL path (src/gl) and physics (src/physical).
 backends_lib = static_library('dropref_backends',
   'backends.c',
   include_directories : inc,
-  dependencies : [model_dep, gl_dep])
+  dependencies : [model_dep, gl_dep, physical_dep])
 dropref_dep = declare_dependency(link_with : backends_lib,
   include_directories : inc,
-  dependencies : [model_dep, gl_dep, compare_dep])
+  dependencies : [model_dep, gl_dep, physical_dep, compare_dep])

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "dropref/dr_gl.h"
+#include "dropref/dr_physical.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 
@@ -30,9 +31,23 @@ static const cli_option render_options[] = {
     {"--preview", CLI_OPTION_VALUE, "OUT.png", "also write a tone-mapped sRGB preview"},
     {"--exposure", CLI_OPTION_VALUE, "EV", "preview exposure in stops (default 0)"},
     {"--half", CLI_OPTION_FLAG, NULL, "store the EXR as 16-bit half floats"},
-    {"--backend", CLI_OPTION_VALUE, "model|gl",
+    {"--backend", CLI_OPTION_VALUE, "model|gl|physical",
      "model: the double-precision oracle (default); gl: the\n"
-     "paper's OpenGL 4 pipeline, headless (docs/model.md §12)"},
+     "paper's OpenGL 4 pipeline, headless (docs/model.md §12);\n"
+     "physical: path-traced physics with exact sun connections\n"
+     "(docs/model.md §13)"},
+    {"--target-noise", CLI_OPTION_VALUE, "E", "physical only: sample in rounds until the image's\n"
+                                              "relative noise is <= E (the first round takes --spp)"},
+    {"--max-spp", CLI_OPTION_VALUE, "N", "physical only: the cap of --target-noise (default 65536)"},
+    {"--polarization", CLI_OPTION_VALUE, "unpolarized|sp",
+     "physical only: average s and p at every interface\n"
+     "(default), or carry them separately through each droplet"},
+    {"--no-connections", CLI_OPTION_FLAG, NULL, "physical only: plain path tracing, no exact sun\n"
+                                               "connections"},
+    {"--connection-orders", CLI_OPTION_VALUE, "K",
+     "physical only: connections solve internal reflections\n"
+     "0 .. K-1 (default 3)"},
+    {"--max-depth", CLI_OPTION_VALUE, "N", "physical only: path vertices at most (default 256)"},
     {"--no-cull", CLI_OPTION_FLAG, NULL, "gl only: draw every droplet (no culling pass)"},
     {"--no-cascade", CLI_OPTION_FLAG, NULL, "gl only: no cascade culling between layers"},
     {"--exact-normal", CLI_OPTION_FLAG, NULL, "gl only: the normal from the view ray and the sphere\n"
@@ -46,7 +61,9 @@ void cli_render_print_overview(FILE *out)
 {
     fputs("             dropref render SCENE.json -o OUT.exr [--spp N] [--threads N]\n"
           "                 [--seed S] [--preview OUT.png] [--silhouette exact|hemisphere]\n"
-          "                 [--backend model|gl] [--no-cull] [--no-cascade] [--exact-normal]\n"
+          "                 [--backend model|gl|physical] [--no-cull] [--no-cascade]\n"
+          "                 [--exact-normal] [--target-noise E] [--polarization unpolarized|sp]\n"
+          "                 [--no-connections]\n"
           "             dropref render --demo -o OUT.exr [...]\n",
           out);
 }
@@ -62,7 +79,11 @@ static void print_render_help(FILE *out)
           "layered OpenEXR: beauty R,G,B,A; variance.* (spp > 1); one layer\n"
           "per term (front_diffuse, front_specular, back_diffuse,\n"
           "back_specular, env_reflection, env_refraction, background);\n"
-          "depth.Z; normal.*; id.id; layers.count. Files are written to a temporary name and\n"
+          "depth.Z; normal.*; id.id; layers.count. With --backend physical\n"
+          "the term layers are replaced by the path classes (environment,\n"
+          "reflected, transmitted, internal_1, internal_2plus, multi_droplet,\n"
+          "opaque_direct, opaque_indirect), which sum to beauty. Files are\n"
+          "written to a temporary name and\n"
           "renamed, so an interrupted run leaves no half image. A progress bar\n"
           "shows on a terminal; a summary is printed at the end.\n"
           "\nOptions:\n",
@@ -209,6 +230,41 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
     return DR_OK;
 }
 
+/* The physical backend's options; DR_ERR_INVALID naming the option. */
+static dr_status read_physical_options(const cli_args *args, dr_physical_options *o, dr_error *err)
+{
+    int value;
+    if (cli_args_given(args, "--target-noise")) {
+        if (cli_args_real(args, "--target-noise", CLI_POSITIVE, &o->target_noise, err) != DR_OK)
+            return DR_ERR_INVALID;
+    }
+    if (cli_args_given(args, "--max-spp")) {
+        if (cli_args_int(args, "--max-spp", 1, 1 << 24, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        o->max_spp = (uint32_t)value;
+    }
+    static const char *const modes[] = {"unpolarized", "sp"};
+    if (cli_args_given(args, "--polarization")) {
+        if (cli_args_choice(args, "--polarization", modes, 2, 0, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        o->polarization = value == 0 ? DR_POLARIZATION_UNPOLARIZED : DR_POLARIZATION_SP;
+    }
+    o->no_connections = cli_args_given(args, "--no-connections");
+    if (cli_args_given(args, "--connection-orders")) {
+        if (cli_args_int(args, "--connection-orders", 1, DR_PHYSICAL_MAX_ORDERS, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        o->connection_orders = value;
+    }
+    if (cli_args_given(args, "--max-depth")) {
+        if (cli_args_int(args, "--max-depth", 1, 1 << 16, &value, err) != DR_OK)
+            return DR_ERR_INVALID;
+        o->max_depth = value;
+    }
+    if (cli_args_given(args, "--max-spp") && !cli_args_given(args, "--target-noise"))
+        return dr_error_set(err, DR_ERR_INVALID, "--max-spp applies with --target-noise only");
+    return DR_OK;
+}
+
 int cli_render_run(int argc, char **argv)
 {
     if (cli_args_wants_help(argc - 1, argv + 1)) {
@@ -273,6 +329,24 @@ int cli_render_run(int argc, char **argv)
             DR_OK)
         return usage_error(err.message);
     int use_gl = backend == DR_BACKEND_GL;
+    int use_physical = backend == DR_BACKEND_PHYSICAL;
+    static const char *const physical_only[] = {"--target-noise", "--max-spp", "--polarization",
+                                                "--no-connections", "--connection-orders",
+                                                "--max-depth"};
+    for (size_t i = 0; !use_physical && i < COUNT(physical_only); i++)
+        if (cli_args_given(&args, physical_only[i])) {
+            char message[128];
+            snprintf(message, sizeof message, "%s applies to --backend physical only",
+                     physical_only[i]);
+            return usage_error(message);
+        }
+    dr_physical_options physical = {0};
+    dr_physical_stats physical_stats;
+    if (use_physical && read_physical_options(&args, &physical, &err) != DR_OK)
+        return usage_error(err.message);
+    if (use_physical && desc.silhouette == DR_RENDER_SILHOUETTE_HEMISPHERE)
+        return usage_error("--silhouette hemisphere applies to --backend model only (physics draws "
+                           "exact spheres)");
     if (!use_gl && (cli_args_given(&args, "--no-cull") || cli_args_given(&args, "--no-cascade") ||
                     cli_args_given(&args, "--exact-normal")))
         return usage_error("--no-cull, --no-cascade and --exact-normal apply to --backend gl only");
@@ -303,6 +377,9 @@ int cli_render_run(int argc, char **argv)
     gl.stats = &gl_stats;
     if (use_gl)
         desc.gl = &gl;
+    physical.stats = &physical_stats;
+    if (use_physical)
+        desc.physical = &physical;
     st = dr_render(&desc, &result, &err);
     if (st == DR_OK)
         st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
@@ -314,6 +391,13 @@ int cli_render_run(int argc, char **argv)
         print_gl_summary(&gl_stats, (unsigned)dr_scene_get(scene)->render.layers);
     } else if (st == DR_OK) {
         print_summary(result, out_path);
+        if (use_physical)
+            printf("  physical: %u spp in %d round%s, relative noise %.4g, %llu paths, "
+                   "%llu sun connections (%llu light paths)\n",
+                   physical_stats.spp, physical_stats.rounds, physical_stats.rounds == 1 ? "" : "s",
+                   physical_stats.relative_noise, (unsigned long long)physical_stats.paths,
+                   (unsigned long long)physical_stats.connections,
+                   (unsigned long long)physical_stats.connection_paths);
     }
     else
         fprintf(stderr, "dropref render: %s\n", err.message);

@@ -13,6 +13,7 @@
 #include "render_result.h"
 #include "render_rgb.h"
 #include "render_rows.h"
+#include "render_tracer.h"
 
 typedef struct model_job {
     const model_ctx *ctx;
@@ -96,29 +97,6 @@ static void render_row(void *user, uint32_t j)
         render_pixel(job->ctx, i, j, &job->planes);
 }
 
-static dr_status build_tracer(const dr_scene_data *s, dr_tracer **tracer, dr_error *err)
-{
-    dr_mesh *meshes = NULL;
-    if (s->object_count) {
-        meshes = malloc(s->object_count * sizeof *meshes);
-        if (!meshes)
-            return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for %zu meshes", s->name,
-                                s->object_count);
-        for (size_t i = 0; i < s->object_count; i++)
-            meshes[i] = s->objects[i].mesh;
-    }
-    dr_tracer_desc td = {0};
-    td.droplets = s->droplets;
-    td.droplet_count = s->droplet_count;
-    td.meshes = meshes;
-    td.mesh_count = s->object_count;
-    dr_status st = dr_tracer_create(&td, tracer, err);
-    free(meshes); /* the tracer keeps its own copy */
-    if (st != DR_OK)
-        dr_error_prefix(err, "%s", s->name);
-    return st;
-}
-
 dr_status model_backend_render(const render_plan *plan, dr_render_result **out, dr_error *err)
 {
     *out = NULL;
@@ -145,7 +123,7 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
         return st;
     }
     dr_tracer *tracer = NULL;
-    if ((st = build_tracer(s, &tracer, err)) != DR_OK) {
+    if ((st = render_tracer_build(s, &tracer, err)) != DR_OK) {
         render_env_release(&ctx.env);
         dr_render_result_destroy(r);
         return st;

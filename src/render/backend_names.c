@@ -7,6 +7,7 @@
 static const char *const backend_names[DR_BACKEND_COUNT] = {
     [DR_BACKEND_MODEL] = "model",
     [DR_BACKEND_GL] = "gl",
+    [DR_BACKEND_PHYSICAL] = "physical",
 };
 
 const char *dr_backend_name(dr_backend backend)

@@ -5,13 +5,15 @@
 #include <math.h>
 #include <unistd.h>
 
-/* What each backend can draw (docs/model.md §3, §12): the model both
- * outlines; the GL path the tessellated hemisphere only. */
+/* What each backend can draw (docs/model.md §3, §12, §13): the model both
+ * outlines; the GL path the tessellated hemisphere only; physics the
+ * exact sphere only. */
 static const struct {
     int exact, hemisphere;
 } silhouettes[DR_BACKEND_COUNT] = {
     [DR_BACKEND_MODEL] = {1, 1},
     [DR_BACKEND_GL] = {0, 1},
+    [DR_BACKEND_PHYSICAL] = {1, 0},
 };
 
 static int online_cores(void)
@@ -106,6 +108,9 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
      * (docs/model.md §9), so only the first layer is shaded. */
     p.refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     p.shaded_layers = p.refract_env ? 1 : p.layers;
+    /* The model's term layers (§8) are the model's and the GL path's; the
+     * physical backend has its path classes instead (§13). */
+    p.term_layers = desc->backend != DR_BACKEND_PHYSICAL;
     p.threads = d.threads;
     p.progress = d.progress;
     p.progress_user = d.progress_user;

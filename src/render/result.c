@@ -65,7 +65,8 @@ static int add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
-static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
+static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
+                            result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};
     static const char *const xyz[3] = {"X", "Y", "Z"};
@@ -80,7 +81,7 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl
             if (!(pl->variance[k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
-    for (int t = 0; t < DR_TERM_COUNT; t++)
+    for (int t = 0; term_layers && t < DR_TERM_COUNT; t++)
         for (int k = 0; k < 3; k++) {
             snprintf(name, sizeof name, "%s.%s", dr_term_name(t), rgba[k]);
             if (!(pl->term[t][k] = add_channel(r, name)))
@@ -133,7 +134,7 @@ dr_status render_result_create(const render_plan *plan, dr_render_result **out,
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the render result", s->name);
     r->width = (int)s->camera.width;
     r->height = (int)s->camera.height;
-    if (add_planes(r, plan->sampler.spp, planes) != DR_OK) {
+    if (add_planes(r, plan->sampler.spp, plan->term_layers, planes) != DR_OK) {
         dr_render_result_destroy(r);
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %ux%u image", s->name,
                             (unsigned)s->camera.width, (unsigned)s->camera.height);
@@ -155,6 +156,52 @@ dr_status render_result_add_attr(dr_render_result *r, const char *name, const ch
                         name);
 }
 
+dr_status render_result_set_attr(dr_render_result *r, const char *name, const char *value,
+                                 dr_error *err)
+{
+    for (size_t i = 0; i < r->attr_count; i++)
+        if (strcmp(r->attr_names[i], name) == 0) {
+            char *v = strdup(value);
+            if (!v)
+                return dr_error_set(err, DR_ERR_NOMEM, "render result: no memory for attribute %s",
+                                    name);
+            free(r->attr_values[i]);
+            r->attr_values[i] = v;
+            return DR_OK;
+        }
+    return render_result_add_attr(r, name, value, err);
+}
+
+dr_status render_result_add_layer(dr_render_result *r, const char *layer, int channels,
+                                  const char *const *suffixes, float **planes, dr_error *err)
+{
+    char name[96];
+    for (int k = 0; k < channels; k++) {
+        snprintf(name, sizeof name, "%s.%s", layer, suffixes[k]);
+        if (!(planes[k] = add_channel(r, name)))
+            return dr_error_set(err, DR_ERR_NOMEM,
+                                "render result: no room or memory for channel %s (%dx%d)", name,
+                                r->width, r->height);
+    }
+    return DR_OK;
+}
+
+void result_finish_beauty(const result_planes *pl, size_t p, uint32_t spp, dr_rgb beauty_sum,
+                          dr_rgb beauty_sq, uint32_t covered)
+{
+    double inv = 1.0 / spp;
+    double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
+    double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
+    for (int ch = 0; ch < 3; ch++) {
+        pl->beauty[ch][p] = (float)mean[ch];
+        if (pl->variance[ch]) {
+            double var = spp > 1 ? (sq[ch] - spp * mean[ch] * mean[ch]) / (spp - 1.0) : 0.0;
+            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
+        }
+    }
+    pl->beauty[3][p] = (float)(covered * inv);
+}
+
 void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)
 {
     size_t image_bytes = r->stats.image_bytes;
@@ -172,16 +219,7 @@ void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
         pl->term[t][1][p] = (float)(term_sum[t].g * inv);
         pl->term[t][2][p] = (float)(term_sum[t].b * inv);
     }
-    double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
-    double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
-    for (int ch = 0; ch < 3; ch++) {
-        pl->beauty[ch][p] = (float)mean[ch];
-        if (pl->variance[ch]) {
-            double var = (sq[ch] - spp * mean[ch] * mean[ch]) / (spp - 1.0);
-            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
-        }
-    }
-    pl->beauty[3][p] = (float)(covered * inv);
+    result_finish_beauty(pl, p, spp, beauty_sum, beauty_sq, covered);
 }
 
 void dr_render_result_destroy(dr_render_result *r)

@@ -115,7 +115,7 @@ dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
 
 dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_light *out)
 {
-    static const char *const keys[] = {"direction", "intensity", NULL};
+    static const char *const keys[] = {"direction", "intensity", "angular_radius_degrees", NULL};
     dr_status s = sc_expect_object(ctx, v, path);
     if (!s)
         s = sc_check_keys(ctx, v, path, keys);
@@ -123,12 +123,18 @@ dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_l
         return s;
     dr_light l;
     memset(&l, 0, sizeof l);
+    l.angular_radius_degrees = DR_SUN_ANGULAR_RADIUS_DEGREES;
     if ((s = sc_vec3_member(ctx, v, path, "direction", 1, &l.direction, NULL)) ||
-        (s = sc_rgb_member(ctx, v, path, "intensity", 1, &l.intensity, NULL)))
+        (s = sc_rgb_member(ctx, v, path, "intensity", 1, &l.intensity, NULL)) ||
+        (s = sc_number_member(ctx, v, path, "angular_radius_degrees", 0,
+                              &l.angular_radius_degrees, NULL)))
         return s;
-    sc_path pd = sc_path_key(path, "direction"), pi = sc_path_key(path, "intensity");
+    sc_path pd = sc_path_key(path, "direction"), pi = sc_path_key(path, "intensity"),
+            pa = sc_path_key(path, "angular_radius_degrees");
     if ((s = sc_normalize(ctx, &pd, &l.direction)) ||
-        (s = sc_check_rgb_ge0(ctx, &pi, l.intensity)))
+        (s = sc_check_rgb_ge0(ctx, &pi, l.intensity)) ||
+        (s = sc_check_ge(ctx, &pa, l.angular_radius_degrees, 0.0)) ||
+        (s = sc_check_range_open(ctx, &pa, l.angular_radius_degrees, -1.0, 90.0)))
         return s;
     *out = l;
     return DR_OK;

@@ -26,6 +26,7 @@ typedef struct render_plan {
     int layers;                /* K */
     int shaded_layers;         /* 1 with env_refraction on (τ' = 0, §9), else K */
     int refract_env;           /* env_refraction is on */
+    int term_layers;           /* the image has the model's term layers */
     int threads;               /* CPU backends: worker threads, 1..RENDER_MAX_THREADS */
     dr_vec3 forward;           /* the camera's unit view direction */
     dr_camera_rays rays;       /* the camera's ray set-up, done once */

@@ -1,0 +1,112 @@
+/* dr_physical.h — the physical backend: droplets as exact smooth dielectric
+ * spheres, path traced (docs/model.md §13).
+ *
+ * dr_render with desc.backend = DR_BACKEND_PHYSICAL renders the scene as
+ * physics would: droplets refract and reflect by the Fresnel equations with
+ * any number of internal reflections and total internal reflection, absorb
+ * by Beer's law per channel along every internal segment; opaque objects are
+ * Lambertian and shadowed; the directional light is a disc of the scene's
+ * angular radius; the environment is a light, importance-sampled. A
+ * unidirectional path tracer with next-event estimation and multiple
+ * importance sampling estimates each pixel, and exact sun connections
+ * through one droplet (the external connection of docs/model.md §13) carry
+ * the sunlight a droplet refracts onto an opaque point. The liquid's
+ * diffuse, roughness and specular_weight are the method's shading and play
+ * no part; the effect switches do not apply.
+ *
+ * The result has beauty R, G, B, A; variance.R/G/B (spp > 1: the variance of
+ * the pixel mean); one layer per path class (DR_PATH_CLASS_TABLE below,
+ * <class>.R/G/B), which sum to beauty; and the model's depth.Z, normal.*,
+ * id.id, layers.count from the pixel-centre ray. Every sample is a pure
+ * function of (pixel, sample index, seed): the bits are the same for any
+ * thread count.
+ */
+#ifndef DROPREF_DR_PHYSICAL_H
+#define DROPREF_DR_PHYSICAL_H
+
+#include <stdint.h>
+
+#include "dropref/dr_render.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The path classes, a partition of all light paths by what the camera path
+ * meets before the light (docs/model.md §13 "path classes"):
+ * X(NAME, layer name). With d the droplets the whole path visits and o its
+ * opaque vertices:
+ *   ENVIRONMENT      o = 0, d = 0: the environment or the light seen directly
+ *   REFLECTED        o = 0, d = 1: one external reflection (R)
+ *   TRANSMITTED      o = 0, d = 1: in and out, no internal reflection (TT)
+ *   INTERNAL_1       o = 0, d = 1: one internal reflection (TRT)
+ *   INTERNAL_2PLUS   o = 0, d = 1: two or more internal reflections
+ *   MULTI_DROPLET    d ≥ 2: light through two or more droplets
+ *   OPAQUE_DIRECT    o = 1, d = 0: an opaque surface lit directly
+ *   OPAQUE_INDIRECT  o ≥ 1, the rest: interreflection, a surface seen or lit
+ *                    through one droplet (shadows' refracted light, caustics) */
+#define DR_PATH_CLASS_TABLE(X)                                                                 \
+    X(ENVIRONMENT, environment)                                                                \
+    X(REFLECTED, reflected)                                                                    \
+    X(TRANSMITTED, transmitted)                                                                \
+    X(INTERNAL_1, internal_1)                                                                  \
+    X(INTERNAL_2PLUS, internal_2plus)                                                          \
+    X(MULTI_DROPLET, multi_droplet)                                                            \
+    X(OPAQUE_DIRECT, opaque_direct)                                                            \
+    X(OPAQUE_INDIRECT, opaque_indirect)
+
+typedef enum dr_path_class {
+#define DR_PATH_CLASS_ROW(NAME, layer) DR_PATH_CLASS_##NAME,
+    DR_PATH_CLASS_TABLE(DR_PATH_CLASS_ROW)
+#undef DR_PATH_CLASS_ROW
+    DR_PATH_CLASS_COUNT
+} dr_path_class;
+
+/* The layer name of a path class ("environment", ...); NULL out of range. */
+const char *dr_path_class_name(int path_class);
+
+typedef enum dr_polarization {
+    /* Every interface weighs by the unpolarised R = (Rs + Rp)/2, as if light
+     * were depolarised after each (the method's averaging). */
+    DR_POLARIZATION_UNPOLARIZED = 0,
+    /* s and p carried separately through each droplet (the plane of
+     * incidence never changes inside a sphere: exact for one droplet),
+     * averaged when the path leaves it. */
+    DR_POLARIZATION_SP = 1
+} dr_polarization;
+
+/* What a physical render did (filled on success). */
+typedef struct dr_physical_stats {
+    uint32_t spp;            /* samples per pixel taken */
+    int rounds;              /* passes over the image (target noise: > 1) */
+    double relative_noise;   /* of the final image (docs/model.md §13) */
+    uint64_t paths;          /* camera paths */
+    uint64_t segments;       /* rays traced: path segments and shadow rays */
+    uint64_t connections;    /* exact sun connections attempted */
+    uint64_t connection_paths; /* light paths they found and used */
+    double seconds;          /* the sampling loop */
+} dr_physical_stats;
+
+/* Zero fields mean the defaults named. */
+struct dr_physical_options {
+    /* > 0: sample in rounds until the image's relative noise is ≤ this
+     * (then desc.spp, or the scene's spp, is the first round's count and
+     * max_spp the cap); 0: exactly spp samples per pixel. */
+    double target_noise;
+    uint32_t max_spp;              /* target noise: the cap, default 65536 */
+    dr_polarization polarization;  /* default unpolarised */
+    int no_connections;            /* nonzero: plain path tracing */
+    int connection_orders;         /* internal-reflection orders k = 0 …
+                                      orders − 1 the connection solves;
+                                      default 3, at most
+                                      DR_PHYSICAL_MAX_ORDERS */
+    int max_depth;                 /* path vertices at most, default 256 */
+    int roulette_depth;            /* Russian roulette from this vertex on,
+                                      default 4 */
+    dr_physical_stats *stats;      /* may be NULL */
+};
+
+#ifdef __cplusplus
+}
+#endif
+#endif

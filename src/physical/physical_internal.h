@@ -1,0 +1,87 @@
+/* physical_internal.h — what the files of the physical backend share. */
+#ifndef DROPREF_PHYSICAL_INTERNAL_H
+#define DROPREF_PHYSICAL_INTERNAL_H
+
+#include <stdint.h>
+
+#include "dropref/dr_physical.h"
+#include "dropref/dr_trace.h"
+#include "physical_backend.h"
+#include "render_env.h"
+#include "render_plan.h"
+
+/* The light's disc (docs/model.md §13 "sun"). */
+typedef struct phys_sun {
+    int delta;            /* angular radius 0: a direction only */
+    dr_vec3 to_sun;       /* −L, unit */
+    dr_vec3 t1, t2;       /* a frame around to_sun */
+    double radius;        /* angular radius, radians */
+    double cos_radius;    /* cos of the angular radius */
+    double solid_angle;   /* Ω = 2π (1 − cos radius) */
+    dr_rgb irradiance;    /* E */
+    dr_rgb radiance;      /* E / (π sin² radius): the disc's radiance */
+} phys_sun;
+
+typedef struct phys_ctx {
+    const render_plan *plan;
+    const dr_scene_data *scene;
+    const dr_tracer *tracer;
+    render_env env;             /* the scene's, the sky's own sun disc removed */
+    render_env_sampler env_sampler;
+    phys_sun sun;
+    double n;                   /* the liquid's index */
+    dr_rgb chi;                 /* its absorption */
+    int polarized;
+    int connections;            /* exact sun connections on */
+    int orders;                 /* internal-reflection orders they solve */
+    int max_depth, roulette_depth;
+} phys_ctx;
+
+/* Per-thread counters (added into the stats once per row). */
+typedef struct phys_counters {
+    uint64_t segments, connections, connection_paths;
+} phys_counters;
+
+/* A counter-based random stream: a pure function of (seed, pixel, sample). */
+typedef struct phys_rng {
+    uint64_t key, counter;
+} phys_rng;
+
+phys_rng phys_rng_make(uint64_t seed, uint64_t pixel, uint64_t sample);
+double phys_rng_next(phys_rng *rng); /* uniform in [0, 1) */
+
+/* What one camera sample brings: radiance per path class. */
+typedef struct phys_sample {
+    dr_rgb cls[DR_PATH_CLASS_COUNT];
+    int covered; /* the primary ray's first surface is a droplet */
+} phys_sample;
+
+/* Sun */
+void phys_sun_init(phys_sun *sun, const dr_light *light);
+/* A direction toward the disc, uniform in its cone (the direction itself
+ * for a delta light). */
+dr_vec3 phys_sun_sample(const phys_sun *sun, double u1, double u2);
+/* 1 when the unit direction d (toward where light comes from) is inside the
+ * disc (never for a delta light). */
+int phys_sun_contains(const phys_sun *sun, dr_vec3 d);
+/* E for a delta, L·Ω for a disc: the weight of one disc sample. */
+dr_rgb phys_sun_sample_weight(const phys_sun *sun);
+
+/* One camera sample through the continuous image point (px, py). */
+void phys_trace_sample(const phys_ctx *c, double px, double py, phys_rng *rng,
+                       phys_counters *counters, phys_sample *out);
+
+/* The class of a path with `droplets` droplet visits, `opaque` opaque
+ * vertices and, for one visit and no opaque vertex, its kind (0 reflected,
+ * 1 + internal reflections otherwise). */
+dr_path_class phys_classify(int droplets, int opaque, int first_visit_kind);
+
+/* The exact sun connection at an opaque point (docs/model.md §13): light of
+ * propagation direction light_dir through droplet `droplet` to point x
+ * (facing normal `normal`); returns the irradiance-weighted sum
+ * Σ W Beer J cos (per channel, the light's weight not included) over every
+ * path of orders 0 … orders − 1 whose segments are unoccluded. */
+dr_rgb phys_connect(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, uint32_t droplet,
+                    dr_vec3 light_dir, phys_counters *counters);
+
+#endif
