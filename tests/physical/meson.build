@@ -1,0 +1,11 @@
+# Tests of the physical backend, each against a closed form or an
+# independent computation (docs/model.md §13).
+foreach name : ['closed_forms', 'agreement', 'connections', 'convergence']
+  src = 'test_physical_' + name + '.c'
+  if fs.exists(src)
+    exe = executable('test_physical_' + name, src,
+      include_directories : [inc, test_inc],
+      dependencies : [dropref_dep, libm])
+    test('physical_' + name, exe, suite : 'physical', timeout : 300)
+  endif
+endforeach
