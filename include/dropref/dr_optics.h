@@ -199,7 +199,8 @@ double dr_entry_turning_t(double n);
 typedef struct dr_sphere_path {
     double phi;           /* signed incidence angle at entry, [−π/2, π/2] */
     double beta;          /* signed refraction angle, sin β = sin φ / n */
-    int order;            /* k, internal reflections */
+    int order;            /* k, internal reflections; −1: the external
+                             reflection (exit = entry point) */
     dr_vec3 entry_point;  /* = its outer normal (unit sphere) */
     dr_vec3 exit_point;   /* = its outer normal */
     dr_vec3 exit_dir;     /* unit direction of the light leaving the sphere */
@@ -220,15 +221,26 @@ typedef struct dr_connection_result {
  * ray of direction `light` (unit, propagation) at the unit sphere, the
  * polar angle θe of its exit point and α of its exit direction after k
  * internal reflections, in the plane frame (e1 = light, e2 ⊥ light):
- *   θe = π − φ − (k + 1)(π − 2β),   α = −(2(φ − β) + k(π − 2β)). */
+ *   θe = π − φ − (k + 1)(π − 2β),   α = −(2(φ − β) + k(π − 2β));
+ * order −1, the external reflection: θe = π − φ, α = π − 2φ. */
 void dr_sphere_path_map(double n, int order, double phi, double *theta_exit,
                         double *alpha_exit);
+
+/* **Exit-angle range** (model.md §13): the angles between the light
+ * direction and the exit direction that paths of `order` internal
+ * reflections take, [*lo, *hi] in [0, π], from a dense scan of φ padded by
+ * its step (a bound, not the exact extremes). A point at distance d (sphere
+ * units) from the centre whose direction from the centre makes the angle ψ
+ * with the light can be reached only if ψ ∈ [lo − asin(1/d), hi + asin(1/d)]
+ * (the exit line passes within the sphere's angular radius of the centre). */
+void dr_exit_angle_range(double n, int order, double *lo, double *hi);
 
 /* **External connection** (model.md §13): every path of `order` internal
  * reflections that carries light of unit propagation direction `light`
  * through the unit sphere (index n ≥ 1, centre at the origin) to the point
- * `point` (|point| > 1, sphere units). A point on the axis through the
- * centre along `light` (a focus, where the density is infinite) gets none. */
+ * `point` (|point| > 1, sphere units); order −1: the light reflected off
+ * the outside. A point on the axis through the centre along `light` (a
+ * focus, where the density is infinite) gets none. */
 dr_connection_result dr_connect_external(double n, dr_vec3 light, dr_vec3 point,
                                          int order);
 

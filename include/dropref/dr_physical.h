@@ -98,7 +98,7 @@ struct dr_physical_options {
     int no_connections;            /* nonzero: plain path tracing */
     int connection_orders;         /* internal-reflection orders k = 0 …
                                       orders − 1 the connection solves;
-                                      default 3, at most
+                                      default 2, at most
                                       DR_PHYSICAL_MAX_ORDERS */
     int max_depth;                 /* path vertices at most, default 256 */
     int roulette_depth;            /* Russian roulette from this vertex on,

@@ -182,6 +182,16 @@ int dr_tracer_droplet_nearest(const dr_tracer *tracer, const dr_ray *ray, uint32
  * [tmin, tmax] (shadow rays of the physical backend). */
 int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude);
 
+/* The droplets whose centre lies within scale · radius of `point`
+ * (|point − centre| ≤ scale·r, tested in double), every one, in ascending
+ * index order: writes the first `capacity` indices to out and returns how
+ * many there are (call again with a larger buffer when that is more).
+ * `max_radius` is the largest droplet radius of the scene (the query's
+ * reach is scale · max_radius). The physical backend's exact sun
+ * connections run through these droplets (docs/model.md §13). */
+size_t dr_tracer_droplets_near(const dr_tracer *tracer, dr_vec3 point, double scale,
+                               double max_radius, uint32_t *out, size_t capacity);
+
 /* **Sphere exit** (docs/model.md §13): the ray from a point of droplet `d`
  * with outer unit normal `normal` going inward along the unit `dir`
  * ((normal, dir) < 0) leaves the sphere at the far root of the same sphere,

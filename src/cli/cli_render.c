@@ -46,7 +46,7 @@ static const cli_option render_options[] = {
                                                "connections"},
     {"--connection-orders", CLI_OPTION_VALUE, "K",
      "physical only: connections solve internal reflections\n"
-     "0 .. K-1 (default 3)"},
+     "0 .. K-1 (default 2)"},
     {"--max-depth", CLI_OPTION_VALUE, "N", "physical only: path vertices at most (default 256)"},
     {"--no-cull", CLI_OPTION_FLAG, NULL, "gl only: draw every droplet (no culling pass)"},
     {"--no-cascade", CLI_OPTION_FLAG, NULL, "gl only: no cascade culling between layers"},

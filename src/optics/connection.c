@@ -7,7 +7,8 @@
  * x perpendicular to L, x = (x1, x2), x2 > 0) a ray of direction e1 with
  * signed impact parameter b = sin φ enters at (−cos φ, sin φ), and after k
  * internal reflections leaves at the polar angle θe along the angle α of
- * the sphere path map. The condition "the exit ray passes through x" is the
+ * the sphere path map (order −1: reflected at the entry point, θe = π − φ,
+ * α = π − 2φ). The condition "the exit ray passes through x" is the
  * zero of the miss
  *
  *     h(φ) = o(φ) × (x − E(φ))     (2-D cross product, o unit: the signed
@@ -36,7 +37,7 @@ static const double pi = 3.14159265358979323846264338327950288;
 static const double half_pi = 1.57079632679489661923132169163975144;
 
 /* Grid of the monotonicity scan: h' is evaluated at GRID + 1 points. */
-enum { GRID = 192 };
+enum { GRID = 48 };
 
 typedef struct miss_ctx {
     double n;
@@ -59,6 +60,12 @@ static double refraction_angle(double n, double phi, double *dbeta)
 void dr_sphere_path_map(double n, int order, double phi, double *theta_exit,
                         double *alpha_exit)
 {
+    if (order < 0) {
+        /* The external reflection: out where it came in, mirrored. */
+        *theta_exit = pi - phi;
+        *alpha_exit = pi - 2.0 * phi;
+        return;
+    }
     double dbeta;
     double beta = refraction_angle(n, phi, &dbeta);
     double chord_turn = pi - 2.0 * beta; /* central angle of one chord */
@@ -69,13 +76,21 @@ void dr_sphere_path_map(double n, int order, double phi, double *theta_exit,
 /* h(φ), h'(φ) and the forward test. */
 static double miss(const miss_ctx *c, double phi, double *slope, int *ahead)
 {
-    double dbeta;
-    double beta = refraction_angle(c->n, phi, &dbeta);
-    double chord_turn = pi - 2.0 * beta;
-    double th = pi - phi - (c->order + 1) * chord_turn;
-    double al = -(2.0 * (phi - beta) + c->order * chord_turn);
-    double dth = -1.0 + 2.0 * (c->order + 1) * dbeta;
-    double dal = dth - 1.0;
+    double th, al, dth, dal;
+    if (c->order < 0) {
+        th = pi - phi;
+        al = pi - 2.0 * phi;
+        dth = -1.0;
+        dal = -2.0;
+    } else {
+        double dbeta;
+        double beta = refraction_angle(c->n, phi, &dbeta);
+        double chord_turn = pi - 2.0 * beta;
+        th = pi - phi - (c->order + 1) * chord_turn;
+        al = -(2.0 * (phi - beta) + c->order * chord_turn);
+        dth = -1.0 + 2.0 * (c->order + 1) * dbeta;
+        dal = dth - 1.0;
+    }
     double eu = cos(th), ev = sin(th), ou = cos(al), ov = sin(al);
     double ru = c->x1 - eu, rv = c->x2 - ev;
     double h = ou * rv - ov * ru;
@@ -97,19 +112,32 @@ static double miss_slope(const miss_ctx *c, double phi)
     return s;
 }
 
-/* A zero of h' in [a, b] (signs differ at the ends), by bisection. */
+/* A zero of h' in [a, b] (signs differ at the ends): regula falsi with
+ * the Illinois modification, to a bracket of 1e-13 (the split point only
+ * has to separate the monotonic pieces; the roots are polished apart). */
 static double slope_zero(const miss_ctx *c, double a, double sa, double b)
 {
-    for (int it = 0; it < 100; it++) {
-        double m = 0.5 * (a + b);
-        if (m <= a || m >= b)
-            break;
+    double sb = miss_slope(c, b);
+    int side = 0;
+    for (int it = 0; it < 100 && b - a > 1e-13; it++) {
+        double m = (sa - sb) != 0.0 ? b - sb * (b - a) / (sb - sa) : 0.5 * (a + b);
+        if (!(m > a && m < b))
+            m = 0.5 * (a + b);
         double sm = miss_slope(c, m);
+        if (sm == 0.0)
+            return m;
         if ((sm < 0.0) == (sa < 0.0)) {
             a = m;
             sa = sm;
+            if (side == -1)
+                sb *= 0.5;
+            side = -1;
         } else {
             b = m;
+            sb = sm;
+            if (side == 1)
+                sa *= 0.5;
+            side = 1;
         }
     }
     return 0.5 * (a + b);
@@ -140,8 +168,9 @@ static double miss_root(const miss_ctx *c, double a, double ha, double b, double
         double next = slope != 0.0 ? t - ht / slope : 0.5 * (a + b);
         if (!(next > a && next < b))
             next = 0.5 * (a + b);
-        if (fabs(next - t) <= 2.0 * DBL_EPSILON * fmax(fabs(t), 1e-300) || b - a <= 4.0 * DBL_EPSILON)
-        {
+        /* φ lies in [−π/2, π/2]: an absolute step of 2 ulp of 1 is the
+         * precision of h itself (a relative test would never end at φ ≈ 0). */
+        if (fabs(next - t) <= 2.0 * DBL_EPSILON || b - a <= 4.0 * DBL_EPSILON) {
             t = next;
             break;
         }
@@ -174,14 +203,23 @@ static void add_path(const miss_ctx *c, dr_vec3 e1, dr_vec3 e2, double phi, doub
     p.exit_dir = v3_combine(e1, cos(al), e2, sin(al));
     double ru = c->x1 - cos(th), rv = c->x2 - sin(th);
     p.distance = sqrt(ru * ru + rv * rv);
-    p.length = (c->order + 1) * 2.0 * cos(beta);
     /* Entry and exit cross at φ (from outside) and β (from inside): one
      * transmittance each; every internal reflection is at β from inside,
-     * whose reflectance equals that at φ from outside (reciprocity). */
+     * whose reflectance equals that at φ from outside (reciprocity). The
+     * external reflection is one reflectance at φ. */
     dr_fresnel f = dr_fresnel_sp(c->n, cos(phi), DR_FROM_OUTSIDE);
-    p.ws = f.ts * f.ts * pow(f.rs, c->order);
-    p.wp = f.tp * f.tp * pow(f.rp, c->order);
-    p.w = f.t * f.t * pow(f.r, c->order);
+    if (c->order < 0) {
+        p.beta = 0.0;
+        p.length = 0.0;
+        p.ws = f.rs;
+        p.wp = f.rp;
+        p.w = f.r;
+    } else {
+        p.length = (c->order + 1) * 2.0 * cos(beta);
+        p.ws = f.ts * f.ts * pow(f.rs, c->order);
+        p.wp = f.tp * f.tp * pow(f.rp, c->order);
+        p.w = f.t * f.t * pow(f.r, c->order);
+    }
     double b_sin = fabs(sin(phi));
     p.jacobian = slope != 0.0 ? b_sin * cos(phi) / (c->x2 * fabs(slope)) : HUGE_VAL;
     p.residual = residual;
@@ -200,7 +238,7 @@ dr_connection_result dr_connect_external(double n, dr_vec3 light, dr_vec3 point,
     double x1 = v3_dot(point, light);
     dr_vec3 perp = v3_combine(point, 1.0, light, -x1);
     double x2 = v3_length(perp);
-    if (!(x2 > 1e-14 * fmax(1.0, v3_length(point))) || order < 0)
+    if (!(x2 > 1e-14 * fmax(1.0, v3_length(point))) || order < -1)
         return r; /* on the axis: a focus of the whole ring, density infinite */
     dr_vec3 e2 = v3_scale(perp, 1.0 / x2);
     miss_ctx c = {n, order, x1, x2};
@@ -242,4 +280,26 @@ dr_connection_result dr_connect_external(double n, dr_vec3 light, dr_vec3 point,
         add_path(&c, light, e2, phi, residual, &r);
     }
     return r;
+}
+
+void dr_exit_angle_range(double n, int order, double *lo, double *hi)
+{
+    enum { STEPS = 4096 };
+    double a = pi, b = 0.0, prev = 0.0;
+    double max_jump = 0.0;
+    for (int i = 0; i <= STEPS; i++) {
+        double phi = half_pi * i / STEPS, th, al;
+        dr_sphere_path_map(n, order, phi, &th, &al);
+        double g = acos(cos(al)); /* the angle between the exit direction and L */
+        a = fmin(a, g);
+        b = fmax(b, g);
+        if (i > 0)
+            max_jump = fmax(max_jump, fabs(g - prev));
+        prev = g;
+    }
+    /* Between two samples the angle moves by at most the largest step seen
+     * (it is smooth away from the fold of acos at 0 and π, where the range
+     * is clamped anyway). */
+    *lo = fmax(0.0, a - 2.0 * max_jump);
+    *hi = fmin(pi, b + 2.0 * max_jump);
 }

@@ -8,11 +8,11 @@
  *  - opaque surfaces are two-sided Lambert: next-event estimation of the
  *    light's disc and of the environment (importance-sampled), each
  *    combined with the cosine-sampled continuation by the power heuristic;
- *    when the shadow ray toward the sampled sun direction meets a droplet
- *    first, the exact sun connection through that droplet replaces it;
- *  - the paths the connection covers (opaque point ← that droplet, k < K
- *    internal reflections ← sun, the droplet first along the sun
- *    direction) are not counted again when the continuation finds them;
+ *    and the exact sun connection through every droplet within reach for
+ *    the same sampled light direction;
+ *  - the paths the connection covers (opaque point ← one droplet within
+ *    reach, k < K internal reflections ← the light) are not counted again
+ *    when the continuation finds them;
  *  - Russian roulette with the survival probability min(1, max throughput)
  *    keeps the estimator unbiased.
  */
@@ -131,8 +131,7 @@ static dr_path_class class_now(const path_state *s, int extra)
 }
 
 /* The light reaching the path as it leaves the scene along `dir`. */
-static void escape(const phys_ctx *c, const path_state *s, dr_vec3 dir, phys_counters *counters,
-                   phys_sample *out)
+static void escape(const phys_ctx *c, const path_state *s, dr_vec3 dir, phys_sample *out)
 {
     dr_rgb t = throughput(s);
     dr_rgb env = dr_environment_lookup(&c->env, dir);
@@ -145,13 +144,12 @@ static void escape(const phys_ctx *c, const path_state *s, dr_vec3 dir, phys_cou
         if (s->after_lambert && s->visits_since == 0) {
             w_sun = power_heuristic(s->lambert_pdf, 1.0 / c->sun.solid_angle);
         } else if (s->after_lambert && s->visits_since == 1 && c->connections &&
-                   s->visit_refracted && s->visit_internal < c->orders) {
-            /* Covered by the connection when the droplet is the first
-             * surface from the opaque point toward this sun direction. */
-            dr_ray probe = {s->lambert_point, dir, 0.0, INFINITY};
-            surface_hit h = nearest(c, &probe, DR_NO_DROPLET, counters);
-            if (h.kind == 1 && h.droplet.droplet == s->visit_droplet)
-                w_sun = 0.0;
+                   (!s->visit_refracted || s->visit_internal < c->orders) &&
+                   phys_within_reach(c, s->lambert_point, s->visit_droplet)) {
+            /* Opaque point ← one droplet within reach (reflected off it, or
+             * through it with k < K) ← the light: the connection counts
+             * this path. */
+            w_sun = 0.0;
         }
         value = rgb_add(value, rgb_scale(c->sun.radiance, w_sun));
     }
@@ -173,10 +171,14 @@ static void next_event(const phys_ctx *c, const path_state *s, dr_vec3 x, dr_vec
     if (h.kind == 0 && cs > 0.0) {
         double w = c->sun.delta ? 1.0 : power_heuristic(1.0 / c->sun.solid_angle, cs * DR_INV_PI);
         add_class(out, class_now(s, 0), rgb_scale(rgb_mul(f, weight), cs * w));
-    } else if (h.kind == 1 && c->connections) {
+    }
+    /* The light refracted onto x by the droplets within reach, for the
+     * same light direction. */
+    if (c->connections) {
         dr_vec3 light_dir = {-to_sun.x, -to_sun.y, -to_sun.z};
-        dr_rgb g = phys_connect(c, x, facing, h.droplet.droplet, light_dir, counters);
-        add_class(out, class_now(s, 1), rgb_mul(rgb_mul(f, weight), g));
+        dr_rgb g = phys_connect_all(c, x, facing, light_dir, counters);
+        if (g.r != 0.0 || g.g != 0.0 || g.b != 0.0)
+            add_class(out, class_now(s, 1), rgb_mul(rgb_mul(f, weight), g));
     }
     /* The environment. */
     double pdf;
@@ -244,7 +246,7 @@ void phys_trace_sample(const phys_ctx *c, double px, double py, phys_rng *rng,
         if (depth == 0)
             out->covered = h.kind == 1;
         if (h.kind == 0) {
-            escape(c, &s, ray.dir, counters, out);
+            escape(c, &s, ray.dir, out);
             return;
         }
         if (h.kind == 2) {

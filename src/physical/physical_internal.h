@@ -35,7 +35,15 @@ typedef struct phys_ctx {
     int connections;            /* exact sun connections on */
     int orders;                 /* internal-reflection orders they solve */
     int max_depth, roulette_depth;
+    double max_radius;          /* the scene's largest droplet radius */
+    double exit_lo[DR_PHYSICAL_MAX_ORDERS], exit_hi[DR_PHYSICAL_MAX_ORDERS]; /* per order */
 } phys_ctx;
+
+/* **Connection reach** (docs/model.md §13): an opaque point is connected to
+ * the light through every droplet whose centre lies within this many of
+ * its radii; refracted light from farther droplets is left to the path
+ * tracer. */
+#define PHYS_CONNECTION_REACH 8.0
 
 /* Per-thread counters (added into the stats once per row). */
 typedef struct phys_counters {
@@ -83,5 +91,12 @@ dr_path_class phys_classify(int droplets, int opaque, int first_visit_kind);
  * path of orders 0 … orders − 1 whose segments are unoccluded. */
 dr_rgb phys_connect(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, uint32_t droplet,
                     dr_vec3 light_dir, phys_counters *counters);
+
+/* The same summed over every droplet within the connection reach of x. */
+dr_rgb phys_connect_all(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, dr_vec3 light_dir,
+                        phys_counters *counters);
+
+/* 1 when droplet `droplet` is within the connection reach of x. */
+int phys_within_reach(const phys_ctx *c, dr_vec3 x, uint32_t droplet);
 
 #endif

@@ -19,7 +19,7 @@
 #include "render_tracer.h"
 
 enum { DEFAULT_MAX_SPP = 65536, DEFAULT_MAX_DEPTH = 256, DEFAULT_ROULETTE = 4,
-       DEFAULT_ORDERS = 3, FIRST_ROUND_MIN = 8 };
+       DEFAULT_ORDERS = 2, FIRST_ROUND_MIN = 8 };
 
 /* One pixel's sums over the samples taken so far. */
 typedef struct pixel_acc {
@@ -176,6 +176,7 @@ static dr_status make_ctx(const render_plan *plan, const dr_physical_options *o,
     c->plan = plan;
     c->scene = s;
     c->n = s->liquid.n;
+    c->max_radius = s->droplet_radius_max;
     c->chi = s->liquid.absorption;
     c->polarized = o->polarization == DR_POLARIZATION_SP;
     c->connections = !o->no_connections;
@@ -197,6 +198,8 @@ static dr_status make_ctx(const render_plan *plan, const dr_physical_options *o,
         return dr_error_set(err, DR_ERR_INVALID,
                             "%s: physical.target_noise must be a finite number >= 0 (got %g)",
                             s->name, o->target_noise);
+    for (int k = 0; k < c->orders; k++)
+        dr_exit_angle_range(c->n, k, &c->exit_lo[k], &c->exit_hi[k]);
     phys_sun_init(&c->sun, &s->light);
     dr_environment env = s->environment;
     /* The light is the sun: the sky's own disc (docs/model.md §10) would

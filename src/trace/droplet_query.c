@@ -15,6 +15,7 @@
 #include "droplet_query.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "frame.h"
 #include "sphere.h"
@@ -253,4 +254,65 @@ int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32
     q.exclude = exclude;
     rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
     return float_ray.tfar == -INFINITY;
+}
+
+/* The point query's state: the candidates found so far. */
+typedef struct near_query {
+    const dr_droplet_set *set;
+    dr_vec3 point;
+    double scale;
+    uint32_t *out;
+    size_t capacity, count;
+} near_query;
+
+static bool near_callback(struct RTCPointQueryFunctionArguments *args)
+{
+    near_query *q = args->userPtr;
+    const dr_droplet *d = &q->set->items[args->primID];
+    double dx = q->point.x - d->center.x, dy = q->point.y - d->center.y,
+           dz = q->point.z - d->center.z;
+    double reach = q->scale * d->radius;
+    if (dx * dx + dy * dy + dz * dz <= reach * reach) {
+        if (q->count < q->capacity)
+            q->out[q->count] = args->primID;
+        q->count++;
+    }
+    return false; /* the query radius stays as it is */
+}
+
+static int index_less(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return (x > y) - (x < y);
+}
+
+size_t dr_tracer_droplets_near(const dr_tracer *tracer, dr_vec3 point, double scale,
+                               double max_radius, uint32_t *out, size_t capacity)
+{
+    const dr_droplet_set *set = &tracer->droplets;
+    if (set->count == 0 || !(scale > 0.0))
+        return 0;
+    near_query q = {set, point, scale, out, capacity, 0};
+    struct RTCPointQuery pq;
+    float f[3];
+    dr_frame_point(&set->frame, point, f);
+    pq.x = f[0];
+    pq.y = f[1];
+    pq.z = f[2];
+    pq.time = 0.0f;
+    /* Rounded up and padded as the boxes are (frame.h): the float query
+     * sphere holds every box the exact test can accept. */
+    pq.radius = dr_float_up(scale * max_radius + 4.0 * set->frame.pad +
+                            1e-6 * (fabs(point.x - set->frame.offset.x) +
+                                    fabs(point.y - set->frame.offset.y) +
+                                    fabs(point.z - set->frame.offset.z)));
+    struct RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(tracer->droplet_scene, &pq, &context, near_callback, &q);
+    size_t kept = q.count < capacity ? q.count : capacity;
+    /* Embree's traversal order is not an index order: sort, so that a sum
+     * over the candidates is the same whatever the BVH. */
+    if (kept > 1)
+        qsort(out, kept, sizeof *out, index_less);
+    return q.count;
 }

@@ -50,6 +50,11 @@ static int lrefract(lv d, lv nrm, ld eta, lv *out)
 static void ltrace(ld n, int k, ld b, lv *exit_p, lv *exit_d)
 {
     lv p = lmk(-sqrtl(1 - b * b), b), d = lmk(1, 0), t;
+    if (k < 0) { /* the external reflection */
+        *exit_p = p;
+        *exit_d = ladd(d, lscl(p, -2 * ldot(d, p)));
+        return;
+    }
     lrefract(d, p, 1 / n, &t);
     d = t;
     for (int i = 0; i <= k; i++) {
@@ -80,7 +85,7 @@ enum { MAXR = 32 };
  * extra points toward both grazing ends. */
 static int reference_roots(ld n, int k, lv x, ld *roots)
 {
-    enum { STEPS = 40000 };
+    enum { STEPS = 20000 };
     int count = 0;
     ld prev_b = 0, prev_h = 0;
     int have = 0;
@@ -142,11 +147,26 @@ static void test_roots(void)
         {1.7, 2, 3.0, 2.5},   {1.33, 0, 1e3, 30.0}, {1.33, 1, -1e3, 600.0},
         {1.33, 0, 1.4, 0.05}, {1.33, 0, 1.2, 0.15}, {1.33, 0, 1.6, 0.03}, {1.33, 0, 1.0, 0.2},
         {1.33, 1, -2.0, 1.759}, {1.33, 1, -1.4, 1.76}, {1.2, 0, 2.5, 0.04},
+        {1.33, -1, -3.0, 1.0}, {1.33, -1, 2.0, 1.5},  {1.5, -1, 0.1, 1.2},
     };
     int missed = 0, spurious = 0, total = 0;
     double worst_phi = 0;
-    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-        const rcase *rc = &cases[c];
+    /* The listed cases, then random ones (one seed each). */
+    enum { RANDOM = 120 };
+    size_t listed = sizeof cases / sizeof cases[0];
+    for (size_t c = 0; c < listed + RANDOM; c++) {
+        rcase random_case;
+        if (c >= listed) {
+            th_rng rng = th_rng_seeded(0xC0FFEE00ull + c);
+            static const double ns[4] = {1.0001, 1.33, 1.5, 2.2};
+            random_case.n = ns[(int)(4 * th_uniform(&rng))];
+            random_case.k = (int)(4 * th_uniform(&rng)) - 1;
+            do {
+                random_case.x1 = -6 + 12 * th_uniform(&rng);
+                random_case.x2 = 6 * th_uniform(&rng) * th_uniform(&rng) + 1e-3;
+            } while (random_case.x1 * random_case.x1 + random_case.x2 * random_case.x2 < 1.02);
+        }
+        const rcase *rc = c < listed ? &cases[c] : &random_case;
         ld ref[MAXR];
         lv x = lmk(rc->x1, rc->x2);
         int nref = reference_roots(rc->n, rc->k, x, ref);
@@ -190,9 +210,8 @@ static void test_roots(void)
                      "case %zu path %d: distance %g vs %g", c, j, q->distance, along);
         }
     }
-    printf("reference paths: %d over %zu cases\n", total,
-           sizeof cases / sizeof cases[0]);
-    th_check(total >= 35, "too few reference paths (%d): the cases do not exercise the solver", total);
+    printf("reference paths: %d over %zu cases\n", total, listed + RANDOM);
+    th_check(total >= 100, "too few reference paths (%d): the cases do not exercise the solver", total);
     th_measure_le("paths missed", missed, 0);
     th_measure_le("paths spurious", spurious, 0);
     th_measure_le("worst |phi - phi_ref|", worst_phi, 1e-9);
@@ -217,7 +236,7 @@ static void test_weights(void)
     double worst = 0;
     int checked = 0;
     dr_vec3 L = v(0, 0, 1);
-    for (int k = 0; k <= 3; k++)
+    for (int k = -1; k <= 3; k++)
         for (int s = 0; s < 40; s++) {
             double x1 = -4 + 8.0 * s / 39, x2 = 0.3 + 0.1 * s;
             dr_connection_result r = dr_connect_external(1.33, L, v(x2, 0, x1), k);
@@ -226,6 +245,11 @@ static void test_weights(void)
                 quad rs = q_rs((quad)1.33, ci), rp = q_rp((quad)1.33, ci);
                 quad ws = (1 - rs) * (1 - rs) * powq(rs, k), wp = (1 - rp) * (1 - rp) * powq(rp, k);
                 quad w = (1 - (rs + rp) / 2) * (1 - (rs + rp) / 2) * powq((rs + rp) / 2, k);
+                if (k < 0) {
+                    ws = rs;
+                    wp = rp;
+                    w = (rs + rp) / 2;
+                }
                 worst = fmax(worst, fabs(r.paths[j].ws - (double)ws));
                 worst = fmax(worst, fabs(r.paths[j].wp - (double)wp));
                 worst = fmax(worst, fabs(r.paths[j].w - (double)w));
@@ -266,7 +290,8 @@ static void test_density(void)
         {1.33, 0, {0.12, 0.0, 1.4}, 0.004},  /* inside the caustic: three paths */
         {1.33, 1, {1.759, 0.0, -2.0}, 0.02}, /* two rainbow paths */
         {1.5, 0, {0.8, 0.3, 1.6}, 0.02},
-        {1.33, 1, {1.6, 0.9, -3.0}, 0.02},  /* toward the rainbow, in front */
+        {1.33, 1, {1.6, 0.9, -3.0}, 0.02},
+        {1.33, -1, {1.5, 0.4, -2.0}, 0.02}, /* the light reflected off the outside */  /* toward the rainbow, in front */
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         const dcase *dc = &cases[c];
@@ -289,6 +314,16 @@ static void test_density(void)
                 if (b2 >= 1)
                     continue;
                 d3 p = dmk(bx, by, -sqrt(1 - b2)), d = dmk(0, 0, 1), t;
+                if (dc->k < 0) {
+                    t = dadd(d, dscl(p, -2 * ddot(d, p)));
+                    d3 rel = dadd(dc->x, dscl(p, -1));
+                    double along = ddot(rel, t);
+                    if (along <= 0)
+                        continue;
+                    d3 off = dadd(rel, dscl(t, -along));
+                    hits += ddot(off, off) < eps * eps;
+                    continue;
+                }
                 drefract(d, p, 1 / dc->n, &t);
                 d = t;
                 for (int i = 0; i <= dc->k; i++) {
