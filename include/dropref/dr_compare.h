@@ -1,8 +1,9 @@
 /* dr_compare.h — comparing a layered image against a reference.
  *
  * The test image (A) is compared with the reference (B) layer by layer
- * (beauty R,G,B; every term layer <term>.R/G/B present in both; depth.Z;
- * normal.X/Y/Z — docs/model.md §9, §11), each layer separately over four
+ * (beauty R,G,B; every term layer <term>.R/G/B and every path-class layer
+ * of the physical backend present in both; depth.Z; normal.X/Y/Z —
+ * docs/model.md §9, §11, §13), each layer separately over four
  * pixel masks:
  *   all         every pixel;
  *   background  no droplet in either image (id.id = −1 and A = 0 in both);
@@ -68,7 +69,8 @@ typedef enum dr_compare_mask {
 const char *dr_compare_mask_name(dr_compare_mask mask);
 
 /* The layers a comparison knows, beauty first: "beauty", the term layers
- * ("front_diffuse", ..., "background"), "depth", "normal". The names a
+ * ("front_diffuse", ..., "background"), the path classes ("environment",
+ * ..., "opaque_indirect"), "depth", "normal". The names a
  * caller may pass as required_layers; NULL when out of range. */
 size_t dr_compare_known_layer_count(void);
 const char *dr_compare_known_layer_name(size_t index);

@@ -16,7 +16,7 @@ typedef struct compare_layer_def {
 extern const compare_layer_def compare_layer_defs[];
 extern const size_t compare_layer_def_count;
 
-enum { COMPARE_MAX_LAYERS = 16, COMPARE_MAX_MISSING = 16 };
+enum { COMPARE_MAX_LAYERS = 24, COMPARE_MAX_MISSING = 24 };
 
 /* Pixel classes of the masks (besides "all"). */
 typedef enum compare_pixel_class {

@@ -3,7 +3,8 @@
 
 #include "compare_internal.h"
 
-/* docs/model.md §9, §11: beauty, the per-term layers, depth and normal. */
+/* docs/model.md §9, §11, §13: beauty, the per-term layers, the physical
+ * backend's path classes, depth and normal. */
 const compare_layer_def compare_layer_defs[] = {
     {"beauty", {"R", "G", "B"}, 3},
     {"front_diffuse", {"front_diffuse.R", "front_diffuse.G", "front_diffuse.B"}, 3},
@@ -13,6 +14,15 @@ const compare_layer_def compare_layer_defs[] = {
     {"env_reflection", {"env_reflection.R", "env_reflection.G", "env_reflection.B"}, 3},
     {"env_refraction", {"env_refraction.R", "env_refraction.G", "env_refraction.B"}, 3},
     {"background", {"background.R", "background.G", "background.B"}, 3},
+    /* The physical backend's path classes (§13, dr_physical.h). */
+    {"environment", {"environment.R", "environment.G", "environment.B"}, 3},
+    {"reflected", {"reflected.R", "reflected.G", "reflected.B"}, 3},
+    {"transmitted", {"transmitted.R", "transmitted.G", "transmitted.B"}, 3},
+    {"internal_1", {"internal_1.R", "internal_1.G", "internal_1.B"}, 3},
+    {"internal_2plus", {"internal_2plus.R", "internal_2plus.G", "internal_2plus.B"}, 3},
+    {"multi_droplet", {"multi_droplet.R", "multi_droplet.G", "multi_droplet.B"}, 3},
+    {"opaque_direct", {"opaque_direct.R", "opaque_direct.G", "opaque_direct.B"}, 3},
+    {"opaque_indirect", {"opaque_indirect.R", "opaque_indirect.G", "opaque_indirect.B"}, 3},
     {"depth", {"depth.Z", NULL, NULL}, 1},
     {"normal", {"normal.X", "normal.Y", "normal.Z"}, 3},
 };

@@ -76,6 +76,46 @@ int main(int argc, char **argv)
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o no_such_dir/x.exr", root);
     expect(args, 1, "no_such_dir/x.exr");
     th_check(access("x.exr", F_OK) != 0, "a failed render left x.exr behind");
+
+    /* The physical backend: its layers and metadata, a target noise, and
+     * the options that belong to it alone. */
+    unlink("cli_physical.exr");
+    snprintf(args, sizeof args,
+             "--backend physical --spp 4 --target-noise 0.5 --polarization sp '%s/golden/scenes/single_ortho.json' "
+             "-o cli_physical.exr",
+             root);
+    expect(args, 0, NULL);
+    if (th_check(dr_exr_read("cli_physical.exr", &img, &err) == DR_OK, "%s", err.message)) {
+        th_check(dr_exr_image_channel(img, "reflected.R") != NULL &&
+                     dr_exr_image_channel(img, "opaque_indirect.B") != NULL &&
+                     dr_exr_image_channel(img, "variance.G") != NULL &&
+                     dr_exr_image_channel(img, "front_diffuse.R") == NULL,
+                 "the physical EXR lacks its path classes or variance, or has the model's terms");
+        const char *b = dr_exr_image_attribute(img, "dropref:backend");
+        const char *pol = dr_exr_image_attribute(img, "dropref:polarization");
+        const char *tn = dr_exr_image_attribute(img, "dropref:target_noise");
+        th_check(b && strcmp(b, "physical") == 0 && pol && strcmp(pol, "sp") == 0 && tn,
+                 "physical metadata: backend %s, polarization %s, target noise %s", b ? b : "-",
+                 pol ? pol : "-", tn ? tn : "-");
+        dr_exr_image_destroy(img);
+    }
+    unlink("cli_physical.exr");
+    snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --target-noise 0.1", root);
+    expect(args, 2, "--target-noise applies to --backend physical only");
+    snprintf(args, sizeof args,
+             "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --polarization circular", root);
+    expect(args, 2, "--polarization");
+    snprintf(args, sizeof args,
+             "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --target-noise -1", root);
+    expect(args, 2, "--target-noise");
+    snprintf(args, sizeof args,
+             "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --silhouette hemisphere", root);
+    expect(args, 2, "--silhouette hemisphere");
+    snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --max-spp 9",
+             root);
+    expect(args, 2, "--max-spp");
+    snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --backend raytrace", root);
+    expect(args, 2, "physical");
     unlink("cli_render_stderr.txt");
     return th_finish("cli_render");
 }

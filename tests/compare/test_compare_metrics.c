@@ -375,13 +375,16 @@ static void test_heatmap(void)
     dr_compare_report_destroy(r);
 }
 
-/* The known layers are those of docs/model.md §9, §11, written out here. */
+/* The known layers are those of docs/model.md §9, §11, §13, written out
+ * here. */
 static void test_known_layers(void)
 {
     static const char *const doc[] = {"beauty",         "front_diffuse",  "front_specular",
                                       "back_diffuse",   "back_specular",  "env_reflection",
-                                      "env_refraction", "background",     "depth",
-                                      "normal"};
+                                      "env_refraction", "background",     "environment",
+                                      "reflected",      "transmitted",    "internal_1",
+                                      "internal_2plus", "multi_droplet",  "opaque_direct",
+                                      "opaque_indirect", "depth",         "normal"};
     size_t n = sizeof doc / sizeof doc[0];
     th_check(dr_compare_known_layer_count() == n, "known layers: %zu (%zu)",
              dr_compare_known_layer_count(), n);

@@ -1,6 +1,6 @@
 # Tests of the scene layer. Each builds its own references (matrices from the
 # GL man pages, analytic torus/box geometry, hand-written files).
-foreach name : ['camera', 'parse', 'mesh', 'droplets', 'demo']
+foreach name : ['camera', 'parse', 'mesh', 'droplets', 'demo', 'light_radius']
   exe = executable('test_scene_' + name, 'test_' + name + '.c',
     include_directories : [inc, test_inc],
     dependencies : [scene_dep, libm])
