@@ -48,6 +48,15 @@ def run(cmd, log=None, ok_codes=(0,)):
     return p.stdout, dt
 
 
+def loadavg():
+    """The 1-minute load average: the machine may be shared, and a timing
+    taken under load is slower by about load / cores."""
+    try:
+        return float(open("/proc/loadavg").read().split()[0])
+    except (OSError, ValueError, IndexError):
+        return -1.0
+
+
 def summary(text):
     """The figures of dropref render's summary."""
     out = {}
@@ -82,9 +91,11 @@ class Bench:
         return run([self.a.dropref] + [str(x) for x in args], self.log)
 
     def render(self, scene, out, *args):
+        load0 = loadavg()
         text, wall = self.dropref("render", scene, "-o", out, "--threads", 2, *args)
         s = summary(text)
         s["wall"] = wall
+        s["load"] = max(load0, loadavg())
         return s
 
     def compare(self, a, b, heatmap=None):
@@ -139,7 +150,7 @@ def model_vs_physics(b):
     a = b.a
     cases = []
     demo_json = os.path.join(b.work, "demo.json")
-    w, h, n = (320, 180, 20000) if a.quick else (640, 360, 200000)
+    w, h, n = (320, 180, 20000) if a.quick else (480, 270, 200000)
     # The demo as a file (its JSON), at the bench's size, with the sky's sun
     # set to the light so both backends show one sun.
     demo = {
@@ -173,15 +184,17 @@ def model_vs_physics(b):
     # Fixed spp: a target noise would chase the sun's glints, which pixel
     # sampling finds by chance (docs/model.md §13) and which dominate the
     # noise measure of a scene with droplets under the real sun.
-    spp = 32 if a.quick else 256
     rows = []
     for name, scene in cases:
+        spp = 32 if a.quick else (32 if name == "demo" else 128)
         m_exr = os.path.join(b.work, name + "_model.exr")
         p_exr = os.path.join(b.work, name + "_physical.exr")
         sp_exr = os.path.join(b.work, name + "_physical_sp.exr")
         b.render(scene, m_exr, "--spp", 16)
         ps = b.render(scene, p_exr, "--backend", "physical", "--spp", spp)
         b.render(scene, sp_exr, "--backend", "physical", "--spp", spp, "--polarization", "sp", "--seed", 7)
+        floor_exr = os.path.join(b.work, name + "_physical_seed2.exr")
+        b.render(scene, floor_exr, "--backend", "physical", "--spp", spp, "--seed", 9)
         heat = os.path.join(b.out, "heatmaps", name + "_beauty.png")
         c = b.compare(p_exr, m_exr, heatmap=heat)
         mean_p = b.mean(p_exr)
@@ -210,6 +223,10 @@ def model_vs_physics(b):
         row["polarisation"] = {"mean_abs": beauty_stat(cp, "all", "mean_abs"),
                                "interior_mean_abs": beauty_stat(cp, "interior", "mean_abs"),
                                "rmse": beauty_stat(cp, "all", "rmse")}
+        # The noise floor: two unpolarised renders with other seeds.
+        cf = b.compare(floor_exr, p_exr)
+        row["noise_floor"] = {"mean_abs": beauty_stat(cf, "all", "mean_abs"),
+                              "interior_mean_abs": beauty_stat(cf, "interior", "mean_abs")}
         rows.append(row)
     b.results["model_vs_physics"] = rows
 
@@ -225,7 +242,7 @@ def speed(b):
         scenes.write_peers(scene, n, w, h)
         exr = os.path.join(b.work, "peers_%d.exr" % n)
         s = b.render(scene, exr, "--backend", "physical", "--spp", 8, "--target-noise", target,
-                     "--max-spp", 65536)
+                     "--max-spp", 32 if a.quick else 64)
         s.update({"droplets": n, "width": w, "height": h, "target": target,
                   "extrapolated_s_to_1pct": s["seconds"] * (s["noise"] / 0.01) ** 2 if s.get("noise") else None})
         rows.append(s)
@@ -273,21 +290,44 @@ def cycles(b):
     else:
         log, _ = run(["blender", "-b", "-P", script, "--", csv, out, "32", "1,2", "640", "480"], b.log)
     secs = [float(v) for v in re.findall(r"CYCLES_RENDER_SECONDS seed \d+ ([0-9.]+)", log)]
+    sampling = sampling_seconds(log)
+    volume = None
+    vol_log = os.path.join(a.cycles_from, "cycles_1e5_volume.log") if a.cycles_from else None
+    if vol_log and os.path.exists(vol_log):
+        vtext = open(vol_log).read()
+        volume = {"render_call_s": [float(v) for v in re.findall(r"CYCLES_RENDER_SECONDS seed \d+ ([0-9.]+)", vtext)],
+                  "sampling_s": sampling_seconds(vtext)}
     c1, c2 = out.replace("SEED", "1"), out.replace("SEED", "2")
     cmp = b.compare(c1, c2)
     rmse = beauty_stat(cmp, "all", "rmse")
     mean = 0.5 * (b.mean(c1) + b.mean(c2))
     noise64 = rmse / 2.0 / mean  # two 32-spp renders: σ64 = σ32/√2 = RMS(a − b)/2
     ours = b.render(scene, os.path.join(b.work, "peers_cycles_ours.exr"), "--backend", "physical",
-                    "--spp", 8, "--target-noise", noise64, "--seed", 1)
+                    "--spp", 8, "--target-noise", noise64, "--max-spp", 4096, "--seed", 1)
     ours2 = b.render(scene, os.path.join(b.work, "peers_cycles_ours2.exr"), "--backend", "physical",
                      "--spp", ours["spp"], "--seed", 2)
     n2 = b.two_seed_noise(os.path.join(b.work, "peers_cycles_ours.exr"), os.path.join(b.work, "peers_cycles_ours2.exr"))
-    b.results["cycles"] = {"cycles_seconds_per_32spp": secs, "cycles_seconds_64spp": sum(secs),
+    b.results["cycles"] = {"cycles_render_call_s": secs, "cycles_sampling_s": sampling,
+                           "cycles_seconds_64spp": sum(sampling), "cycles_volume": volume,
                            "cycles_noise_64spp": noise64, "cycles_mean": mean,
                            "ours_spp": ours["spp"], "ours_seconds": ours["seconds"], "ours_build_s": ours.get("build_s"),
                            "ours_wall": ours["wall"], "ours_noise_variance": ours["noise"], "ours_noise_two_seed": n2,
                            "ours_mean": b.mean(os.path.join(b.work, "peers_cycles_ours.exr"))}
+
+
+def sampling_seconds(log):
+    """Cycles' sampling time of each render in a Blender log: from its
+    "Sample 0/N" line to its "Finished" line (the scene set-up before is
+    left out)."""
+    out, start = [], None
+    for m in re.finditer(r"Time:(\d+):([0-9.]+) .*?\| (Sample 0/\d+|Finished)", log):
+        t = 60 * int(m.group(1)) + float(m.group(2))
+        if m.group(3).startswith("Sample"):
+            start = t if start is None else start
+        elif start is not None:
+            out.append(t - start)
+            start = None
+    return out
 
 
 def fmt(v, spec="%.3g"):
@@ -299,12 +339,13 @@ def write_report(b):
     L = ["# The physical bench%s" % (" (quick)" if r["quick"] else ""), "",
          "Regenerated by `bash bench/physical/run%s` (commands and outputs in "
          "`commands.log`). Relative noise: RMS standard error of the pixel means over their mean "
-         "(docs/model.md §13). 2 threads." % (" --quick" if r["quick"] else ""), ""]
+         "(docs/model.md §13). 2 threads; `load` is the machine's 1-minute load average during a timing "
+         "(on a shared 2-core machine a load L slows a timing by about L/2)." % (" --quick" if r["quick"] else ""), ""]
     if "model_vs_physics" in r:
         L += ["## Model vs physics", "",
-              "Beauty of the model against the physical backend (dropref compare; the physical image at "
-              "its target noise, so differences well above its noise are the method's). Masks as in "
-              "dr_compare.h.", "",
+              "Beauty of the model against the physical backend (dropref compare; the model at 16 spp, "
+              "the physical at the spp shown: differences well above the noise floor below are the "
+              "method's). Masks as in dr_compare.h (an empty mask shows 0).", "",
               "| scene | physical spp (noise) | mean model / physical | beauty mean_abs all | interior | background | silhouette | max_abs |",
               "|---|---|---|---|---|---|---|---|"]
         for row in r["model_vs_physics"]:
@@ -322,26 +363,26 @@ def write_report(b):
                                                               fmt(v["physical_mean"]), fmt(v["mean_abs"]), fmt(v["rmse"])))
         L += ["", "What physics has and the method lacks, as a share of the physical image's mean, and the "
               "polarisation (s/p carried through each droplet against the unpolarised mode):", "",
-              "| scene | caustics, interreflection, light seen through droplets onto surfaces (opaque_indirect) | multi_droplet | internal_1 | internal_2plus | s/p vs unpolarised mean_abs (interior) |",
-              "|---|---|---|---|---|---|"]
+              "| scene | caustics, interreflection, light seen through droplets onto surfaces (opaque_indirect) | multi_droplet | internal_1 | internal_2plus | s/p vs unpolarised mean_abs (interior) | noise floor: two seeds, mean_abs (interior) |",
+              "|---|---|---|---|---|---|---|"]
         for row in r["model_vs_physics"]:
             s = row["physical_shares"]
-            L.append("| %s | %s | %s | %s | %s | %s (%s) |" % (row["scene"], fmt(s["opaque_indirect"]),
-                                                               fmt(s["multi_droplet"]), fmt(s["internal_1"]),
-                                                               fmt(s["internal_2plus"]),
-                                                               fmt(row["polarisation"]["mean_abs"]),
-                                                               fmt(row["polarisation"]["interior_mean_abs"])))
+            L.append("| %s | %s | %s | %s | %s | %s (%s) | %s (%s) |" % (
+                row["scene"], fmt(s["opaque_indirect"]), fmt(s["multi_droplet"]), fmt(s["internal_1"]),
+                fmt(s["internal_2plus"]), fmt(row["polarisation"]["mean_abs"]),
+                fmt(row["polarisation"]["interior_mean_abs"]), fmt(row["noise_floor"]["mean_abs"]),
+                fmt(row["noise_floor"]["interior_mean_abs"])))
         L += ["", "Heatmaps (|model − physical| of beauty): " +
               ", ".join("[%s](%s)" % (row["scene"], row["heatmap"]) for row in r["model_vs_physics"]), ""]
     if "speed" in r:
         L += ["## Speed (peers-like scene)", "",
-              "| droplets | size | spp reached | relative noise | render s | BVH s | rays/s | peak MiB | s to 1 % (extrapolated, noise ∝ 1/√t) |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| droplets | size | spp reached | relative noise | render s | BVH s | rays/s | peak MiB | s to 1 % (extrapolated, noise ∝ 1/√t) | load |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
         for s in r["speed"]:
-            L.append("| %d | %dx%d | %s | %s | %s | %s | %s | %s | %s |" % (
+            L.append("| %d | %dx%d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 s["droplets"], s["width"], s["height"], s.get("spp"), fmt(s.get("noise")), fmt(s.get("seconds")),
                 fmt(s.get("build_s")), fmt(s.get("rays_per_s")), fmt(s.get("peak_mib"), "%.0f"),
-                fmt(s.get("extrapolated_s_to_1pct"), "%.0f")))
+                fmt(s.get("extrapolated_s_to_1pct"), "%.0f"), fmt(s.get("load"), "%.1f")))
         L.append("")
     if "caustic" in r:
         c = r["caustic"]
@@ -354,14 +395,23 @@ def write_report(b):
     if "cycles" in r:
         c = r["cycles"]
         L += ["## Against Cycles (Blender 3.4, CPU, 2 threads)", "",
-              "The 10^5-droplet peers-like scene, 640x480: glass icospheres (subdivision 3, smooth) of IOR 1.33 with "
-              "volume absorption, the sun lamp at 0.533°, the same sky gradient, no denoising, no clamping, caustics on.", "",
+              "The 10^5-droplet peers-like scene, 640x480: clear glass icospheres (subdivision 3, smooth) of "
+              "IOR 1.33, the sun lamp at 0.533°, the same sky gradient, no denoising, no clamping, caustics on, "
+              "64 bounces. Cycles' noise from two 32-spp renders with other seeds (σ of their mean = RMS(a − b)/2). "
+              "Render seconds: Cycles' sampling phase (its scene set-up, %s s per render, left out); dropref: the "
+              "sampling loop (its BVH build shown apart)." % fmt(sum(c["cycles_render_call_s"]) / max(1, len(c["cycles_render_call_s"])) - c["cycles_seconds_64spp"] / 2, "%.0f"), "",
               "| | spp | render s | relative noise | mean |", "|---|---|---|---|---|",
               "| Cycles | 64 (2 × 32) | %s | %s | %s |" % (fmt(c["cycles_seconds_64spp"], "%.1f"),
                                                        fmt(c["cycles_noise_64spp"]), fmt(c["cycles_mean"])),
               "| dropref physical, target = Cycles' noise | %d | %s (+ BVH %s) | %s (variance) / %s (two seeds) | %s |" % (
                   c["ours_spp"], fmt(c["ours_seconds"], "%.1f"), fmt(c["ours_build_s"], "%.2f"),
                   fmt(c["ours_noise_variance"]), fmt(c["ours_noise_two_seed"]), fmt(c["ours_mean"])), ""]
+        if c.get("cycles_volume"):
+            v = c["cycles_volume"]
+            L += ["With the droplets' absorption as a Volume Absorption shader (the scene exactly), one 32-spp "
+                  "render: sampling %s s, the whole render call %s s (Cycles checks every object against every "
+                  "volume object while it sets the scene up)." % (
+                      ", ".join("%.1f" % x for x in v["sampling_s"]), ", ".join("%.0f" % x for x in v["render_call_s"])), ""]
     with open(os.path.join(b.out, "REPORT.md"), "w") as f:
         f.write("\n".join(L) + "\n")
     with open(os.path.join(b.out, "results.json"), "w") as f:

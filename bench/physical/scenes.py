@@ -86,6 +86,11 @@ BLENDER_SCRIPT = r'''
 import bpy, math, sys
 argv = sys.argv[sys.argv.index("--") + 1:]
 csv, out, spp, seeds, width, height = argv[0], argv[1], int(argv[2]), [int(v) for v in argv[3].split(",")], int(argv[4]), int(argv[5])
+# "volume": absorption inside the droplets (Volume Absorption); without it
+# the glass is clear. Cycles' scene set-up checks every object against
+# every volume object, which takes ~20 minutes for 10^5 droplets, and the
+# absorption over a droplet's chord is ~0.2 percent here.
+volume = len(argv) > 6 and argv[6] == "volume"
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 scene.render.engine = "CYCLES"
@@ -184,7 +189,8 @@ absn.inputs["Density"].default_value = %(dens)r
 absn.inputs["Color"].default_value = (%(acol)s, 1)
 mo = wn.new("ShaderNodeOutputMaterial")
 wm.node_tree.links.new(glass.outputs[0], mo.inputs["Surface"])
-wm.node_tree.links.new(absn.outputs[0], mo.inputs["Volume"])
+if volume:
+    wm.node_tree.links.new(absn.outputs[0], mo.inputs["Volume"])
 # One icosphere mesh (smooth, subdivision 3), instanced per droplet.
 bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=3, radius=1.0)
 proto = bpy.context.active_object
