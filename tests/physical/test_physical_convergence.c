@@ -151,9 +151,30 @@ static void test_threads(void)
     dr_scene_destroy(scene);
 }
 
+/* The silhouette policy of the render plan: physics draws exact spheres;
+ * a scene's "hemisphere" is drawn exact, an explicit request is refused. */
+static void test_silhouette_policy(void)
+{
+    dr_scene *scene = pt_scene(droplet_scene);
+    dr_render_desc desc = {0};
+    desc.scene = scene;
+    desc.backend = DR_BACKEND_PHYSICAL;
+    desc.spp = 1;
+    desc.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
+    dr_render_result *r = NULL;
+    dr_error err;
+    dr_status st = dr_render(&desc, &r, &err);
+    th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "exact spheres") != NULL,
+             "an explicit hemisphere silhouette: status %d, '%s'", (int)st,
+             st != DR_OK ? err.message : "");
+    dr_render_result_destroy(r);
+    dr_scene_destroy(scene);
+}
+
 int main(void)
 {
     test_rate();
     test_threads();
+    test_silhouette_policy();
     return th_finish("physical_convergence");
 }
