@@ -127,10 +127,13 @@ class Bench:
         cmd += ["-o", out]
         run(cmd, self.log)
 
-    def two_seed_noise(self, a, b):
+    def two_seed_noise(self, a, b, robust=False):
+        """Relative noise of one render from two seeds: RMS(a − b)/√2 over
+        the mean; robust: mean |a − b| · √(π/2)/√2 instead (the same for
+        Gaussian noise, far less moved by a few fireflies)."""
         c = self.compare(a, b)
-        rmse = beauty_stat(c, "all", "rmse")
-        return rmse / math.sqrt(2.0) / max(1e-30, 0.5 * (self.mean(a) + self.mean(b)))
+        d = beauty_stat(c, "all", "mean_abs") * math.sqrt(math.pi / 2.0) if robust else beauty_stat(c, "all", "rmse")
+        return d / math.sqrt(2.0) / max(1e-30, 0.5 * (self.mean(a) + self.mean(b)))
 
 
 def beauty_stat(c, mask, key):
@@ -242,7 +245,7 @@ def speed(b):
         scenes.write_peers(scene, n, w, h)
         exr = os.path.join(b.work, "peers_%d.exr" % n)
         s = b.render(scene, exr, "--backend", "physical", "--spp", 8, "--target-noise", target,
-                     "--max-spp", 32 if a.quick else 64)
+                     "--max-spp", 32 if a.quick else 16)
         s.update({"droplets": n, "width": w, "height": h, "target": target,
                   "extrapolated_s_to_1pct": s["seconds"] * (s["noise"] / 0.01) ** 2 if s.get("noise") else None})
         rows.append(s)
@@ -302,14 +305,21 @@ def cycles(b):
     rmse = beauty_stat(cmp, "all", "rmse")
     mean = 0.5 * (b.mean(c1) + b.mean(c2))
     noise64 = rmse / 2.0 / mean  # two 32-spp renders: σ64 = σ32/√2 = RMS(a − b)/2
+    robust64 = beauty_stat(cmp, "all", "mean_abs") * math.sqrt(math.pi / 2.0) / 2.0 / mean
     ours = b.render(scene, os.path.join(b.work, "peers_cycles_ours.exr"), "--backend", "physical",
                     "--spp", 8, "--target-noise", noise64, "--max-spp", 4096, "--seed", 1)
     ours2 = b.render(scene, os.path.join(b.work, "peers_cycles_ours2.exr"), "--backend", "physical",
                      "--spp", ours["spp"], "--seed", 2)
-    n2 = b.two_seed_noise(os.path.join(b.work, "peers_cycles_ours.exr"), os.path.join(b.work, "peers_cycles_ours2.exr"))
+    o1, o2 = os.path.join(b.work, "peers_cycles_ours.exr"), os.path.join(b.work, "peers_cycles_ours2.exr")
+    n2 = b.two_seed_noise(o1, o2)
+    r2 = b.two_seed_noise(o1, o2, robust=True)
+    # And at Cycles' robust noise level: the spp our robust noise needs, by 1/√spp.
+    spp_robust = max(1, int(math.ceil(ours["spp"] * (r2 / robust64) ** 2)))
     b.results["cycles"] = {"cycles_render_call_s": secs, "cycles_sampling_s": sampling,
                            "cycles_seconds_64spp": sum(sampling), "cycles_volume": volume,
-                           "cycles_noise_64spp": noise64, "cycles_mean": mean,
+                           "cycles_noise_64spp": noise64, "cycles_robust_noise_64spp": robust64, "cycles_mean": mean,
+                           "ours_robust_noise_two_seed": r2, "ours_spp_for_cycles_robust_noise": spp_robust,
+                           "ours_seconds_per_spp": ours["seconds"] / max(1, ours["spp"]),
                            "ours_spp": ours["spp"], "ours_seconds": ours["seconds"], "ours_build_s": ours.get("build_s"),
                            "ours_wall": ours["wall"], "ours_noise_variance": ours["noise"], "ours_noise_two_seed": n2,
                            "ours_mean": b.mean(os.path.join(b.work, "peers_cycles_ours.exr"))}
@@ -405,7 +415,14 @@ def write_report(b):
                                                        fmt(c["cycles_noise_64spp"]), fmt(c["cycles_mean"])),
               "| dropref physical, target = Cycles' noise | %d | %s (+ BVH %s) | %s (variance) / %s (two seeds) | %s |" % (
                   c["ours_spp"], fmt(c["ours_seconds"], "%.1f"), fmt(c["ours_build_s"], "%.2f"),
-                  fmt(c["ours_noise_variance"]), fmt(c["ours_noise_two_seed"]), fmt(c["ours_mean"])), ""]
+                  fmt(c["ours_noise_variance"]), fmt(c["ours_noise_two_seed"]), fmt(c["ours_mean"])), "",
+              "The RMS noise is dominated by fireflies (Cycles: the sun refracted onto the ground and glints "
+              "found by chance). With the robust measure (mean |a − b|, scaled to σ): Cycles at 64 spp %s, "
+              "dropref %s at %d spp, so dropref needs about %d spp (%s s at %s s per spp) for Cycles' level." % (
+                  fmt(c["cycles_robust_noise_64spp"]), fmt(c["ours_robust_noise_two_seed"]), c["ours_spp"],
+                  c["ours_spp_for_cycles_robust_noise"],
+                  fmt(c["ours_spp_for_cycles_robust_noise"] * c["ours_seconds_per_spp"], "%.1f"),
+                  fmt(c["ours_seconds_per_spp"], "%.2f")), ""]
         if c.get("cycles_volume"):
             v = c["cycles_volume"]
             L += ["With the droplets' absorption as a Volume Absorption shader (the scene exactly), one 32-spp "
