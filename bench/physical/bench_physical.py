@@ -464,6 +464,13 @@ def main():
         cycles(b)
     write_report(b)
     shutil.rmtree(b.work, ignore_errors=True)
+    # The log names files relative to the source tree, not this machine's paths.
+    with open(b.log) as f:
+        text = f.read().replace(a.root.rstrip("/") + "/", "")
+    if a.cycles_from:
+        text = text.replace(a.cycles_from.rstrip("/") + "/", "CYCLES_RENDERS/")
+    with open(b.log, "w") as f:
+        f.write(text)
     print(open(os.path.join(a.out, "REPORT.md")).read())
 
 
