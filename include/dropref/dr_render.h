@@ -6,6 +6,10 @@
  *    other pixel: the image bits are the same for any thread count.
  *  - gl: the method itself on OpenGL 4, headless (dr_gl.h, docs/model.md
  *    §12), in float: the paper's tessellated caps or ray-cast impostors.
+ *  - physical: what physics says — droplets as exact dielectric spheres,
+ *    path traced with exact sun connections (dr_physical.h, docs/model.md
+ *    §13); its channels are beauty, variance, the path classes and the
+ *    auxiliary layers, not the model's terms.
  *
  * Every backend goes through one set-up: the spp and seed, the silhouette
  * and hemisphere pole, the K layers, the channels and the metadata are
@@ -43,10 +47,11 @@ const char *dr_term_name(int term);
 typedef enum dr_backend {
     DR_BACKEND_MODEL = 0, /* the double-precision reference */
     DR_BACKEND_GL = 1,    /* the paper's OpenGL 4 pipeline (dr_gl.h) */
+    DR_BACKEND_PHYSICAL = 2, /* path-traced physics (dr_physical.h) */
     DR_BACKEND_COUNT
 } dr_backend;
 
-/* "model", "gl"; NULL when out of range. */
+/* "model", "gl", "physical"; NULL when out of range. */
 const char *dr_backend_name(dr_backend backend);
 
 /* The backend called `name`. Fails with DR_ERR_INVALID naming the known
@@ -71,6 +76,8 @@ typedef enum dr_tracer_memory {
 
 /* The options only the GL backend has (dr_gl.h). */
 typedef struct dr_gl_options dr_gl_options;
+/* The options only the physical backend has (dr_physical.h). */
+typedef struct dr_physical_options dr_physical_options;
 
 /* Tiles: a render spread over processes renders only the tiles a source
  * hands it. A tile is a band of whole rows [first, first + count). A pixel's
@@ -120,7 +127,9 @@ typedef struct dr_render_desc {
     /* SCENE: the scene's. The GL backend's tessellation draws hemispheres:
      * it takes a scene's "exact" as the hemisphere outline (with the eye
      * pole the two coincide, docs/model.md §3) and refuses an explicit
-     * EXACT with DR_ERR_UNSUPPORTED; its impostor (dr_gl.h) draws both. */
+     * EXACT with DR_ERR_UNSUPPORTED; its impostor (dr_gl.h) draws both.
+     * The physical backend draws exact spheres: a scene's "hemisphere" is
+     * drawn exact, an explicit HEMISPHERE is refused the same way. */
     dr_render_silhouette silhouette;
     /* The entry solve of refracted light (docs/model.md §6): 0 = exact
      * (Newton on the residual to convergence, the reference's choice);
@@ -133,6 +142,7 @@ typedef struct dr_render_desc {
     void (*progress)(void *user, double fraction);
     void *progress_user;
     const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
+    const dr_physical_options *physical; /* DR_BACKEND_PHYSICAL: NULL = the defaults */
     /* NULL: every row, in this process. Else only the tiles it hands out
      * are rendered; the other pixels of the result stay zero. */
     const dr_tile_source *tiles;
@@ -143,7 +153,8 @@ typedef struct dr_render_result dr_render_result;
 typedef struct dr_render_stats {
     double seconds;        /* wall time of the pixel loop */
     double build_seconds;  /* Embree BVH build */
-    uint64_t rays;         /* primary rays traced */
+    uint64_t rays;         /* rays traced (model: primary rays; physical:
+                              every path segment and shadow ray) */
     size_t droplets;
     size_t triangles;
     long long embree_peak_bytes; /* the most Embree held during the render */

@@ -34,7 +34,7 @@ typedef struct cli_option {
     const char *help;       /* one line or more, '\n'-separated, no final '\n' */
 } cli_option;
 
-enum { CLI_MAX_OPTIONS = 24 };
+enum { CLI_MAX_OPTIONS = 40 };
 
 typedef struct cli_args {
     const cli_option *options;

@@ -14,6 +14,7 @@ public_headers = files(
   '../../include/dropref/dr_limits.h',
   '../../include/dropref/dr_optics.h',
   '../../include/dropref/dr_output_path.h',
+  '../../include/dropref/dr_physical.h',
   '../../include/dropref/dr_render.h',
   '../../include/dropref/dr_report.h',
   '../../include/dropref/dr_scene.h',

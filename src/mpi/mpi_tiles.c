@@ -24,6 +24,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "dropref/dr_physical.h"
 #include "mpi_internal.h"
 #include "render_result.h"
 
@@ -33,6 +34,8 @@ typedef struct mt_key {
     int64_t frame;
     uint32_t width, height, spp, backend, silhouette, layers, tile_rows, has_frame;
     int32_t entry_iterations;
+    /* the physical backend's options (zero elsewhere) */
+    uint32_t polarization, no_connections, connection_orders, max_depth, roulette_depth;
     int32_t status; /* this rank's desc is usable */
     char host[64];
 } mt_key;
@@ -133,6 +136,14 @@ static void make_key(const dr_render_desc *d, uint32_t tile_rows, mt_key *k)
     k->layers = s->render.layers;
     k->tile_rows = tile_rows;
     k->entry_iterations = d->entry_iterations;
+    if (d->backend == DR_BACKEND_PHYSICAL && d->physical) {
+        const dr_physical_options *p = d->physical;
+        k->polarization = (uint32_t)p->polarization;
+        k->no_connections = p->no_connections != 0;
+        k->connection_orders = (uint32_t)p->connection_orders;
+        k->max_depth = (uint32_t)p->max_depth;
+        k->roulette_depth = (uint32_t)p->roulette_depth;
+    }
     k->status = DR_OK;
 }
 
@@ -157,6 +168,11 @@ static int key_differs(const mt_key *a, const mt_key *b, char *what, size_t size
     MT_DIFF(frame, "frame")
     MT_DIFF(tile_rows, "tile rows")
     MT_DIFF(entry_iterations, "entry iterations")
+    MT_DIFF(polarization, "physical polarization")
+    MT_DIFF(no_connections, "physical no_connections")
+    MT_DIFF(connection_orders, "physical connection orders")
+    MT_DIFF(max_depth, "physical max depth")
+    MT_DIFF(roulette_depth, "physical roulette depth")
 #undef MT_DIFF
     return 0;
 }
@@ -562,6 +578,18 @@ static dr_status make_queue(mt_ctx *c, dr_error *err)
     return DR_OK;
 }
 
+/* An attribute a backend measured over its own rows, measured again over
+ * the whole image, so the file is the single-process file. */
+static dr_status remeasure(dr_render_result *result, dr_error *err)
+{
+    static const char noise_attr[] = "dropref:relative_noise";
+    if (!render_result_attr(result, noise_attr))
+        return DR_OK;
+    char value[32];
+    snprintf(value, sizeof value, "%.6g", render_result_relative_noise(result));
+    return render_result_set_attr(result, noise_attr, value, err);
+}
+
 static void fill_stats(const mt_ctx *c, double tiles_s, double gather_s, size_t bytes,
                        double own_render_s, mpi_tiles_stats *stats)
 {
@@ -704,6 +732,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
             double g0 = mt_now();
             gather(&c, result, buf, &gathered);
             gather_s = mt_now() - g0;
+            st = remeasure(result, err);
             report_progress(&c, 1);
         }
         free(buf);

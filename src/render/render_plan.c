@@ -10,9 +10,10 @@
 
 #include "dropref/dr_optics.h"
 
-/* What each backend can draw (docs/model.md §3, §12): the model both
+/* What each backend can draw (docs/model.md §3, §12, §13): the model both
  * outlines; the GL path's tessellation the hemisphere only, its impostor
- * (which meets every view ray with the sphere) both. */
+ * (which meets every view ray with the sphere) both; physics the exact
+ * sphere only. */
 typedef struct outlines {
     int exact, hemisphere;
 } outlines;
@@ -20,6 +21,7 @@ typedef struct outlines {
 static const outlines silhouettes[DR_BACKEND_COUNT] = {
     [DR_BACKEND_MODEL] = {1, 1},
     [DR_BACKEND_GL] = {0, 1},
+    [DR_BACKEND_PHYSICAL] = {1, 0},
 };
 static const outlines gl_impostor_silhouettes = {1, 1};
 
@@ -42,6 +44,7 @@ static dr_status resolve_gl_geometry(const dr_render_desc *desc, const dr_scene_
 static const int renders_rows[DR_BACKEND_COUNT] = {
     [DR_BACKEND_MODEL] = 1,
     [DR_BACKEND_GL] = 0,
+    [DR_BACKEND_PHYSICAL] = 1,
 };
 
 /* The cores this process may run on: fewer than the machine has under
@@ -97,9 +100,15 @@ static dr_status resolve_silhouette(const dr_render_desc *desc, const dr_render_
         *mode = exact ? DR_SILHOUETTE_HEMISPHERE : DR_SILHOUETTE_EXACT;
         return DR_OK;
     }
+    if (exact)
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: the %s backend's tessellation draws hemispheres; silhouette "
+                            "\"exact\" needs the model or physical backend or the GL impostor "
+                            "(gl_geometry \"impostor\")",
+                            s->name, dr_backend_name(desc->backend));
     return dr_error_set(err, DR_ERR_UNSUPPORTED,
-                        "%s: the %s backend's tessellation draws hemispheres; silhouette \"exact\" "
-                        "needs the model backend or the GL impostor (gl_geometry \"impostor\")",
+                        "%s: the %s backend draws exact spheres; silhouette \"hemisphere\" needs "
+                        "the model or GL backend",
                         s->name, dr_backend_name(desc->backend));
 }
 
@@ -159,6 +168,9 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
      * (docs/model.md §9), so only the first layer is shaded. */
     p.refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     p.shaded_layers = p.refract_env ? 1 : p.layers;
+    /* The model's term layers (§8) are the model's and the GL path's; the
+     * physical backend has its path classes instead (§13). */
+    p.term_layers = desc->backend != DR_BACKEND_PHYSICAL;
     p.threads = d.threads;
     p.entry_iterations = d.entry_iterations ? d.entry_iterations : DR_ENTRY_EXACT;
     p.tracer_memory = d.tracer_memory;

@@ -1,4 +1,5 @@
 /* result.c — dr_render_result: channels, metadata, EXR and PNG output. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,13 +68,16 @@ static int add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
-size_t render_result_plane_count(uint32_t spp)
+size_t render_result_plane_count(const render_plan *plan)
 {
     /* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
-    return 4 + (spp > 1 ? 3 : 0) + 3 * (size_t)DR_TERM_COUNT + 1 + 3 + 1 + 1;
+    uint32_t spp = plan->sampler.spp;
+    return 4 + (spp > 1 ? 3 : 0) + (plan->term_layers ? 3 * (size_t)DR_TERM_COUNT : 0) + 1 + 3 +
+           1 + 1;
 }
 
-static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl)
+static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
+                            result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};
     static const char *const xyz[3] = {"X", "Y", "Z"};
@@ -88,7 +92,7 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl
             if (!(pl->variance[k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
-    for (int t = 0; t < DR_TERM_COUNT; t++)
+    for (int t = 0; term_layers && t < DR_TERM_COUNT; t++)
         for (int k = 0; k < 3; k++) {
             snprintf(name, sizeof name, "%s.%s", dr_term_name(t), rgba[k]);
             if (!(pl->term[t][k] = add_channel(r, name)))
@@ -145,7 +149,7 @@ dr_status render_result_create(const render_plan *plan, size_t host_planes,
 {
     const dr_scene_data *s = plan->scene;
     *out = NULL;
-    dr_status st = render_image_budget(s, render_result_plane_count(plan->sampler.spp) + host_planes,
+    dr_status st = render_image_budget(s, render_result_plane_count(plan) + host_planes,
                                        dr_backend_name(plan->backend), err);
     if (st != DR_OK)
         return st;
@@ -154,7 +158,7 @@ dr_status render_result_create(const render_plan *plan, size_t host_planes,
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the render result", s->name);
     r->width = (int)s->camera.width;
     r->height = (int)s->camera.height;
-    if (add_planes(r, plan->sampler.spp, planes) != DR_OK) {
+    if (add_planes(r, plan->sampler.spp, plan->term_layers, planes) != DR_OK) {
         dr_render_result_destroy(r);
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %ux%u image", s->name,
                             (unsigned)s->camera.width, (unsigned)s->camera.height);
@@ -181,6 +185,81 @@ float *render_result_channel_data(dr_render_result *r, size_t index)
     return index < r->channel_count ? r->data[index] : NULL;
 }
 
+dr_status render_result_set_attr(dr_render_result *r, const char *name, const char *value,
+                                 dr_error *err)
+{
+    for (size_t i = 0; i < r->attr_count; i++)
+        if (strcmp(r->attr_names[i], name) == 0) {
+            char *v = strdup(value);
+            if (!v)
+                return dr_error_set(err, DR_ERR_NOMEM, "render result: no memory for attribute %s",
+                                    name);
+            free(r->attr_values[i]);
+            r->attr_values[i] = v;
+            return DR_OK;
+        }
+    return render_result_add_attr(r, name, value, err);
+}
+
+const char *render_result_attr(const dr_render_result *r, const char *name)
+{
+    for (size_t i = 0; i < r->attr_count; i++)
+        if (strcmp(r->attr_names[i], name) == 0)
+            return r->attr_values[i];
+    return NULL;
+}
+
+double render_result_relative_noise(const dr_render_result *r)
+{
+    static const char *const rgb[3][2] = {{"R", "variance.R"}, {"G", "variance.G"},
+                                          {"B", "variance.B"}};
+    const float *beauty[3], *variance[3];
+    for (int ch = 0; ch < 3; ch++) {
+        beauty[ch] = dr_render_result_channel(r, rgb[ch][0]);
+        variance[ch] = dr_render_result_channel(r, rgb[ch][1]);
+        if (!beauty[ch] || !variance[ch])
+            return 0.0;
+    }
+    size_t pixels = (size_t)r->width * (size_t)r->height;
+    double var = 0.0, mean = 0.0;
+    for (size_t p = 0; p < pixels; p++)
+        for (int ch = 0; ch < 3; ch++) {
+            mean += (double)beauty[ch][p];
+            var += (double)variance[ch][p];
+        }
+    return mean > 0.0 ? sqrt(var / (3.0 * pixels)) / (mean / (3.0 * pixels)) : 0.0;
+}
+
+dr_status render_result_add_layer(dr_render_result *r, const char *layer, int channels,
+                                  const char *const *suffixes, float **planes, dr_error *err)
+{
+    char name[96];
+    for (int k = 0; k < channels; k++) {
+        snprintf(name, sizeof name, "%s.%s", layer, suffixes[k]);
+        if (!(planes[k] = add_channel(r, name)))
+            return dr_error_set(err, DR_ERR_NOMEM,
+                                "render result: no room or memory for channel %s (%dx%d)", name,
+                                r->width, r->height);
+    }
+    return DR_OK;
+}
+
+void result_finish_beauty(const result_planes *pl, size_t p, uint32_t spp, dr_rgb beauty_sum,
+                          dr_rgb beauty_sq, uint32_t covered)
+{
+    double inv = 1.0 / spp;
+    double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
+    double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
+    for (int ch = 0; ch < 3; ch++) {
+        pl->beauty[ch][p] = (float)mean[ch];
+        if (pl->variance[ch]) {
+            double var = spp > 1 ? (sq[ch] - spp * mean[ch] * mean[ch]) / (spp - 1.0) : 0.0;
+            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
+        }
+    }
+    pl->beauty[3][p] = (float)(covered * inv);
+}
+
 void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)
 {
     size_t image_bytes = r->stats.image_bytes;
@@ -198,16 +277,7 @@ void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
         pl->term[t][1][p] = (float)(term_sum[t].g * inv);
         pl->term[t][2][p] = (float)(term_sum[t].b * inv);
     }
-    double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
-    double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
-    for (int ch = 0; ch < 3; ch++) {
-        pl->beauty[ch][p] = (float)mean[ch];
-        if (pl->variance[ch]) {
-            double var = (sq[ch] - spp * mean[ch] * mean[ch]) / (spp - 1.0);
-            pl->variance[ch][p] = (float)(var > 0.0 ? var / spp : 0.0);
-        }
-    }
-    pl->beauty[3][p] = (float)(covered * inv);
+    result_finish_beauty(pl, p, spp, beauty_sum, beauty_sq, covered);
 }
 
 void dr_render_result_destroy(dr_render_result *r)

@@ -15,6 +15,7 @@
 #include "droplet_query.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "frame.h"
 #include "sphere.h"
@@ -28,6 +29,7 @@ typedef struct dr_droplet_query {
     int hemisphere;           /* DR_SILHOUETTE_HEMISPHERE */
     int pole_is_axis;         /* DR_POLE_AXIS */
     dr_vec3 eye, axis;
+    uint32_t exclude;         /* a droplet that takes no part (DR_NO_DROPLET) */
     int capacity;             /* K */
     int count;                /* hits held, ≤ K */
     dr_droplet_hit *hits;     /* the K-buffer: the caller's array, sorted */
@@ -84,7 +86,8 @@ static int front_hit(const dr_droplet_query *q, const dr_droplet *d,
                      uint32_t index, dr_droplet_hit *hit)
 {
     double t;
-    if (!dr_sphere_front_t(q->origin, q->dir, d->center, d->radius, &t))
+    if (index == q->exclude ||
+        !dr_sphere_front_t(q->origin, q->dir, d->center, d->radius, &t))
         return 0;
     if (!(t >= q->tmin && t <= q->tmax))
         return 0;
@@ -220,6 +223,7 @@ static int query_begin(const dr_tracer *tracer, const dr_ray *ray,
         q->eye = sil->eye;
         q->axis = sil->axis;
     }
+    q->exclude = DR_NO_DROPLET;
     q->capacity = 0;
     q->count = 0;
     q->hits = NULL;
@@ -252,4 +256,98 @@ int dr_tracer_droplet_occluded(const dr_tracer *tracer, const dr_ray *ray,
         return 0;
     rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
     return float_ray.tfar == -INFINITY;
+}
+
+int dr_tracer_droplet_nearest(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude,
+                              dr_droplet_hit *hit)
+{
+    dr_droplet_query q = {0};
+    struct RTCRayHit rayhit;
+    if (!query_begin(tracer, ray, NULL, &q, &rayhit.ray))
+        return 0;
+    q.exclude = exclude;
+    q.capacity = 1;
+    q.hits = hit;
+    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(tracer->droplet_scene, &q.base, &rayhit);
+    return q.count;
+}
+
+int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32_t exclude)
+{
+    dr_droplet_query q = {0};
+    struct RTCRay float_ray;
+    if (!query_begin(tracer, ray, NULL, &q, &float_ray))
+        return 0;
+    q.exclude = exclude;
+    rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
+    return float_ray.tfar == -INFINITY;
+}
+
+/* The point query's state: the candidates found so far. */
+typedef struct near_query {
+    const dr_droplet_set *set;
+    dr_vec3 point;
+    double scale;
+    uint32_t *out;
+    size_t capacity, count;
+} near_query;
+
+static bool near_callback(struct RTCPointQueryFunctionArguments *args)
+{
+    near_query *q = args->userPtr;
+    size_t first, end;
+    members(q->set, args->primID, &first, &end);
+    for (size_t k = first; k < end; k++) {
+        uint32_t index = member(q->set, k);
+        const dr_droplet *d = &q->set->items[index];
+        double dx = q->point.x - d->center.x, dy = q->point.y - d->center.y,
+               dz = q->point.z - d->center.z;
+        double reach = q->scale * d->radius;
+        if (dx * dx + dy * dy + dz * dz <= reach * reach) {
+            if (q->count < q->capacity)
+                q->out[q->count] = index;
+            q->count++;
+        }
+    }
+    return false; /* the query radius stays as it is */
+}
+
+static int index_less(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return (x > y) - (x < y);
+}
+
+size_t dr_tracer_droplets_near(const dr_tracer *tracer, dr_vec3 point, double scale,
+                               double max_radius, uint32_t *out, size_t capacity)
+{
+    const dr_droplet_set *set = &tracer->droplets;
+    if (set->count == 0 || !(scale > 0.0))
+        return 0;
+    near_query q = {set, point, scale, out, capacity, 0};
+    struct RTCPointQuery pq;
+    float f[3];
+    dr_frame_point(&set->frame, point, f);
+    pq.x = f[0];
+    pq.y = f[1];
+    pq.z = f[2];
+    pq.time = 0.0f;
+    /* Rounded up and padded as the boxes are (frame.h): the float query
+     * sphere holds every box the exact test can accept. */
+    pq.radius = dr_float_up(scale * max_radius + 4.0 * set->frame.pad +
+                            1e-6 * (fabs(point.x - set->frame.offset.x) +
+                                    fabs(point.y - set->frame.offset.y) +
+                                    fabs(point.z - set->frame.offset.z)));
+    struct RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(tracer->droplet_scene, &pq, &context, near_callback, &q);
+    size_t kept = q.count < capacity ? q.count : capacity;
+    /* Embree's traversal order is not an index order: sort, so that a sum
+     * over the candidates is the same whatever the BVH. */
+    if (kept > 1)
+        qsort(out, kept, sizeof *out, index_less);
+    return q.count;
 }

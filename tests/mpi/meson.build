@@ -5,7 +5,7 @@
 # The CPU backends whose renders over ranks must equal the single-process
 # render bit for bit: a backend that renders through render_rows_run joins
 # by its --backend name here (and in tests/render/test_render_tiles.c).
-mpi_cpu_backends = ['model']
+mpi_cpu_backends = ['model', 'physical']
 
 mpirun = find_program('mpirun', required : true)
 mpi_test_env = ['OMPI_ALLOW_RUN_AS_ROOT=1', 'OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1']

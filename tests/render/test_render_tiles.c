@@ -12,13 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dropref/dr_physical.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 #include "harness.h"
 
 /* The backends that render rows on the CPU, so take tiles. A new one joins
  * by its name here (and in tests/mpi/meson.build). */
-static const dr_backend cpu_backends[] = {DR_BACKEND_MODEL};
+static const dr_backend cpu_backends[] = {DR_BACKEND_MODEL, DR_BACKEND_PHYSICAL};
 
 enum { MAX_TILES = 256 };
 
@@ -97,18 +98,26 @@ static void cut_tiles(fake_source *f, uint32_t height, int keep)
             }
 }
 
-static dr_render_result *render(const dr_scene *scene, dr_backend backend, int threads,
-                                fake_source *f, dr_status *status, dr_error *err)
+static dr_render_result *render_with(const dr_scene *scene, dr_backend backend, int threads,
+                                     const dr_physical_options *physical, fake_source *f,
+                                     dr_status *status, dr_error *err)
 {
     dr_tile_source src = {fake_next, fake_done, fake_poll, f};
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.backend = backend;
     desc.threads = threads;
+    desc.physical = physical;
     desc.tiles = f ? &src : NULL;
     dr_render_result *r = NULL;
     *status = dr_render(&desc, &r, err);
     return r;
+}
+
+static dr_render_result *render(const dr_scene *scene, dr_backend backend, int threads,
+                                fake_source *f, dr_status *status, dr_error *err)
+{
+    return render_with(scene, backend, threads, NULL, f, status, err);
 }
 
 /* Channels whose floats differ in their bits (memcmp); *compared = the
@@ -248,6 +257,16 @@ static void check_failures(const char *path)
     cut_tiles(&f, height, -1);
     expect_failure("gl with tiles", scene, DR_BACKEND_GL, &f, DR_ERR_UNSUPPORTED,
                    "the gl backend renders the whole image at once");
+    /* Rounds to a target noise need every row in one process. */
+    cut_tiles(&f, height, -1);
+    dr_physical_options noisy = {0};
+    noisy.target_noise = 0.1;
+    dr_status st;
+    dr_render_result *r = render_with(scene, DR_BACKEND_PHYSICAL, 2, &noisy, &f, &st, &err);
+    th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "target_noise"),
+             "physical target noise with tiles: status %d, message '%s'", (int)st, err.message);
+    printf("%-28s %s\n", "target noise with tiles", err.message);
+    dr_render_result_destroy(r);
     dr_scene_destroy(scene);
 }
 

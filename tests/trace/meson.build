@@ -2,7 +2,7 @@
 # (__float128 / long double ray–sphere and ray–triangle solves; see
 # tests/optics/meson.build for the __float128 guard).
 threads_trace = dependency('threads')
-foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads']
+foreach name : ['droplets', 'layers', 'silhouette', 'mesh', 'create', 'threads', 'reintersect']
   if have_float128
     exe = executable('test_trace_' + name, 'test_' + name + '.c',
       include_directories : [inc, test_inc],

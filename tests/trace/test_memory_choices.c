@@ -74,6 +74,48 @@ typedef struct choice {
     dr_build_quality quality;
 } choice;
 
+/* The brute-force answer of dr_tracer_droplets_near: every index, ascending. */
+static size_t near_brute(const dr_droplet *drops, dr_vec3 p, double scale, uint32_t *out)
+{
+    size_t n = 0;
+    for (uint32_t i = 0; i < COUNT; i++) {
+        double dx = p.x - drops[i].center.x, dy = p.y - drops[i].center.y,
+               dz = p.z - drops[i].center.z, reach = scale * drops[i].radius;
+        if (dx * dx + dy * dy + dz * dz <= reach * reach)
+            out[n++] = i;
+    }
+    return n;
+}
+
+/* The physical backend's queries (nearest with an exclusion, blocked, the
+ * droplets near a point), counted where they differ from the default
+ * tracer's answer (nearest, blocked; skipped when `tracer` is that one) or
+ * from brute force (near): cluster
+ * members must be visited one by one in all three. */
+static long physics_queries_differing(const dr_tracer *reference, const dr_tracer *tracer,
+                                      const dr_droplet *drops, const dr_ray *rays)
+{
+    static uint32_t got[COUNT], want[COUNT];
+    long differing = 0;
+    for (int i = 0; i < RAYS; i += 4) {
+        uint32_t exclude = (i / 4) % 3 == 0 ? UINT32_MAX : (uint32_t)((i * 7919u) % COUNT);
+        double max_radius = 0.4;
+        if (reference != tracer) {
+            dr_droplet_hit a, b;
+            int na = dr_tracer_droplet_nearest(reference, &rays[i], exclude, &a);
+            int nb = dr_tracer_droplet_nearest(tracer, &rays[i], exclude, &b);
+            differing += na != nb || !same_hits(&a, &b, na);
+            differing += dr_tracer_droplet_blocked(reference, &rays[i], exclude) !=
+                         dr_tracer_droplet_blocked(tracer, &rays[i], exclude);
+        }
+        double scale = (i / 4) % 2 ? 1.0 : 30.0;
+        size_t n = dr_tracer_droplets_near(tracer, rays[i].origin, scale, max_radius, got, COUNT);
+        size_t m = near_brute(drops, rays[i].origin, scale, want);
+        differing += n != m || (n <= COUNT && memcmp(got, want, n * sizeof *got) != 0);
+    }
+    return differing;
+}
+
 int main(void)
 {
     th_rng rng = th_rng_seeded(2024);
@@ -134,7 +176,12 @@ int main(void)
         char label[96];
         snprintf(label, sizeof label, "%s: queries differing from the default", choices[c].name);
         th_measure_le(label, (double)differing, 0.0);
+        snprintf(label, sizeof label, "%s: physics' queries differing from brute force",
+                 choices[c].name);
+        th_measure_le(label, (double)physics_queries_differing(tracers[0], tracers[c], drops, rays), 0.0);
     }
+    th_measure_le("default: physics' queries differing from brute force",
+                  (double)physics_queries_differing(tracers[0], tracers[0], drops, rays), 0.0);
     th_measure_le("clusters of 4: Embree bytes per droplet / the default's", bytes[7] / bytes[0],
                   0.5);
     /* A cluster size outside 0..16 is refused, naming the field. */

@@ -77,7 +77,9 @@ static void refused_case(const char *case_body, const char *expected)
 static void test_malformed(void)
 {
     const char *layers = "beauty, front_diffuse, front_specular, back_diffuse, back_specular, "
-                         "env_reflection, env_refraction, background, depth, normal, ";
+                         "env_reflection, env_refraction, background, environment, reflected, "
+                         "transmitted, internal_1, internal_2plus, multi_droplet, opaque_direct, "
+                         "opaque_indirect, depth, normal, ";
     char expected[1024];
 
     /* The file itself. */

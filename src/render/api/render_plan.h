@@ -28,6 +28,7 @@ typedef struct render_plan {
     int layers;                /* K */
     int shaded_layers;         /* 1 with env_refraction on (τ' = 0, §9), else K */
     int refract_env;           /* env_refraction is on */
+    int term_layers;           /* the image has the model's term layers */
     int threads;               /* CPU backends: worker threads, 1..RENDER_MAX_THREADS */
     int entry_iterations;      /* DR_ENTRY_EXACT, or K Newton steps on the quartic */
     dr_tracer_memory tracer_memory;
