@@ -89,12 +89,23 @@ typedef enum dr_exr_pixel_type {
 
 typedef struct dr_exr_image dr_exr_image;
 
+/* A header may declare any size, and the file need not hold it (a chunk
+ * table may point every chunk at one small chunk): every reader checks the
+ * decoded size, width * height * channels * 4 bytes of float, against a
+ * bound before it allocates, and fails with DR_ERR_NOMEM naming the numbers.
+ * The functions without a bound use this one. */
+#define DR_IMAGE_DEFAULT_MAX_BYTES ((size_t)4 << 30)
+
 /* Reads a single-part scanline EXR with any compression OpenEXR supports.
  * Every channel is converted to float (half exactly, uint by value). Tiled,
  * deep, multi-part and subsampled files are refused (DR_ERR_UNSUPPORTED);
  * dr_image_read_linear() reads those as RGB. Destroy with
  * dr_exr_image_destroy(). */
 dr_status dr_exr_read(const char *path, dr_exr_image **out, dr_error *err);
+/* The same, with the decoded float planes held to max_bytes (0: the
+ * default bound). */
+dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image **out,
+                              dr_error *err);
 void dr_exr_image_destroy(dr_exr_image *image);
 
 int dr_exr_image_width(const dr_exr_image *image);
@@ -157,11 +168,19 @@ typedef struct dr_float_image {
  *   anything else                      -> DR_ERR_UNSUPPORTED naming it.
  * A single-part scanline ".exr" with R, G, B (or Y) channels is read with
  * dr_exr_read instead, without loading OpenImageIO: the same values (EXR is
- * linear), R, G, B taken by name.
+ * linear), R, G, B taken by name. Reads are bounded by
+ * DR_IMAGE_DEFAULT_MAX_BYTES (dr_image_read_linear_bounded takes a bound).
  * On success *out owns rgb; free it with dr_float_image_free(). On failure
  * *out is zeroed. */
 dr_status dr_image_read_linear(const char *path, dr_float_image *out,
                                dr_error *err);
+/* The same, with the decoded image (all its channels as float, and the RGB
+ * result) held to max_bytes (0: the default bound). A file that starts
+ * with the OpenEXR magic number and that dr_exr_read finds damaged is
+ * reported with that reader's message; only a layout it does not read
+ * (tiled, deep, multi-part, no R/G/B/Y channels) goes to OpenImageIO. */
+dr_status dr_image_read_linear_bounded(const char *path, size_t max_bytes,
+                                       dr_float_image *out, dr_error *err);
 void dr_float_image_free(dr_float_image *image);
 
 #ifdef __cplusplus

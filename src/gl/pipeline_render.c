@@ -235,7 +235,7 @@ dr_status pl_render(const dr_gl_render_desc *desc, const pl_render_options *opti
     }
 
     render_env env;
-    if ((st = render_env_init(&env, &s->environment, err)) != DR_OK) {
+    if ((st = render_env_init(&env, &s->environment, render_memory_left(s), err)) != DR_OK) {
         dr_error_prefix(err, "%s", s->name);
         gl_context_destroy(ctx);
         return st;

@@ -60,7 +60,7 @@ static dr_status check_layout(exr_const_context_t ctxt, const char *path,
 }
 
 static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
-                                  const dr_exr_stream *stream,
+                                  const dr_exr_stream *stream, size_t max_bytes,
                                   dr_exr_image *img, dr_error *err)
 {
     const exr_attr_chlist_t *list = NULL;
@@ -71,6 +71,14 @@ static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
     if (list->num_channels <= 0)
         return dr_error_set(err, DR_ERR_PARSE, "%s: the EXR has no channels",
                             path);
+    /* The declared size, before anything is allocated for it. */
+    size_t plane = (size_t)img->width * (size_t)img->height * sizeof(float);
+    if ((size_t)list->num_channels > max_bytes / plane)
+        return dr_error_set(err, DR_ERR_NOMEM,
+                            "%s: %dx%d pixels x %d channels need %.0f bytes of float "
+                            "planes, more than the bound of %zu bytes",
+                            path, img->width, img->height, list->num_channels,
+                            (double)plane * (double)list->num_channels, max_bytes);
     img->channels = calloc((size_t)list->num_channels, sizeof *img->channels);
     if (!img->channels)
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
@@ -204,6 +212,14 @@ static dr_status collect_attributes(exr_const_context_t ctxt, const char *path,
 
 dr_status dr_exr_read(const char *path, dr_exr_image **out, dr_error *err)
 {
+    return dr_exr_read_bounded(path, 0, out, err);
+}
+
+dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image **out,
+                              dr_error *err)
+{
+    if (max_bytes == 0)
+        max_bytes = DR_IMAGE_DEFAULT_MAX_BYTES;
     if (!out)
         return dr_error_set(err, DR_ERR_INVALID, "dr_exr_read: out is NULL");
     *out = NULL;
@@ -232,7 +248,7 @@ dr_status dr_exr_read(const char *path, dr_exr_image **out, dr_error *err)
     if (status == DR_OK)
         status = check_layout(ctxt, path, &stream, img, err);
     if (status == DR_OK)
-        status = collect_channels(ctxt, path, &stream, img, err);
+        status = collect_channels(ctxt, path, &stream, max_bytes, img, err);
     if (status == DR_OK)
         status = read_pixels(ctxt, path, &stream, img, err);
     if (status == DR_OK)

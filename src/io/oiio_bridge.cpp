@@ -157,7 +157,8 @@ transfer choose_transfer(const OIIO::ImageSpec &spec, double *gamma)
     return transfer::unsupported;
 }
 
-dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
+dr_status read_linear(const char *path, size_t max_bytes, dr_float_image *out,
+                      dr_error *err)
 {
     // Ask for the stored colour values, not alpha-premultiplied ones: we
     // drop alpha, so premultiplying would darken every translucent texel.
@@ -183,9 +184,17 @@ dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
                             "linearise (sRGB, Rec709, linear, GammaCorrected)", path,
                             spec.get_string_attribute("oiio:ColorSpace")
                                 .c_str());
+    // The declared size, before anything is allocated for it: the pixels
+    // as read (all channels) and the RGB result.
     const size_t pixels = (size_t)spec.width * (size_t)spec.height;
-    if (pixels > SIZE_MAX / sizeof(float) / (size_t)channels)
-        return dr_error_set(err, DR_ERR_NOMEM, "%s: image too large", path);
+    const size_t floats = (size_t)channels + 3;
+    if (pixels > max_bytes / sizeof(float) / floats)
+        return dr_error_set(err, DR_ERR_NOMEM,
+                            "%s: %dx%d pixels x %d channels need %.0f bytes as float, "
+                            "more than the bound of %zu bytes",
+                            path, spec.width, spec.height, channels,
+                            (double)pixels * (double)floats * sizeof(float),
+                            max_bytes);
     std::vector<float> all(pixels * (size_t)channels);
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data()))
         return dr_error_set(err, DR_ERR_PARSE, "%s: reading pixels failed: %s",
@@ -248,7 +257,8 @@ extern "C" DR_OIIO_EXPORT dr_status dr_oiio_png_write_preview(const char *path, 
 }
 
 extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
-                                          dr_float_image *out, dr_error *err)
+                                          size_t max_bytes, dr_float_image *out,
+                                          dr_error *err)
 {
     if (!out)
         return dr_error_set(err, DR_ERR_INVALID,
@@ -260,7 +270,7 @@ extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
         return dr_error_set(err, DR_ERR_INVALID,
                             "dr_image_read_linear: empty path");
     try {
-        return read_linear(path, out, err);
+        return read_linear(path, max_bytes, out, err);
     } catch (const std::bad_alloc &) {
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
     } catch (const std::exception &e) {

@@ -7,6 +7,7 @@
  * nothing is cached here and there is no process-wide state of our own. The
  * module is never closed: unloading OpenImageIO is not worth its cost. */
 #include <dlfcn.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -58,28 +59,59 @@ dr_status dr_png_write_preview(const char *path, int width, int height, const fl
     return fn(path, width, height, rgb, exposure, err);
 }
 
+/* The first four bytes of every OpenEXR file (0x762f3101, little-endian). */
+static int has_exr_magic(const char *path)
+{
+    unsigned char magic[4] = {0, 0, 0, 0};
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    size_t got = fread(magic, 1, 4, f);
+    fclose(f);
+    return got == 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 &&
+           magic[3] == 0x01;
+}
+
 /* A scanline OpenEXR with R, G, B (or Y) channels, read with the project's
  * own Core API reader: OpenEXR is linear by definition, and this avoids
  * loading OpenImageIO (and its large per-read buffers) for the common
- * environment-map format. Returns DR_ERR_UNSUPPORTED when the file is not
- * such an EXR, so the caller can hand it to OpenImageIO. */
-static dr_status read_plain_exr(const char *path, dr_float_image *out)
+ * environment-map format. Returns DR_ERR_UNSUPPORTED (err untouched) when
+ * the file is not such an EXR, so the caller can hand it to OpenImageIO; any
+ * other failure is the reader's, with its message: a damaged EXR is not
+ * handed to a second decoder. */
+static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_image *out,
+                                dr_error *err)
 {
     size_t len = strlen(path);
-    if (len < 4 || strcasecmp(path + len - 4, ".exr") != 0)
+    if (len < 4 || strcasecmp(path + len - 4, ".exr") != 0 || !has_exr_magic(path))
         return DR_ERR_UNSUPPORTED;
     dr_exr_image *img = NULL;
-    if (dr_exr_read(path, &img, NULL) != DR_OK)
-        return DR_ERR_UNSUPPORTED; /* tiled, multi-part...: OpenImageIO decides */
+    dr_error why;
+    dr_status st = dr_exr_read_bounded(path, max_bytes, &img, &why);
+    if (st == DR_ERR_UNSUPPORTED)
+        return st; /* tiled, multi-part...: OpenImageIO decides */
+    if (st != DR_OK) {
+        if (err)
+            *err = why;
+        return st;
+    }
     const float *c[3] = {dr_exr_image_channel(img, "R"), dr_exr_image_channel(img, "G"),
                          dr_exr_image_channel(img, "B")};
     if (!c[0] || !c[1] || !c[2]) {
         const float *y = dr_exr_image_channel(img, "Y");
         c[0] = c[1] = c[2] = y;
     }
-    dr_status st = DR_ERR_UNSUPPORTED;
-    if (c[0]) {
-        size_t pixels = (size_t)dr_exr_image_width(img) * (size_t)dr_exr_image_height(img);
+    st = DR_ERR_UNSUPPORTED; /* no R, G, B or Y: OpenImageIO takes the first three */
+    size_t pixels = (size_t)dr_exr_image_width(img) * (size_t)dr_exr_image_height(img);
+    size_t planes = dr_exr_image_channel_count(img) + 3; /* as read, and the RGB copy */
+    if (c[0] && planes > max_bytes / sizeof(float) / pixels) {
+        st = dr_error_set(err, DR_ERR_NOMEM,
+                          "%s: %dx%d pixels x %zu channels and their RGB copy need %.0f "
+                          "bytes as float, more than the bound of %zu bytes",
+                          path, dr_exr_image_width(img), dr_exr_image_height(img),
+                          planes - 3, (double)pixels * (double)planes * sizeof(float),
+                          max_bytes);
+    } else if (c[0]) {
         float *rgb = malloc(pixels * 3 * sizeof *rgb);
         if (rgb) {
             for (size_t p = 0; p < pixels; p++)
@@ -89,6 +121,9 @@ static dr_status read_plain_exr(const char *path, dr_float_image *out)
             out->height = dr_exr_image_height(img);
             out->rgb = rgb;
             st = DR_OK;
+        } else {
+            st = dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory for %zu RGB pixels", path,
+                              pixels);
         }
     }
     dr_exr_image_destroy(img);
@@ -97,18 +132,29 @@ static dr_status read_plain_exr(const char *path, dr_float_image *out)
 
 dr_status dr_image_read_linear(const char *path, dr_float_image *out, dr_error *err)
 {
+    return dr_image_read_linear_bounded(path, 0, out, err);
+}
+
+dr_status dr_image_read_linear_bounded(const char *path, size_t max_bytes,
+                                       dr_float_image *out, dr_error *err)
+{
+    if (max_bytes == 0)
+        max_bytes = DR_IMAGE_DEFAULT_MAX_BYTES;
     if (out) {
         out->width = out->height = 0;
         out->rgb = NULL;
     }
-    if (path && out && read_plain_exr(path, out) == DR_OK)
-        return DR_OK;
+    if (path && out) {
+        dr_status st = read_plain_exr(path, max_bytes, out, err);
+        if (st != DR_ERR_UNSUPPORTED)
+            return st;
+    }
     dr_oiio_read_fn fn;
     void *sym = find_symbol(DR_OIIO_READ_SYMBOL, err);
     if (!sym)
         return DR_ERR_BACKEND;
     *(void **)&fn = sym;
-    return fn(path, out, err);
+    return fn(path, max_bytes, out, err);
 }
 
 void dr_float_image_free(dr_float_image *image)

@@ -6,7 +6,7 @@
  * scripts thousands of times and never touches an image, so the bridge is a
  * separate module, opened with dlopen the first time an image is read or a
  * preview written. The module's two entry points have the signatures of the
- * public functions they implement. */
+ * public functions they implement (the reader the bounded one). */
 #ifndef DROPREF_IO_OIIO_MODULE_H
 #define DROPREF_IO_OIIO_MODULE_H
 
@@ -19,6 +19,7 @@
 
 typedef dr_status (*dr_oiio_png_fn)(const char *path, int width, int height, const float *rgb,
                                     double exposure, dr_error *err);
-typedef dr_status (*dr_oiio_read_fn)(const char *path, dr_float_image *out, dr_error *err);
+typedef dr_status (*dr_oiio_read_fn)(const char *path, size_t max_bytes, dr_float_image *out,
+                                     dr_error *err);
 
 #endif

@@ -8,7 +8,8 @@
 
 static const double pi = 3.14159265358979323846264338327950;
 
-dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error *err)
+dr_status render_env_init(render_env *env, const dr_environment *desc, size_t max_bytes,
+                          dr_error *err)
 {
     memset(env, 0, sizeof *env);
     env->type = desc->type;
@@ -16,7 +17,7 @@ dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error 
     env->sky = desc->sky;
     /* Errors name the scene key of the image (the caller adds the scene). */
     if (desc->type == DR_ENVIRONMENT_LATLONG) {
-        dr_status st = dr_image_read_linear(desc->path, &env->latlong, err);
+        dr_status st = dr_image_read_linear_bounded(desc->path, max_bytes, &env->latlong, err);
         if (st == DR_OK)
             st = render_env_check_image(desc->path, &env->latlong, NULL, err);
         if (st != DR_OK) {
@@ -27,7 +28,8 @@ dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error 
     }
     if (desc->type == DR_ENVIRONMENT_CUBEMAP) {
         for (int f = 0; f < DR_CUBE_FACE_COUNT; f++) {
-            dr_status st = dr_image_read_linear(desc->faces[f], &env->faces[f], err);
+            dr_status st = dr_image_read_linear_bounded(desc->faces[f], max_bytes, &env->faces[f],
+                                                        err);
             if (st == DR_OK)
                 st = render_env_check_image(desc->faces[f], &env->faces[f], &env->faces[0], err);
             if (st != DR_OK) {

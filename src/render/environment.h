@@ -14,9 +14,12 @@ typedef struct render_env {
     dr_float_image latlong;                /* latlong */
 } render_env;
 
-/* Loads the images an environment refers to. On failure *env holds nothing
- * to free. */
-dr_status render_env_init(render_env *env, const dr_environment *desc, dr_error *err);
+/* Loads the images an environment refers to, each decoded image held to
+ * max_bytes (render_memory_left: what the scene left of its budget), and
+ * checks them (environment_check.h). On failure *env holds nothing to free
+ * and the message names the image's scene key. */
+dr_status render_env_init(render_env *env, const dr_environment *desc, size_t max_bytes,
+                          dr_error *err);
 void render_env_release(render_env *env);
 
 /* env(d) for a unit direction d. */

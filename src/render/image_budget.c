@@ -4,6 +4,11 @@
  * allocated. */
 #include "image_budget.h"
 
+size_t render_memory_left(const dr_scene_data *s)
+{
+    return s->max_memory_bytes > s->memory_bytes ? s->max_memory_bytes - s->memory_bytes : 1;
+}
+
 dr_status render_image_budget(const dr_scene_data *s, size_t float_planes, const char *backend,
                               dr_error *err)
 {

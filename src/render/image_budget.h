@@ -13,6 +13,10 @@
  * (s->max_memory_bytes - s->memory_bytes); otherwise DR_ERR_NOMEM with the
  * numbers: planes, pixels, bytes needed, bytes left and the limit's name.
  * `backend` names the renderer in the message ("model", "GL"). */
+/* What the droplets and meshes left of the scene's memory budget (at
+ * least 1, so that it never reads as "no bound"). */
+size_t render_memory_left(const dr_scene_data *s);
+
 dr_status render_image_budget(const dr_scene_data *s, size_t float_planes, const char *backend,
                               dr_error *err);
 

@@ -252,7 +252,7 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
         dr_render_result_destroy(r);
         return dr_error_set(err, st, "%s: no memory for the image metadata", s->name);
     }
-    if ((st = render_env_init(&ctx.env, &s->environment, err)) != DR_OK) {
+    if ((st = render_env_init(&ctx.env, &s->environment, render_memory_left(s), err)) != DR_OK) {
         dr_error_prefix(err, "%s", s->name);
         dr_render_result_destroy(r);
         return st;

@@ -211,7 +211,32 @@ static void check_bad_reads(const char *dir)
     if (s == DR_OK)
         dr_exr_image_destroy(img);
 
+    /* A damaged EXR read as an image keeps our reader's message: it is not
+     * handed on to a second decoder. */
     dr_float_image fi;
+    tu_join(path, sizeof path, dir, "truncated.exr");
+    s = dr_image_read_linear(path, &fi, &err);
+    th_check(s == DR_ERR_PARSE && strstr(err.message, "decoding EXR pixels"),
+             "truncated EXR through read_linear: %s '%s'", dr_status_name(s), err.message);
+    if (s == DR_OK)
+        dr_float_image_free(&fi);
+    /* The decoded size is held to the bound before anything is allocated. */
+    tu_join(path, sizeof path, dir, "bounded.exr");
+    th_check(dr_exr_write(path, &d, &err) == DR_OK, "write: %s", err.message);
+    s = dr_exr_read_bounded(path, 64 * 64 * 4 - 1, &img, &err);
+    th_check(s == DR_ERR_NOMEM && strstr(err.message, "64x64 pixels x 1 channels need 16384"),
+             "EXR over its bound: %s '%s'", dr_status_name(s), err.message);
+    printf("%-40s -> %s\n", "read EXR over its bound", err.message);
+    s = dr_image_read_linear_bounded(path, 64 * 64 * 4, &fi, &err);
+    th_check(s == DR_ERR_NOMEM, "RGB of a one-channel EXR over its bound: %s '%s'",
+             dr_status_name(s), err.message);
+    if (s == DR_OK)
+        dr_float_image_free(&fi);
+    th_check(dr_exr_read_bounded(path, 64 * 64 * 4, &img, &err) == DR_OK,
+             "EXR within its bound: %s", err.message);
+    dr_exr_image_destroy(img);
+    img = NULL;
+
     tu_join(path, sizeof path, dir, "missing.png");
     expect_failure("read_linear missing file",
                    dr_image_read_linear(path, &fi, &err), DR_ERR_IO, &err,
