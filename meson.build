@@ -47,6 +47,17 @@ if get_option('b_sanitize').contains('address')
     '-Wl,--pop-state', language : 'c')
 endif
 
+# -Dfuzz=true: every file is instrumented for libFuzzer's coverage, and
+# tests/fuzz builds one fuzzer per target (meson's b_sanitize has no
+# "fuzzer" value, hence the option). clang only.
+if get_option('fuzz')
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang: CC=clang CXX=clang++ meson setup ...')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : ['c', 'cpp'])
+  add_project_link_arguments('-fsanitize=fuzzer-no-link', language : ['c', 'cpp'])
+endif
+
 libm = cc.find_library('m', required : true)
 inc = include_directories('include')
 

@@ -164,10 +164,25 @@ dr_status read_linear(const char *path, size_t max_bytes, dr_float_image *out,
     // drop alpha, so premultiplying would darken every translucent texel.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
+    // Only the reader of the file's extension: ImageInput::open would try
+    // every other format's reader on a file its own reader refuses, which
+    // takes a quarter of a second and hands a damaged file to thirty
+    // parsers instead of one.
+    const char *dot = std::strrchr(path, '.');
+    const char *slash = std::strrchr(path, '/');
+    if (!dot || (slash && dot < slash) || !dot[1])
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: no file extension to choose an image reader by",
+                            path);
+    auto in = OIIO::ImageInput::create(dot + 1, false, &config);
     if (!in)
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: OpenImageIO has no reader for \"%s\" files: %s",
+                            path, dot + 1, oiio_message("").c_str());
+    OIIO::ImageSpec opened;
+    if (!in->open(path, opened, config))
         return dr_error_set(err, DR_ERR_IO, "%s: cannot read the image: %s",
-                            path, oiio_message("").c_str());
+                            path, oiio_message(in->geterror()).c_str());
     const OIIO::ImageSpec &spec = in->spec();
     const int channels = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 ||
