@@ -1,6 +1,19 @@
 # One folder per layer under test, mirroring src/.
 test_inc = include_directories('.')
 
+# `meson test --setup sanitizers` (the ASan + UBSan build of .ci/run): leaks
+# are detected, with the library leaks of tests/sanitizers/lsan.supp named
+# and suppressed (fast_unwind_on_malloc=0: the libraries have no frame
+# pointers, and a suppression needs the whole stack); the first UBSan report
+# fails the test; timeouts tripled.
+add_test_setup('sanitizers',
+  env : {
+    'ASAN_OPTIONS' : 'detect_leaks=1:fast_unwind_on_malloc=0:strict_string_checks=1',
+    'LSAN_OPTIONS' : 'suppressions=' + meson.current_source_dir() / 'sanitizers' / 'lsan.supp' + ':print_suppressions=0',
+    'UBSAN_OPTIONS' : 'halt_on_error=1:print_stacktrace=1',
+  },
+  timeout_multiplier : 3)
+
 # The __float128 references (tests/quad_ref.h): GCC and clang on x86-64 have
 # the type; both link GCC's libquadmath. Elsewhere the tests that need it are
 # registered as this skipping program, so a missing reference shows as SKIP.

@@ -211,7 +211,24 @@ dr_status read_linear(const char *path, size_t max_bytes, dr_float_image *out,
                             (double)pixels * (double)floats * sizeof(float),
                             max_bytes);
     std::vector<float> all(pixels * (size_t)channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data()))
+    // Scanline files are read in their own format and converted here:
+    // read_image stages every read through a 64 MiB buffer, whatever the
+    // image's size. (Tiled files, and channels of different formats, go
+    // through read_image.)
+    bool ok;
+    if (spec.channelformats.empty() && spec.tile_width == 0) {
+        std::vector<unsigned char> native(pixels * (size_t)channels *
+                                          spec.format.size());
+        ok = in->read_native_scanlines(0, 0, spec.y, spec.y + spec.height, spec.z,
+                                       0, channels, native.data()) &&
+             OIIO::convert_image(channels, spec.width, spec.height, 1, native.data(),
+                                 spec.format, OIIO::AutoStride, OIIO::AutoStride,
+                                 OIIO::AutoStride, all.data(), OIIO::TypeDesc::FLOAT,
+                                 OIIO::AutoStride, OIIO::AutoStride, OIIO::AutoStride);
+    } else {
+        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data());
+    }
+    if (!ok)
         return dr_error_set(err, DR_ERR_PARSE, "%s: reading pixels failed: %s",
                             path, oiio_message(in->geterror()).c_str());
     in->close();

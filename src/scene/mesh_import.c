@@ -245,6 +245,73 @@ static dr_status read_whole(sc_ctx *ctx, const sc_path *path, const char *file,
     return DR_OK;
 }
 
+/* What assimp's post-processing takes for granted, checked on the scene the
+ * importer made: nodes name existing meshes (and nest no deeper than
+ * NODE_DEPTH_MAX, for our recursion), every face has indices in range, and
+ * each mesh's primitive-type flags say what its faces are. A binary PLY
+ * whose faces did not match its flags made aiProcess_Triangulate abort
+ * ("numOut != pMesh->mNumFaces") even after ValidateDataStructure. */
+enum { NODE_DEPTH_MAX = 256 };
+
+static int raw_node_ok(const struct aiScene *sc, const struct aiNode *node, int depth,
+                       char *why, size_t size)
+{
+    if (depth > NODE_DEPTH_MAX) {
+        snprintf(why, size, "nodes nested deeper than %d", NODE_DEPTH_MAX);
+        return 0;
+    }
+    for (unsigned k = 0; k < node->mNumMeshes; k++)
+        if (!node->mMeshes || node->mMeshes[k] >= sc->mNumMeshes) {
+            snprintf(why, size, "a node names mesh %u of %u", node->mMeshes ? node->mMeshes[k] : 0,
+                     sc->mNumMeshes);
+            return 0;
+        }
+    for (unsigned c = 0; c < node->mNumChildren; c++)
+        if (!node->mChildren || !node->mChildren[c] ||
+            !raw_node_ok(sc, node->mChildren[c], depth + 1, why, size))
+            return 0;
+    return 1;
+}
+
+static int raw_scene_ok(const struct aiScene *sc, char *why, size_t size)
+{
+    for (unsigned i = 0; i < sc->mNumMeshes; i++) {
+        const struct aiMesh *m = sc->mMeshes ? sc->mMeshes[i] : NULL;
+        if (!m || (m->mNumVertices && !m->mVertices) || (m->mNumFaces && !m->mFaces)) {
+            snprintf(why, size, "mesh %u is incomplete", i);
+            return 0;
+        }
+        unsigned types = 0;
+        for (unsigned f = 0; f < m->mNumFaces; f++) {
+            const struct aiFace *face = &m->mFaces[f];
+            if (face->mNumIndices == 0 || !face->mIndices) {
+                snprintf(why, size, "mesh %u, face %u has no vertex indices", i, f);
+                return 0;
+            }
+            for (unsigned k = 0; k < face->mNumIndices; k++)
+                if (face->mIndices[k] >= m->mNumVertices) {
+                    snprintf(why, size, "mesh %u, face %u: index %u of %u vertices", i, f,
+                             face->mIndices[k], m->mNumVertices);
+                    return 0;
+                }
+            types |= face->mNumIndices == 1   ? aiPrimitiveType_POINT
+                     : face->mNumIndices == 2 ? aiPrimitiveType_LINE
+                     : face->mNumIndices == 3 ? aiPrimitiveType_TRIANGLE
+                                              : aiPrimitiveType_POLYGON;
+        }
+        const unsigned known = aiPrimitiveType_POINT | aiPrimitiveType_LINE |
+                               aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON;
+        if ((m->mPrimitiveTypes & known) != types) {
+            snprintf(why, size,
+                     "mesh %u: its faces (primitive types 0x%x) are not what the importer "
+                     "declared (0x%x)",
+                     i, types, m->mPrimitiveTypes & known);
+            return 0;
+        }
+    }
+    return raw_node_ok(sc, sc->mRootNode, 0, why, size);
+}
+
 static int supported_extension(const char *file)
 {
     const char *dot = strrchr(file, '.');
@@ -270,14 +337,25 @@ dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_
     }
     memory_file mf = {file, bytes, size, 0, {0}, 0};
     struct aiFileIO io = {mem_open, mem_close, (aiUserData)(void *)&mf};
-    const struct aiScene *sc = aiImportFileEx(
-        file,
-        aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-            aiProcess_JoinIdenticalVertices,
-        &io);
+    /* Two steps: the importer and ValidateDataStructure, then our own check
+     * of what they left, and only then the post-processing, whose asserts
+     * abort the process on data they do not expect. */
+    const struct aiScene *sc = aiImportFileEx(file, aiProcess_ValidateDataStructure, &io);
     free(bytes);
     if (!sc || !sc->mRootNode) {
         s = sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": cannot import: %s", file,
+                    aiGetErrorString());
+        aiReleaseImport(sc);
+        return s;
+    }
+    char why[256];
+    if (!raw_scene_ok(sc, why, sizeof why)) {
+        aiReleaseImport(sc);
+        return sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": cannot import: %s", file, why);
+    }
+    sc = aiApplyPostProcessing(sc, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+    if (!sc || !sc->mRootNode) {
+        s = sc_fail(ctx, DR_ERR_PARSE, path, "\"%s\": cannot post-process: %s", file,
                     aiGetErrorString());
         aiReleaseImport(sc);
         return s;

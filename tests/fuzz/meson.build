@@ -52,12 +52,8 @@ foreach name, t : fuzz_targets
     c_args : t['c_args'],
     include_directories : incs,
     dependencies : deps)
-  # OpenImageIO stages every read through a 64 MiB buffer; with meson's
-  # MALLOC_PERTURB_ each one is filled byte by byte, which makes a replay of
-  # a hundred small images take a minute. The corpus tests run without it.
   test('corpus_' + name, replay,
     args : [meson.project_source_root() / 'tests' / 'corpus' / name],
-    env : {'MALLOC_PERTURB_' : '0'},
     suite : 'corpus', timeout : 300)
   if get_option('fuzz')
     executable('fuzz_' + name, t['sources'], fuzz_common, 'libfuzzer_main.c',
