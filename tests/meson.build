@@ -3,12 +3,14 @@ test_inc = include_directories('.')
 
 # `meson test --setup sanitizers` (the ASan + UBSan build of .ci/run): leaks
 # are detected, with the library leaks of tests/sanitizers/lsan.supp named
-# and suppressed (fast_unwind_on_malloc=0: the libraries have no frame
-# pointers, and a suppression needs the whole stack); the first UBSan report
-# fails the test; timeouts tripled.
+# and suppressed; the first UBSan report fails the test; timeouts tripled.
+# A suppression matches only a fully unwound stack (the libraries have no
+# frame pointers): the corpus replays, which reach those leaks, unwind fully
+# by their own default (tests/fuzz/replay_main.c); the rest keep ASan's fast
+# unwinder, which Mesa's shader compiler needs to finish in time.
 add_test_setup('sanitizers',
   env : {
-    'ASAN_OPTIONS' : 'detect_leaks=1:fast_unwind_on_malloc=0:strict_string_checks=1',
+    'ASAN_OPTIONS' : 'detect_leaks=1:strict_string_checks=1',
     'LSAN_OPTIONS' : 'suppressions=' + meson.current_source_dir() / 'sanitizers' / 'lsan.supp' + ':print_suppressions=0',
     'UBSAN_OPTIONS' : 'halt_on_error=1:print_stacktrace=1',
   },

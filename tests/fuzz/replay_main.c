@@ -22,6 +22,16 @@
 
 #include "fuzz_common.h"
 
+/* Under AddressSanitizer, unwind every allocation fully: the libraries the
+ * corpus reaches (assimp, OpenImageIO) have no frame pointers, and the
+ * suppressions of their leaks (tests/sanitizers/lsan.supp) match only a
+ * whole stack. ASAN_OPTIONS, when it says otherwise, still wins. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void)
+{
+    return "fast_unwind_on_malloc=0";
+}
+
 typedef struct tally {
     size_t inputs, prefixes, accepted, rendered, failed;
 } tally;
