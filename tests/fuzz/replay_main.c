@@ -33,7 +33,7 @@ const char *__asan_default_options(void)
 }
 
 typedef struct tally {
-    size_t inputs, prefixes, accepted, rendered, failed;
+    size_t inputs, prefixes, accepted, prefixes_accepted, rendered, failed;
 } tally;
 
 static const struct {
@@ -94,7 +94,10 @@ static void check_one(const char *what, const unsigned char *data, size_t size, 
     else if (needle && needle[0] && !strstr(out.err.message, needle))
         problem = "the message lacks the expected text";
     if (out.status == DR_OK && out.scene) {
-        t->accepted++;
+        if (render)
+            t->accepted++;
+        else
+            t->prefixes_accepted++;
         int rendered = 0;
         dr_error err;
         dr_error_clear(&err);
@@ -135,7 +138,7 @@ int main(int argc, char **argv)
         printf("FAIL: %s: cannot open\n", path);
         return 1;
     }
-    tally t = {0, 0, 0, 0, 0};
+    tally t = {0, 0, 0, 0, 0, 0};
     enum { MAX_FILES = 4096 };
     static char names[MAX_FILES][256];
     size_t name_count = 0;
@@ -214,8 +217,9 @@ int main(int argc, char **argv)
     }
     if (d)
         closedir(d);
-    printf("corpus %s: %zu inputs and %zu truncated prefixes replayed; %zu accepted, %zu of "
-           "them rendered with every channel finite; %zu failed\n",
-           fuzz_target_name, t.inputs, t.prefixes, t.accepted, t.rendered, t.failed);
+    printf("corpus %s: %zu inputs (%zu accepted, %zu of them rendered with every channel "
+           "finite) and %zu truncated prefixes (%zu accepted) replayed; %zu failed\n",
+           fuzz_target_name, t.inputs, t.accepted, t.rendered, t.prefixes, t.prefixes_accepted,
+           t.failed);
     return t.failed ? 1 : 0;
 }
