@@ -157,16 +157,32 @@ transfer choose_transfer(const OIIO::ImageSpec &spec, double *gamma)
     return transfer::unsupported;
 }
 
-dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
+dr_status read_linear(const char *path, size_t max_bytes, dr_float_image *out,
+                      dr_error *err)
 {
     // Ask for the stored colour values, not alpha-premultiplied ones: we
     // drop alpha, so premultiplying would darken every translucent texel.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
+    // Only the reader of the file's extension: ImageInput::open would try
+    // every other format's reader on a file its own reader refuses, which
+    // takes a quarter of a second and hands a damaged file to thirty
+    // parsers instead of one.
+    const char *dot = std::strrchr(path, '.');
+    const char *slash = std::strrchr(path, '/');
+    if (!dot || (slash && dot < slash) || !dot[1])
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: no file extension to choose an image reader by",
+                            path);
+    auto in = OIIO::ImageInput::create(dot + 1, false, &config);
     if (!in)
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: OpenImageIO has no reader for \"%s\" files: %s",
+                            path, dot + 1, oiio_message("").c_str());
+    OIIO::ImageSpec opened;
+    if (!in->open(path, opened, config))
         return dr_error_set(err, DR_ERR_IO, "%s: cannot read the image: %s",
-                            path, oiio_message("").c_str());
+                            path, oiio_message(in->geterror()).c_str());
     const OIIO::ImageSpec &spec = in->spec();
     const int channels = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 ||
@@ -183,11 +199,36 @@ dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
                             "linearise (sRGB, Rec709, linear, GammaCorrected)", path,
                             spec.get_string_attribute("oiio:ColorSpace")
                                 .c_str());
+    // The declared size, before anything is allocated for it: the pixels
+    // as read (all channels) and the RGB result.
     const size_t pixels = (size_t)spec.width * (size_t)spec.height;
-    if (pixels > SIZE_MAX / sizeof(float) / (size_t)channels)
-        return dr_error_set(err, DR_ERR_NOMEM, "%s: image too large", path);
+    const size_t floats = (size_t)channels + 3;
+    if (pixels > max_bytes / sizeof(float) / floats)
+        return dr_error_set(err, DR_ERR_NOMEM,
+                            "%s: %dx%d pixels x %d channels need %.0f bytes as float, "
+                            "more than the bound of %zu bytes",
+                            path, spec.width, spec.height, channels,
+                            (double)pixels * (double)floats * sizeof(float),
+                            max_bytes);
     std::vector<float> all(pixels * (size_t)channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data()))
+    // Scanline files are read in their own format and converted here:
+    // read_image stages every read through a 64 MiB buffer, whatever the
+    // image's size. (Tiled files, and channels of different formats, go
+    // through read_image.)
+    bool ok;
+    if (spec.channelformats.empty() && spec.tile_width == 0) {
+        std::vector<unsigned char> native(pixels * (size_t)channels *
+                                          spec.format.size());
+        ok = in->read_native_scanlines(0, 0, spec.y, spec.y + spec.height, spec.z,
+                                       0, channels, native.data()) &&
+             OIIO::convert_image(channels, spec.width, spec.height, 1, native.data(),
+                                 spec.format, OIIO::AutoStride, OIIO::AutoStride,
+                                 OIIO::AutoStride, all.data(), OIIO::TypeDesc::FLOAT,
+                                 OIIO::AutoStride, OIIO::AutoStride, OIIO::AutoStride);
+    } else {
+        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data());
+    }
+    if (!ok)
         return dr_error_set(err, DR_ERR_PARSE, "%s: reading pixels failed: %s",
                             path, oiio_message(in->geterror()).c_str());
     in->close();
@@ -248,7 +289,8 @@ extern "C" DR_OIIO_EXPORT dr_status dr_oiio_png_write_preview(const char *path, 
 }
 
 extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
-                                          dr_float_image *out, dr_error *err)
+                                          size_t max_bytes, dr_float_image *out,
+                                          dr_error *err)
 {
     if (!out)
         return dr_error_set(err, DR_ERR_INVALID,
@@ -260,7 +302,7 @@ extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
         return dr_error_set(err, DR_ERR_INVALID,
                             "dr_image_read_linear: empty path");
     try {
-        return read_linear(path, out, err);
+        return read_linear(path, max_bytes, out, err);
     } catch (const std::bad_alloc &) {
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
     } catch (const std::exception &e) {

@@ -118,7 +118,7 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
     dr_status st = render_result_create(plan, 0, &r, &job.planes, err);
     if (st != DR_OK)
         return st;
-    if ((st = render_env_init(&ctx.env, &s->environment, err)) != DR_OK) {
+    if ((st = render_env_init(&ctx.env, &s->environment, render_memory_left(s), err)) != DR_OK) {
         dr_error_prefix(err, "%s", s->name);
         dr_render_result_destroy(r);
         return st;

@@ -204,7 +204,7 @@ static dr_status make_ctx(const render_plan *plan, const dr_physical_options *o,
     if (o->target_noise > 0.0 && plan->tiles)
         return dr_error_set(err, DR_ERR_UNSUPPORTED,
                             "%s: physical.target_noise needs the whole image in one process; "
-                            "rendering by tiles (MPI, frames' tile sources) takes a fixed spp",
+                            "rendering by tiles (over MPI ranks) takes a fixed spp",
                             s->name);
     for (int k = 0; k < c->orders; k++)
         dr_exit_angle_range(c->n, k, &c->exit_lo[k], &c->exit_hi[k]);
@@ -213,9 +213,11 @@ static dr_status make_ctx(const render_plan *plan, const dr_physical_options *o,
     /* The light is the sun: the sky's own disc (docs/model.md §10) would
      * count it twice. */
     env.sky.has_sun = 0;
-    dr_status st = render_env_init(&c->env, &env, err);
-    if (st != DR_OK)
+    dr_status st = render_env_init(&c->env, &env, render_memory_left(s), err);
+    if (st != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
         return st;
+    }
     if ((st = render_env_sampler_init(&c->env_sampler, &c->env, err)) != DR_OK) {
         render_env_release(&c->env);
         return st;

@@ -11,7 +11,9 @@
  * "gl-exact-normal" the per-fragment sphere normal (docs/model.md §12):
  * what is left of the difference then is the outline and float arithmetic;
  * "gl-impostor" draws ray-cast sphere impostors, the scene's outline with
- * the exact normal: float arithmetic only. */
+ * the exact normal: float arithmetic only; "physical" is what physics says
+ * (path traced exact spheres, dr_physical.h) at the case's spp, its
+ * variance layer there for the z-test (docs/suite.md). */
 static const suite_backend backends[] = {
     {"gl", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0, DR_GL_GEOMETRY_TESSELLATION},
     {"gl-exact-normal", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_HEMISPHERE, 1,
@@ -19,6 +21,7 @@ static const suite_backend backends[] = {
     {"gl-impostor", DR_BACKEND_GL, DR_RENDER_SILHOUETTE_SCENE, 0, DR_GL_GEOMETRY_IMPOSTOR},
     {"model", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_HEMISPHERE, 0, DR_GL_GEOMETRY_SCENE},
     {"model-exact", DR_BACKEND_MODEL, DR_RENDER_SILHOUETTE_EXACT, 0, DR_GL_GEOMETRY_SCENE},
+    {"physical", DR_BACKEND_PHYSICAL, DR_RENDER_SILHOUETTE_EXACT, 0, DR_GL_GEOMETRY_SCENE},
 };
 enum { BACKEND_COUNT = sizeof backends / sizeof backends[0] };
 

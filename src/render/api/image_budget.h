@@ -8,6 +8,10 @@
 #include "dropref/dr_error.h"
 #include "dropref/dr_scene.h"
 
+/* What the droplets and meshes left of the scene's memory budget (at
+ * least 1, so that it never reads as "no bound"). */
+size_t render_memory_left(const dr_scene_data *s);
+
 /* DR_OK when float_planes planes of width x height floats fit in what the
  * droplets and meshes left of dr_scene_load_desc.max_memory_bytes
  * (s->max_memory_bytes - s->memory_bytes); otherwise DR_ERR_NOMEM with the
