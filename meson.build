@@ -37,6 +37,12 @@ add_project_arguments('-ffp-contract=off', language : 'cpp')
 # and long double references do on purpose: with clang it is left off.
 if cc.get_id() == 'gcc'
   add_project_arguments('-Wdouble-promotion', language : 'c')
+  # The basic-block (SLP) vectoriser of GCC 12.2 (Debian 12's) drops the
+  # rounding of (double)(float)x when it pairs two of them in a struct copy:
+  # the value stays the double. The GL references and the tracer's
+  # conservative bounds depend on that rounding; off for every GCC until a
+  # fixed one is checked (tests/base/test_float_rounding.c fails without).
+  add_project_arguments('-fno-tree-slp-vectorize', language : ['c', 'cpp'])
 endif
 
 # AddressSanitizer intercepts C++ exceptions only when libstdc++ is loaded at

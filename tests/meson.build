@@ -28,6 +28,7 @@ if not have_float128
   skip_float128_args = ['-c', 'echo "this reference needs __float128 and libquadmath"; exit 77']
   warning('no __float128 or libquadmath: the optics and trace references are skipped')
 endif
+subdir('base')
 subdir('optics')
 subdir('cli')
 subdir('scene')

@@ -30,6 +30,7 @@ quad_ref_t cosq(quad_ref_t);
 quad_ref_t expq(quad_ref_t);
 quad_ref_t fabsq(quad_ref_t);
 quad_ref_t fmaxq(quad_ref_t, quad_ref_t);
+quad_ref_t powq(quad_ref_t, quad_ref_t);
 quad_ref_t sinq(quad_ref_t);
 quad_ref_t sqrtq(quad_ref_t);
 #else

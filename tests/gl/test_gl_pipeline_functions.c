@@ -294,6 +294,35 @@ static int near_level_boundary(double alpha, int level)
     return fabs(alpha - lo) <= 1e-5 * alpha || (level > 1 && fabs(alpha - hi) <= 1e-5 * alpha);
 }
 
+/* How far the oracle's alpha moves when the shader's float inputs to it
+ * move by two ulps: the centre distance |C − E| (its three differences and
+ * the length: 2 ulps of |C| + |E| each way) and the radius. Near the eye
+ * the tangent length sqrt((|C − E| − R)(|C − E| + R)) cancels, and this is
+ * large; elsewhere it is a few ulps of alpha. */
+static double lod_allowance(const dr_camera *fc, const dr_droplet *d, double dp, int cap,
+                            double alpha)
+{
+    dr_vec3 e = {d->center.x - fc->position.x, d->center.y - fc->position.y,
+                 d->center.z - fc->position.z};
+    double dist = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+    double move = 2.0 * FEPS *
+                  (fabs(d->center.x) + fabs(d->center.y) + fabs(d->center.z) +
+                   fabs(fc->position.x) + fabs(fc->position.y) + fabs(fc->position.z));
+    double worst = 0.0;
+    for (int sd = -1; sd <= 1; sd += 2)
+        for (int sr = -1; sr <= 1; sr += 2) {
+            double k = 1.0 + sd * move / dist;
+            dr_droplet m = {{fc->position.x + k * e.x, fc->position.y + k * e.y,
+                             fc->position.z + k * e.z},
+                            d->radius * (1.0 + sr * 2.0 * FEPS)};
+            dr_lod lod;
+            if (dr_droplet_lod(fc, &m, dp, cap, &lod, NULL) != DR_OK)
+                return (double)INFINITY; /* the eye is within the rounding of the surface */
+            worst = fmax(worst, fabs(lod.alpha - alpha));
+        }
+    return worst;
+}
+
 static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *label)
 {
     batch b = {0};
@@ -329,7 +358,11 @@ static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *l
         }
         if (!th_check(st == DR_OK, "dr_droplet_lod rejected record %d", i))
             continue;
-        stat_check(&al, out[0], lod.alpha, 0, "record %d (R %.3g)", i, d.radius);
+        /* The sensitivity to the inputs' rounding, plus the float
+         * evaluation of the sector formula itself (4 asin(sqrt(q/2)) and
+         * the projection's scale: a few ulps of alpha). */
+        double allow = lod_allowance(&fc, &d, dp, cap, lod.alpha) + 8.0 * FEPS * lod.alpha;
+        stat_check_allow(&al, out[0], lod.alpha, allow, "record %d (R %.3g)", i, d.radius);
         int same = (out[1] != 0.0f) == (lod.below_tolerance != 0) && (int)out[2] == lod.sectors &&
                    (int)out[3] == lod.edge_level && (int)out[4] == lod.level &&
                    (out[5] != 0.0f) == (lod.bound_holds != 0);
@@ -345,9 +378,10 @@ static void test_droplet_lod(GLuint program, const dr_camera *cam, const char *l
     printf("droplet LOD level (%s), %d droplets, dp %.2g, cap %d: %ld differ at a level "
            "boundary, %ld hold the eye (no outline)\n",
            label, b.count, dp, cap, band, eye_inside);
-    /* The distance and the projection scale are float: a few ulps relative,
-     * through the 4 asin(sqrt(q/2)) form. */
-    stat_report(&al, 0.0, 1e-5);
+    /* Every alpha within its allowance; the relative error is printed for
+     * the reader (it is largest where the eye nears a droplet). */
+    stat_report_allow(&al, 0.0);
+    printf("  %s: max rel %.3g at %s\n", al.name, al.max_rel, al.at_rel[0] ? al.at_rel : "-");
     th_measure_le("droplet LOD: level/sector/tolerance mismatches off a boundary", (double)discrete,
                   0.0);
     batch_free(&b);

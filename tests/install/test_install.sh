@@ -13,6 +13,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 root="$tmp/root"
 fail=0
+# The build's compiler and, for a sanitized build, its runtime flags.
+cc=${CC:-cc}
+extra_cflags=${EXTRA_CFLAGS:-}
 
 meson install -C "$build" --no-rebuild --quiet --destdir "$root" >"$tmp/install.log" 2>&1 ||
     { cat "$tmp/install.log"; echo "FAIL: meson install"; exit 1; }
@@ -28,7 +31,7 @@ includedir=$(pkg-config --variable=includedir dropref)
 # (With PKG_CONFIG_SYSROOT_DIR, pkg-config already prefixes the root.)
 
 # Shared: only what pkg-config says.
-cc -std=c11 -Wall -Wextra -Werror $(pkg-config --cflags dropref) \
+$cc -std=c11 -Wall -Wextra -Werror $extra_cflags $(pkg-config --cflags dropref) \
     "$src/tests/install/external_program.c" -o "$tmp/external_shared" \
     $(pkg-config --libs dropref) -lm
 LD_LIBRARY_PATH="$libdir" "$tmp/external_shared" || fail=1
@@ -37,7 +40,7 @@ ldd "$tmp/external_shared" 2>/dev/null | grep -q "libdropref.so" ||
 
 # Static: libdropref.a and what `pkg-config --static` adds.
 static_libs=$(pkg-config --static --libs dropref | sed 's/-ldropref//')
-cc -std=c11 -Wall -Wextra -Werror $(pkg-config --cflags dropref) \
+$cc -std=c11 -Wall -Wextra -Werror $extra_cflags $(pkg-config --cflags dropref) \
     "$src/tests/install/external_program.c" -o "$tmp/external_static" \
     "$libdir/libdropref.a" $static_libs
 "$tmp/external_static" || fail=1

@@ -17,7 +17,7 @@
  */
 #include <float.h>
 #include <math.h>
-#include <quadmath.h>
+#include "quad_ref.h"
 #include <stdio.h>
 
 #include "dropref/dr_optics.h"

@@ -19,7 +19,7 @@
  */
 #include <float.h>
 #include <math.h>
-#include <quadmath.h>
+#include "quad_ref.h"
 #include <stdio.h>
 
 #include "harness.h"
