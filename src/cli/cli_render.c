@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -110,6 +111,25 @@ static int parse_u64(const char *text, uint64_t *out)
         return 0;
     *out = v;
     return 1;
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Where the command's own time went, so the fixed costs of a small render
+ * (scene, set-up, writing the files) can be told from the pixel loop. */
+typedef struct render_times {
+    double start, scene, render, write;
+} render_times;
+
+static void print_times(const render_times *t, double pixel_seconds)
+{
+    printf("  seconds: scene %.3f, render call %.3f (pixels %.3f), write %.3f, command %.3f\n",
+           t->scene, t->render, pixel_seconds, t->write, now_seconds() - t->start);
 }
 
 static void print_summary(const dr_render_result *r, const char *out_path)
@@ -238,6 +258,7 @@ static dr_status read_render_desc(const cli_args *args, dr_render_desc *desc, dr
 
 int cli_render_run(int argc, char **argv)
 {
+    render_times times = {now_seconds(), 0.0, 0.0, 0.0};
     if (cli_args_wants_help(argc - 1, argv + 1)) {
         print_render_help(stdout);
         return CLI_EXIT_OK;
@@ -310,7 +331,9 @@ int cli_render_run(int argc, char **argv)
                            "tessellated hemispheres)");
 
     dr_scene *scene = NULL;
+    double t0 = now_seconds();
     dr_status st = load_scene(&args, scene_path, &scene, &err);
+    times.scene = now_seconds() - t0;
     if (st != DR_OK) {
         if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
             return usage_error(err.message);
@@ -346,12 +369,16 @@ int cli_render_run(int argc, char **argv)
     gl.stats = &gl_stats;
     if (use_gl)
         desc.gl = &gl;
+    t0 = now_seconds();
     st = dr_render(&desc, &result, &err);
+    times.render = now_seconds() - t0;
     cli_output_begin(); /* a signal now waits until the files are whole or gone */
+    t0 = now_seconds();
     if (st == DR_OK)
         st = dr_render_write_exr(result, out_path, cli_args_given(&args, "--half"), &err);
     if (st == DR_OK && preview)
         st = dr_render_write_preview(result, preview, exposure, &err);
+    times.write = now_seconds() - t0;
     cli_output_end();
     if (st == DR_OK && use_gl) {
         printf("wrote %s: %dx%d, %u spp, backend gl\n", out_path, dr_render_result_width(result),
@@ -365,6 +392,11 @@ int cli_render_run(int argc, char **argv)
     if (st == DR_OK && preview)
         printf("wrote %s: tone-mapped sRGB preview of the beauty layer, exposure %g\n", preview,
                exposure);
+    if (st == DR_OK) {
+        dr_render_stats rs;
+        dr_render_result_stats(result, &rs);
+        print_times(&times, rs.seconds);
+    }
     dr_render_result_destroy(result);
     dr_scene_destroy(scene);
     return st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
