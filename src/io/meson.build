@@ -1,5 +1,6 @@
-# The image layer: OpenEXR through its Core C API only, everything else
-# through OpenImageIO behind one C++ file (oiio_bridge.cpp).
+# The image layer: OpenEXR through its Core C API only, PNG previews through
+# libpng, reading every other format through OpenImageIO behind one C++ file
+# (oiio_bridge.cpp).
 #
 # dependency('OpenEXR') would link the whole C++ stack (OpenEXR, Util, Iex,
 # IlmThread, Imath); the Core C API needs only libOpenEXRCore, so we take the
@@ -18,7 +19,7 @@ endif
 oiio_dep = dependency('OpenImageIO', include_type : 'system')
 
 # OpenImageIO lives in a module opened on first use (oiio_module.h says why):
-# it carries its own copies of the two small C files it needs.
+# it carries its own copy of the small C file it needs.
 # The module is loaded into C executables, which do not carry UBSan's C++
 # runtime: clang's vptr check would leave it an undefined symbol.
 oiio_cpp_args = []
@@ -26,7 +27,7 @@ if meson.get_compiler('cpp').get_id() == 'clang' and get_option('b_sanitize').co
   oiio_cpp_args += '-fno-sanitize=vptr'
 endif
 oiio_module = shared_module('dropref_oiio',
-  'oiio_bridge.cpp', 'atomic_file.c', '../base/error.c',
+  'oiio_bridge.cpp', '../base/error.c',
   name_prefix : '',
   cpp_args : oiio_cpp_args,
   include_directories : inc,
@@ -36,6 +37,7 @@ oiio_module = shared_module('dropref_oiio',
   install_dir : get_option('libdir') / 'dropref')
 oiio_module_name = 'dropref_oiio.so'
 dl_dep = dependency('dl')
+png_dep = dependency('libpng')
 
 io_lib = static_library('dropref_io',
   'atomic_file.c',
@@ -45,13 +47,14 @@ io_lib = static_library('dropref_io',
   'exr_read.c',
   'exr_image.c',
   'oiio_loader.c',
+  'png_write.c',
   include_directories : inc,
   c_args : [
     '-DDROPREF_OIIO_BUILD_PATH="' + meson.current_build_dir() / oiio_module_name + '"',
     '-DDROPREF_OIIO_INSTALL_PATH="' + get_option('prefix') / get_option('libdir') / 'dropref' / oiio_module_name + '"',
   ],
-  dependencies : [openexr_dep, dl_dep],
+  dependencies : [openexr_dep, dl_dep, png_dep],
   link_with : base_lib)
 io_dep = declare_dependency(link_with : [io_lib, base_lib],
   include_directories : inc,
-  dependencies : [openexr_dep, dl_dep, libm])
+  dependencies : [openexr_dep, dl_dep, png_dep, libm])

@@ -1,12 +1,10 @@
-// oiio_bridge.cpp — the only C++ in dropref: PNG previews and reading any
-// image format through OpenImageIO, behind the C interface of dr_image.h.
+// oiio_bridge.cpp — the only C++ in dropref: reading any image format
+// through OpenImageIO, behind the C interface of dr_image.h.
 // Built as a module that oiio_loader.c opens on first use (oiio_module.h).
 // No exception escapes: every entry point catches them and returns a status.
-#include "dropref/dr_atomic_file.h"
 #include "dropref/dr_image.h"
 #include "oiio_module.h"
 
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cctype>
@@ -21,12 +19,7 @@
 
 namespace {
 
-// The sRGB transfer functions (IEC 61966-2-1), on doubles.
-double srgb_encode(double v)
-{
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
-
+// The sRGB decoding (IEC 61966-2-1), on doubles.
 double srgb_decode(double v)
 {
     return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
@@ -53,80 +46,6 @@ std::string oiio_message(const std::string &object_error)
     if (!object_error.empty())
         return object_error;
     return global.empty() ? std::string("unknown OpenImageIO error") : global;
-}
-
-unsigned char tone_map_8bit(float x, double scale)
-{
-    double v = (double)x * scale;
-    if (!(v > 0.0)) // also NaN
-        return 0;
-    if (v >= 1.0)
-        return 255;
-    return (unsigned char)std::lround(255.0 * srgb_encode(v));
-}
-
-dr_status write_png_to(const char *path, int width, int height,
-                       const std::vector<unsigned char> &bytes,
-                       dr_atomic_file &file, dr_error *err);
-
-dr_status write_png(const char *path, int width, int height, const float *rgb,
-                    double exposure, dr_error *err)
-{
-    const double scale = std::exp2(exposure);
-    const size_t pixels = (size_t)width * (size_t)height;
-    std::vector<unsigned char> bytes(pixels * 3);
-    for (size_t i = 0; i < pixels * 3; i++)
-        bytes[i] = tone_map_8bit(rgb[i], scale);
-
-    dr_atomic_file file;
-    dr_status status = dr_atomic_begin(path, &file, err);
-    if (status != DR_OK)
-        return status;
-    try {
-        return write_png_to(path, width, height, bytes, file, err);
-    } catch (...) {
-        dr_atomic_abort(&file); // no temp file may outlive a failure
-        throw;
-    }
-}
-
-// Encodes the PNG in memory, writes it into the begun atomic file with a
-// check on every write, and commits it. OpenImageIO's own file output does
-// not report a failed write (a full disk left a truncated PNG that was
-// renamed into place); here nothing is renamed unless every byte was
-// written and flushed.
-dr_status write_png_to(const char *path, int width, int height,
-                       const std::vector<unsigned char> &bytes,
-                       dr_atomic_file &file, dr_error *err)
-{
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out) {
-        dr_atomic_abort(&file);
-        return dr_error_set(err, DR_ERR_BACKEND,
-                            "%s: OpenImageIO has no PNG writer: %s", path,
-                            oiio_message("").c_str());
-    }
-    std::vector<unsigned char> encoded;
-    OIIO::Filesystem::IOVecOutput memory(encoded);
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    bool ok = out->supports("ioproxy") && out->set_ioproxy(&memory) &&
-              out->open(path, spec) &&
-              out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    ok = out->close() && ok;
-    if (!ok || encoded.empty()) {
-        std::string message = oiio_message(out->geterror());
-        dr_atomic_abort(&file);
-        return dr_error_set(err, DR_ERR_IO, "%s: encoding the PNG failed: %s",
-                            path, message.c_str());
-    }
-    dr_status status =
-        dr_atomic_write_all(&file, encoded.data(), encoded.size(), err);
-    if (status != DR_OK) {
-        dr_atomic_abort(&file);
-        return status;
-    }
-    return dr_atomic_commit(&file, err);
 }
 
 enum class transfer { linear, srgb, rec709, gamma, unsupported };
@@ -215,37 +134,6 @@ dr_status read_linear(const char *path, dr_float_image *out, dr_error *err)
 }
 
 } // namespace
-
-extern "C" DR_OIIO_EXPORT dr_status dr_oiio_png_write_preview(const char *path, int width,
-                                          int height, const float *rgb,
-                                          double exposure, dr_error *err)
-{
-    if (!path || !path[0])
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "dr_png_write_preview: empty path");
-    if (width <= 0 || height <= 0 || !rgb)
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "%s: preview %dx%d%s (size must be > 0, pixels "
-                            "given)", path, width, height,
-                            rgb ? "" : " without pixels");
-    if ((uint64_t)width * (uint64_t)height > SIZE_MAX / 3 / sizeof(float))
-        return dr_error_set(err, DR_ERR_INVALID, "%s: preview %dx%d too large",
-                            path, width, height);
-    if (!std::isfinite(exposure))
-        return dr_error_set(err, DR_ERR_INVALID,
-                            "%s: exposure %g is not finite", path, exposure);
-    try {
-        return write_png(path, width, height, rgb, exposure, err);
-    } catch (const std::bad_alloc &) {
-        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
-    } catch (const std::exception &e) {
-        return dr_error_set(err, DR_ERR_BACKEND, "%s: OpenImageIO: %s", path,
-                            e.what());
-    } catch (...) {
-        return dr_error_set(err, DR_ERR_BACKEND,
-                            "%s: OpenImageIO threw an unknown exception", path);
-    }
-}
 
 extern "C" DR_OIIO_EXPORT dr_status dr_oiio_image_read_linear(const char *path,
                                           dr_float_image *out, dr_error *err)

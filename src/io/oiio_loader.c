@@ -1,6 +1,7 @@
-/* oiio_loader.c — the public image functions of dr_image.h that need
- * OpenImageIO, forwarded to the module (oiio_module.h explains why); plain
- * scanline EXRs are read without it.
+/* oiio_loader.c — the public image function of dr_image.h that needs
+ * OpenImageIO (reading any image format), forwarded to the module
+ * (oiio_module.h explains why); plain scanline EXRs are read without it,
+ * and PNG previews are written by libpng (png_write.c).
  *
  * Each call asks the dynamic loader for the module; after the first time
  * dlopen only finds the already loaded module and counts a reference, so
@@ -45,17 +46,6 @@ static void *find_symbol(const char *name, dr_error *err)
     if (!sym)
         dr_error_set(err, DR_ERR_BACKEND, "the OpenImageIO module has no %s", name);
     return sym;
-}
-
-dr_status dr_png_write_preview(const char *path, int width, int height, const float *rgb,
-                               double exposure, dr_error *err)
-{
-    dr_oiio_png_fn fn;
-    void *sym = find_symbol(DR_OIIO_PNG_SYMBOL, err);
-    if (!sym)
-        return DR_ERR_BACKEND;
-    *(void **)&fn = sym; /* POSIX: a data pointer holds a function address */
-    return fn(path, width, height, rgb, exposure, err);
 }
 
 /* A scanline OpenEXR with R, G, B (or Y) channels, read with the project's

@@ -4,9 +4,10 @@
  * OpenImageIO drags in some 250 shared libraries whose loading costs about a
  * third of a second at every process start. `dropref optics` is called from
  * scripts thousands of times and never touches an image, so the bridge is a
- * separate module, opened with dlopen the first time an image is read or a
- * preview written. The module's two entry points have the signatures of the
- * public functions they implement. */
+ * separate module, opened with dlopen the first time an image of a format
+ * other than plain EXR is read (PNG previews are written by libpng,
+ * png_write.c). The module's entry point has the signature of the public
+ * function it implements. */
 #ifndef DROPREF_IO_OIIO_MODULE_H
 #define DROPREF_IO_OIIO_MODULE_H
 
@@ -14,11 +15,8 @@
 
 #define DR_OIIO_EXPORT __attribute__((visibility("default")))
 
-#define DR_OIIO_PNG_SYMBOL "dr_oiio_png_write_preview"
 #define DR_OIIO_READ_SYMBOL "dr_oiio_image_read_linear"
 
-typedef dr_status (*dr_oiio_png_fn)(const char *path, int width, int height, const float *rgb,
-                                    double exposure, dr_error *err);
 typedef dr_status (*dr_oiio_read_fn)(const char *path, dr_float_image *out, dr_error *err);
 
 #endif

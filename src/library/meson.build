@@ -38,7 +38,7 @@ dropref_lib = both_libraries('dropref',
   link_args : ['-Wl,--version-script=' + version_script.full_path()],
   link_depends : version_script,
   dependencies : [libm, threads_dep, dl_dep, embree, openexr_dep, jansson_dep, assimp_dep,
-                  epoxy_dep, egl_dep, zlib_dep],
+                  epoxy_dep, egl_dep, zlib_dep, png_dep],
   version : meson.project_version(),
   install : true)
 
@@ -51,6 +51,6 @@ pkg.generate(
   description : 'Reference renderer for liquid droplets drawn as spheres',
   version : meson.project_version(),
   libraries : ['-L${libdir}', '-ldropref'],
-  requires_private : ['jansson', 'assimp', 'epoxy', 'egl', 'zlib'],
+  requires_private : ['jansson', 'assimp', 'epoxy', 'egl', 'zlib', 'libpng'],
   libraries_private : ['-lOpenEXRCore', '-lembree3', '-ldl', '-lm', '-pthread'],
   filebase : 'dropref')
