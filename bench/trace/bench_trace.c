@@ -4,7 +4,8 @@
  * How to run (built with the project, never by `meson test`):
  *
  *     ninja -C build bench/trace/bench_trace
- *     ./build/bench/trace/bench_trace [--max-n N] [--rays R] [--quick] [--csv FILE]
+ *     ./build/bench/trace/bench_trace [--max-n N] [--rays R] [--repeats K] [--quick]
+ *                                     [--csv FILE]
  *
  * For N = 10^3, 10^4, 10^5, 10^6 (up to --max-n, default 10^6) random
  * droplets in a unit cube (radius 0.25·N^(-1/3): about 6.5% of the volume
@@ -28,10 +29,13 @@
  *    build time and rays per second, each as a ratio to the first row in
  *    the same run.
  *
- * Builds use Embree's default thread count; the default run takes a few
- * minutes on two cores, --quick (N ≤ 10^5, 5·10^4 rays) well under one.
- * Prints markdown tables; --csv FILE also writes every row as CSV (the
- * speed–accuracy report reads it).
+ * Every rate is the median of K timed passes over the rays (--repeats,
+ * default 3; the dropref and native passes of a row interleaved); the CSV
+ * also has each rate's min and max (variant names quoted: they hold commas). Builds use
+ * Embree's default thread count; the default run takes a few minutes on two
+ * cores, --quick (N ≤ 10^5, 5·10^4 rays) well under one. Prints markdown
+ * tables; --csv FILE also writes every row as CSV (the speed–accuracy
+ * report, bench/report, reads it).
  */
 #include <embree3/rtcore.h>
 #include <math.h>
@@ -64,6 +68,25 @@ static int compare_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
+}
+
+/* A rate measured over several timed passes. */
+typedef struct rate {
+    double median, min, max;
+} rate;
+
+enum { MAX_REPEATS = 15 };
+
+/* Mrays/s of `seconds` per pass for `rays` rays: median, min, max. */
+static rate rate_of(const double *seconds, int passes, size_t rays)
+{
+    double r[MAX_REPEATS];
+    for (int i = 0; i < passes; i++)
+        r[i] = (double)rays / seconds[i] * 1e-6;
+    qsort(r, (size_t)passes, sizeof r[0], compare_double);
+    rate out = {passes % 2 ? r[passes / 2] : 0.5 * (r[passes / 2 - 1] + r[passes / 2]), r[0],
+                r[passes - 1]};
+    return out;
 }
 
 typedef struct native_memory {
@@ -185,8 +208,11 @@ static const config configs[] = {
 enum { CONFIG_COUNT = sizeof configs / sizeof configs[0] };
 
 typedef struct measured {
-    double build_s, bytes_per_droplet, mrays_k1, mrays_k4;
+    double build_s, bytes_per_droplet;
+    rate k1, k4;
 } measured;
+
+static int repeats = 3;
 
 static int measure_config(const config *c, const dr_droplet *drops, size_t n, const dr_ray *rays,
                           size_t ray_count, measured *m)
@@ -210,22 +236,25 @@ static int measure_config(const config *c, const dr_droplet *drops, size_t n, co
     long long sum = 0;
     for (size_t i = 0; i < ray_count && i < 20000; i++)
         sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, hits);
-    double t0 = now_seconds();
-    for (size_t i = 0; i < ray_count; i++)
-        sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, hits);
-    double k1 = now_seconds() - t0;
-    t0 = now_seconds();
-    for (size_t i = 0; i < ray_count; i++)
-        sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 4, hits);
-    double k4 = now_seconds() - t0;
+    double k1[MAX_REPEATS], k4[MAX_REPEATS];
+    for (int r = 0; r < repeats; r++) {
+        double t0 = now_seconds();
+        for (size_t i = 0; i < ray_count; i++)
+            sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, hits);
+        k1[r] = now_seconds() - t0;
+        t0 = now_seconds();
+        for (size_t i = 0; i < ray_count; i++)
+            sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 4, hits);
+        k4[r] = now_seconds() - t0;
+    }
     (void)sum;
     m->build_s = stats.build_seconds;
     m->bytes_per_droplet =
         ((double)stats.embree_bytes + (c->borrow ? 0.0 : (double)(n * sizeof(dr_droplet))) +
          (c->cluster > 1 ? (double)(n * sizeof(uint32_t)) : 0.0)) /
         (double)n;
-    m->mrays_k1 = (double)ray_count / k1 * 1e-6;
-    m->mrays_k4 = (double)ray_count / k4 * 1e-6;
+    m->k1 = rate_of(k1, repeats, ray_count);
+    m->k4 = rate_of(k4, repeats, ray_count);
     dr_tracer_destroy(tracer);
     return 1;
 }
@@ -265,11 +294,12 @@ static int memory_table(size_t max_n, const dr_ray *rays, size_t ray_count, FILE
                 base = m;
             printf("| 10^%d | %s | %.1f | %.4f | %.2f | %.2f | %.3f | %.3f |\n",
                    (int)lround(log10((double)n)), configs[k].name, m.bytes_per_droplet,
-                   m.build_s, m.mrays_k1, m.mrays_k4, m.mrays_k1 / base.mrays_k1,
+                   m.build_s, m.k1.median, m.k4.median, m.k1.median / base.k1.median,
                    m.bytes_per_droplet / base.bytes_per_droplet);
             if (csv)
-                fprintf(csv, "memory,%zu,%s,%.3f,%.6f,%.4f,%.4f\n", n, configs[k].name,
-                        m.bytes_per_droplet, m.build_s, m.mrays_k1, m.mrays_k4);
+                fprintf(csv, "memory,%zu,\"%s\",%.3f,%.6f,%.4f,%.4f,,,,%.4f,%.4f,%.4f,%.4f\n", n,
+                        configs[k].name, m.bytes_per_droplet, m.build_s, m.k1.median,
+                        m.k4.median, m.k1.min, m.k1.max, m.k4.min, m.k4.max);
             fflush(stdout);
         }
         free(drops);
@@ -286,18 +316,26 @@ int main(int argc, char **argv)
             max_n = (size_t)strtod(argv[++i], NULL);
         else if (strcmp(argv[i], "--rays") == 0 && i + 1 < argc)
             ray_count = (size_t)strtod(argv[++i], NULL);
+        else if (strcmp(argv[i], "--repeats") == 0 && i + 1 < argc)
+            repeats = atoi(argv[++i]);
         else if (strcmp(argv[i], "--quick") == 0) {
             max_n = 100000;
             ray_count = 50000;
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
             csv_path = argv[++i];
         else {
-            fprintf(stderr, "usage: %s [--max-n N] [--rays R] [--quick] [--csv FILE]\n", argv[0]);
+            fprintf(stderr,
+                    "usage: %s [--max-n N] [--rays R] [--repeats K] [--quick] [--csv FILE]\n",
+                    argv[0]);
             return 2;
         }
     }
     if (ray_count == 0) {
         fprintf(stderr, "bench_trace: --rays must be > 0\n");
+        return 2;
+    }
+    if (repeats < 1 || repeats > MAX_REPEATS) {
+        fprintf(stderr, "bench_trace: --repeats must be in [1, %d]\n", MAX_REPEATS);
         return 2;
     }
     FILE *csv = NULL;
@@ -307,12 +345,14 @@ int main(int argc, char **argv)
     }
     if (csv)
         fprintf(csv, "table,n,variant,bytes_per_droplet,build_s,mrays_k1,mrays_k4,"
-                     "native_pos_err_max_r,native_pos_err_median_r,disagreeing\n");
+                     "native_pos_err_max_r,native_pos_err_median_r,disagreeing,"
+                     "mrays_k1_min,mrays_k1_max,mrays_k4_min,mrays_k4_max\n");
     unsigned long long rng = 12345;
     dr_ray *rays = camera_rays(ray_count, &rng);
     double *errors = malloc(ray_count * sizeof *errors);
-    printf("Embree %s; %zu primary-like rays per N, queries on 1 thread\n\n",
-           RTC_VERSION_STRING, ray_count);
+    printf("Embree %s; %zu primary-like rays per N, queries on 1 thread, rates the median "
+           "of %d passes\n\n",
+           RTC_VERSION_STRING, ray_count, repeats);
     printf("| N | build s (dropref) | build s (native) | Embree B/droplet (dropref) | "
            "Embree B/droplet (native) | Mrays/s dropref K=1 | Mrays/s dropref K=4 | "
            "Mrays/s native | native/dropref | native pos. err max (×r) | median (×r) | "
@@ -346,22 +386,25 @@ int main(int argc, char **argv)
             got[i] = dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, &nearest[i]);
             (void)native_trace(&ns, &rays[i], &warm_point);
         }
-        double t0 = now_seconds();
-        for (size_t i = 0; i < ray_count; i++)
-            got[i] = dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, &nearest[i]);
-        double dr_k1 = now_seconds() - t0;
-        dr_droplet_hit layers[4];
-        long long layer_sum = 0;
-        t0 = now_seconds();
-        for (size_t i = 0; i < ray_count; i++)
-            layer_sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 4, layers);
-        double dr_k4 = now_seconds() - t0;
         int *native_prim = malloc(ray_count * sizeof *native_prim);
         dr_vec3 *native_point = malloc(ray_count * sizeof *native_point);
-        t0 = now_seconds();
-        for (size_t i = 0; i < ray_count; i++)
-            native_prim[i] = native_trace(&ns, &rays[i], &native_point[i]);
-        double native_time = now_seconds() - t0;
+        dr_droplet_hit layers[4];
+        long long layer_sum = 0;
+        double k1[MAX_REPEATS], k4[MAX_REPEATS], kn[MAX_REPEATS];
+        for (int r = 0; r < repeats; r++) {
+            double t0 = now_seconds();
+            for (size_t i = 0; i < ray_count; i++)
+                got[i] = dr_tracer_droplet_layers(tracer, &rays[i], NULL, 1, &nearest[i]);
+            k1[r] = now_seconds() - t0;
+            t0 = now_seconds();
+            for (size_t i = 0; i < ray_count; i++)
+                layer_sum += dr_tracer_droplet_layers(tracer, &rays[i], NULL, 4, layers);
+            k4[r] = now_seconds() - t0;
+            t0 = now_seconds();
+            for (size_t i = 0; i < ray_count; i++)
+                native_prim[i] = native_trace(&ns, &rays[i], &native_point[i]);
+            kn[r] = now_seconds() - t0;
+        }
 
         size_t compared = 0, disagree = 0;
         for (size_t i = 0; i < ray_count; i++) {
@@ -379,21 +422,29 @@ int main(int argc, char **argv)
         qsort(errors, compared, sizeof *errors, compare_double);
         double err_max = compared ? errors[compared - 1] : 0.0;
         double err_median = compared ? errors[compared / 2] : 0.0;
-        double rate_k1 = (double)ray_count / dr_k1 * 1e-6;
-        double rate_k4 = (double)ray_count / dr_k4 * 1e-6;
-        double rate_native = (double)ray_count / native_time * 1e-6;
+        rate rate_k1 = rate_of(k1, repeats, ray_count);
+        rate rate_k4 = rate_of(k4, repeats, ray_count);
+        rate rate_native = rate_of(kn, repeats, ray_count);
         printf("| 10^%d | %.4f | %.4f | %.1f | %.1f | %.2f | %.2f | %.2f | %.2f | %.2e | %.2e | "
                "%zu of %zu |\n",
                (int)lround(log10((double)n)), stats.build_seconds, ns.build_seconds,
                (double)stats.embree_bytes / (double)n,
-               (double)atomic_load(&ns.memory.bytes) / (double)n, rate_k1, rate_k4,
-               rate_native, rate_native / rate_k1, err_max, err_median, disagree, ray_count);
+               (double)atomic_load(&ns.memory.bytes) / (double)n, rate_k1.median,
+               rate_k4.median, rate_native.median, rate_native.median / rate_k1.median, err_max,
+               err_median, disagree, ray_count);
         if (csv) {
-            fprintf(csv, "native,%zu,dropref user geometry (double),%.3f,%.6f,%.4f,%.4f,0,0,0\n", n,
-                    (double)stats.embree_bytes / (double)n, stats.build_seconds, rate_k1, rate_k4);
-            fprintf(csv, "native,%zu,Embree native spheres (float),%.3f,%.6f,%.4f,,%.4g,%.4g,%zu\n",
+            fprintf(csv,
+                    "native,%zu,\"dropref user geometry (double)\",%.3f,%.6f,%.4f,%.4f,0,0,0,"
+                    "%.4f,%.4f,%.4f,%.4f\n",
+                    n, (double)stats.embree_bytes / (double)n, stats.build_seconds,
+                    rate_k1.median, rate_k4.median, rate_k1.min, rate_k1.max, rate_k4.min,
+                    rate_k4.max);
+            fprintf(csv,
+                    "native,%zu,\"Embree native spheres (float)\",%.3f,%.6f,%.4f,,%.4g,%.4g,%zu,"
+                    "%.4f,%.4f,,\n",
                     n, (double)atomic_load(&ns.memory.bytes) / (double)n, ns.build_seconds,
-                    rate_native, err_max, err_median, disagree);
+                    rate_native.median, err_max, err_median, disagree, rate_native.min,
+                    rate_native.max);
         }
         fflush(stdout);
         (void)layer_sum;
