@@ -53,9 +53,13 @@ void dr_suite_destroy(dr_suite *suite);
 
 /* The path the suite was loaded from. */
 const char *dr_suite_path(const dr_suite *suite);
+/* The suite's "description"; NULL when it has none. */
+const char *dr_suite_description(const dr_suite *suite);
 size_t dr_suite_case_count(const dr_suite *suite);
 /* Accessors of case `index` (< dr_suite_case_count); NULL / 0 out of range. */
 const char *dr_suite_case_name(const dr_suite *suite, size_t index);
+/* The case's "description"; NULL when it has none (or out of range). */
+const char *dr_suite_case_description(const dr_suite *suite, size_t index);
 /* The scene path, resolved against the suite's directory. */
 const char *dr_suite_case_scene(const dr_suite *suite, size_t index);
 const char *dr_suite_case_test_backend(const dr_suite *suite, size_t index);
@@ -102,6 +106,44 @@ const char *dr_suite_result_note(const dr_suite_result *result, size_t index);
 /* Adds the result to a dropref-validate/1 document (dr_report.h). */
 dr_status dr_suite_result_add_to_report(const dr_suite_result *result,
                                         dr_report_validate *doc, dr_error *err);
+
+/* ---- the suite's page (`dropref validate SUITE.json --html DIR`) ----------
+ *
+ * One static folder: DIR/index.html and the PNG images it shows, no
+ * network. The page has the suite's description, a summary table (one row
+ * per case, as `dropref validate` prints), and per case its description,
+ * backends, scene and spp, every limit with its bound, the measured value
+ * and whether it held, the notes that say why a case failed, the beauty's
+ * metrics per mask, and three images side by side: the reference (a click
+ * flips it to the test image and back), the test and the heatmap of
+ * |test − reference| (dr_compare_write_heatmap). A case that could not run
+ * shows its error. The style sheet and script are those of every dropref
+ * page (src/validate/page_assets.html); the script records in the page
+ * whether every image loaded (#dr-page-status), for a browser test.
+ *
+ *     dr_suite_page *page;
+ *     dr_suite_page_create(suite, "out/page", &page, err);
+ *     ... for each case: dr_suite_run_case(...); dr_suite_page_add(page, r, err); ...
+ *     dr_suite_page_write(page, err);
+ *     dr_suite_page_destroy(page);
+ *
+ * Images are written when a case is added (so its renders need not be
+ * kept), as CASE-NN-<name>-{reference,test,heatmap}.png, <name> the case
+ * name with every character outside [A-Za-z0-9_-] replaced by '_'; each
+ * image and index.html are written to a temporary file and renamed. */
+typedef struct dr_suite_page dr_suite_page;
+
+/* Creates `dir` when it does not exist (its parent must); fails with
+ * DR_ERR_IO naming dir when it cannot, or when it exists and is not a
+ * directory. The suite must outlive the page. */
+dr_status dr_suite_page_create(const dr_suite *suite, const char *dir, dr_suite_page **out,
+                               dr_error *err);
+/* Adds a case of the page's suite: writes its images (previews as `dropref
+ * render --preview` at exposure 0) and keeps its part of the page. */
+dr_status dr_suite_page_add(dr_suite_page *page, const dr_suite_result *result, dr_error *err);
+/* Writes DIR/index.html with every case added so far. */
+dr_status dr_suite_page_write(dr_suite_page *page, dr_error *err);
+void dr_suite_page_destroy(dr_suite_page *page);
 
 #ifdef __cplusplus
 }

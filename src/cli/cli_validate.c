@@ -43,11 +43,15 @@ static void print_row(const dr_suite *suite, size_t index, const dr_suite_result
 
 static const cli_option validate_options[] = {
     {"--json", CLI_OPTION_VALUE, "REPORT.json", "write every case's comparison as JSON"},
+    {"--html", CLI_OPTION_VALUE, "DIR",
+     "write the suite's page: DIR/index.html with every case's\n"
+     "limits, measured values and images (reference / test, a\n"
+     "click flips them, and the heatmap); DIR is created"},
 };
 
 void cli_validate_print_overview(FILE *out)
 {
-    fputs("             dropref validate SUITE.json [--json REPORT.json]\n", out);
+    fputs("             dropref validate SUITE.json [--json REPORT.json] [--html DIR]\n", out);
 }
 
 static void print_validate_help(FILE *out)
@@ -102,6 +106,14 @@ int cli_validate_run(int argc, char **argv)
         dr_suite_destroy(suite);
         return CLI_EXIT_FAILURE;
     }
+    const char *html_dir = cli_args_text(&args, "--html");
+    dr_suite_page *page = NULL;
+    if (html_dir && dr_suite_page_create(suite, html_dir, &page, &err) != DR_OK) {
+        fprintf(stderr, "dropref validate: %s\n", err.message);
+        dr_report_validate_destroy(doc);
+        dr_suite_destroy(suite);
+        return CLI_EXIT_FAILURE;
+    }
     printf("%-24s %-18s %9s %11s %11s %11s %11s %8s %s\n", "case", "test/reference", "",
            "int_max", "int_mean", "sil_max", "sil_mean", "edge_px", "result");
     /* broken: the run itself failed (out of memory), not a case. */
@@ -114,6 +126,7 @@ int cli_validate_run(int argc, char **argv)
             print_row(suite, i, result);
             failed += (size_t)!dr_suite_result_passed(result);
             broken = doc && dr_suite_result_add_to_report(result, doc, &err) != DR_OK;
+            broken = broken || (page && dr_suite_page_add(page, result, &err) != DR_OK);
         }
         if (broken)
             fprintf(stderr, "dropref validate: %s\n", err.message);
@@ -126,6 +139,15 @@ int cli_validate_run(int argc, char **argv)
         fprintf(stderr, "dropref validate: %s\n", err.message);
         code = CLI_EXIT_FAILURE;
     }
+    if (page && !broken) {
+        if (dr_suite_page_write(page, &err) != DR_OK) {
+            fprintf(stderr, "dropref validate: %s\n", err.message);
+            code = CLI_EXIT_FAILURE;
+        } else {
+            printf("wrote %s/index.html\n", html_dir);
+        }
+    }
+    dr_suite_page_destroy(page);
     dr_report_validate_destroy(doc);
     dr_suite_destroy(suite);
     fflush(stdout);

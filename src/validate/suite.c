@@ -81,15 +81,19 @@ void dr_suite_destroy(dr_suite *suite)
         return;
     for (size_t i = 0; suite->cases && i < suite->case_count; i++) {
         free(suite->cases[i].name);
+        free(suite->cases[i].description);
         free(suite->cases[i].scene_path);
         free(suite->cases[i].limits);
     }
     free(suite->cases);
     free(suite->path);
+    free(suite->description);
     free(suite);
 }
 
 const char *dr_suite_path(const dr_suite *suite) { return suite->path; }
+
+const char *dr_suite_description(const dr_suite *suite) { return suite->description; }
 
 size_t dr_suite_case_count(const dr_suite *suite) { return suite->case_count; }
 
@@ -102,6 +106,12 @@ const char *dr_suite_case_name(const dr_suite *suite, size_t index)
 {
     const suite_case *c = case_at(suite, index);
     return c ? c->name : NULL;
+}
+
+const char *dr_suite_case_description(const dr_suite *suite, size_t index)
+{
+    const suite_case *c = case_at(suite, index);
+    return c ? c->description : NULL;
 }
 
 const char *dr_suite_case_scene(const dr_suite *suite, size_t index)

@@ -30,6 +30,7 @@ dr_status suite_backend_render(const suite_backend *b, const dr_scene *scene, ui
 
 typedef struct suite_case {
     char *name;
+    char *description; /* NULL when the file gives none */
     char *scene_path; /* resolved against the suite's directory */
     const suite_backend *test, *reference;
     uint32_t spp; /* 0: the scene's */
@@ -41,6 +42,7 @@ typedef struct suite_case {
 
 struct dr_suite {
     char *path;
+    char *description; /* NULL when the file gives none */
     suite_case *cases;
     size_t case_count;
 };
@@ -49,5 +51,22 @@ struct dr_suite {
  * caller; on failure what was filled is for dr_suite_destroy). */
 dr_status suite_parse(const char *path, const char *text, size_t length, dr_suite *suite,
                       dr_error *err);
+
+/* ---- a case's result (suite_run.c; the page reads it, suite_page.c) ------- */
+
+struct dr_suite_result {
+    size_t index; /* the case */
+    char *name;
+    char *test_label, *reference_label; /* the report points to them */
+    int ran, expect_fail, passed;
+    dr_error error; /* why it did not run */
+    dr_compare_report *report;
+    dr_verdict *verdict;
+    /* the two images, kept until the result is destroyed (the page writes
+     * them); NULL when the case did not run */
+    dr_render_result *test, *reference;
+    char **notes;
+    size_t note_count;
+};
 
 #endif

@@ -436,8 +436,9 @@ static dr_status parse_case(parse_ctx *ctx, const json_t *j, const json_path *pa
     size_t dir = scene[0] == '/' ? 0 : directory_length(suite_path);
     size_t length = strlen(scene);
     c->name = copy_text(name);
+    c->description = description ? copy_text(description) : NULL;
     c->scene_path = malloc(dir + length + 1);
-    if (!c->name || !c->scene_path)
+    if (!c->name || !c->scene_path || (description && !c->description))
         return dr_error_set(ctx->err, DR_ERR_NOMEM, "%s: out of memory", ctx->file);
     memcpy(c->scene_path, suite_path, dir);
     memcpy(c->scene_path + dir, scene, length + 1);
@@ -470,6 +471,8 @@ dr_status suite_parse(const char *path, const char *text, size_t length, dr_suit
         st = fail(&ctx, &at_format, "must be \"dropref-suite/1\" (got \"%s\")", format);
     if (st == DR_OK)
         st = string_member(&ctx, root, &at_root, "description", 0, &description);
+    if (st == DR_OK && description && !(suite->description = copy_text(description)))
+        st = dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
     const json_t *cases = json_object_get(root, "cases");
     if (st == DR_OK && !cases)
         st = fail(&ctx, &at_root, "missing required key \"cases\"");

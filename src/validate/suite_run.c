@@ -7,17 +7,6 @@
 
 #include "suite_internal.h"
 
-struct dr_suite_result {
-    char *name;
-    char *test_label, *reference_label; /* the report points to them */
-    int ran, expect_fail, passed;
-    dr_error error; /* why it did not run */
-    dr_compare_report *report;
-    dr_verdict *verdict;
-    char **notes;
-    size_t note_count;
-};
-
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
@@ -62,7 +51,7 @@ static dr_status render_with(const suite_case *c, const suite_backend *b, const 
 }
 
 /* Renders, compares and judges; an error here is the case's, not the
- * caller's. */
+ * caller's. The two images stay in the result (the page writes them). */
 static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
 {
     dr_scene *scene = NULL;
@@ -84,8 +73,13 @@ static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
     }
     if (st == DR_OK)
         st = dr_verdict_create(r->report, c->limits, c->limit_count, &r->verdict, err);
-    dr_render_result_destroy(test);
-    dr_render_result_destroy(reference);
+    if (st == DR_OK) {
+        r->test = test;
+        r->reference = reference;
+    } else {
+        dr_render_result_destroy(test);
+        dr_render_result_destroy(reference);
+    }
     dr_scene_destroy(scene);
     return st;
 }
@@ -138,6 +132,7 @@ dr_status dr_suite_run_case(const dr_suite *suite, size_t index, dr_suite_result
     const suite_case *c = &suite->cases[index];
     dr_suite_result *r = calloc(1, sizeof *r);
     if (r) {
+        r->index = index;
         r->name = text_of("%s", c->name);
         r->test_label = text_of("%s [%s]", c->name, c->test->name);
         r->reference_label = text_of("%s [%s]", c->name, c->reference->name);
@@ -169,6 +164,8 @@ void dr_suite_result_destroy(dr_suite_result *r)
     free(r->notes);
     dr_verdict_destroy(r->verdict);
     dr_compare_report_destroy(r->report);
+    dr_render_result_destroy(r->test);
+    dr_render_result_destroy(r->reference);
     free(r->name);
     free(r->test_label);
     free(r->reference_label);

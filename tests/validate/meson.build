@@ -11,3 +11,9 @@ test_suite_run = executable('test_suite_run', 'test_suite_run.c',
   dependencies : [validate_dep, libm])
 test('suite_run', test_suite_run, args : [meson.project_source_root()],
   suite : 'validate', timeout : 120)
+
+test_suite_page = executable('test_suite_page', 'test_suite_page.c',
+  include_directories : [inc, test_inc],
+  dependencies : [validate_dep])
+test('suite_page', test_suite_page, args : [meson.project_source_root()],
+  suite : 'validate', timeout : 120)
