@@ -3,6 +3,7 @@
 #include "dropref/dr_atomic_file.h"
 #include "dropref/dr_image.h"
 #include "exr_common.h"
+#include "exr_zip.h"
 
 #include <pthread.h>
 #include <stdint.h>
@@ -192,9 +193,9 @@ static const dr_exr_channel *find_channel(const dr_exr_channel *const *sorted,
 }
 
 /* Pixel data. Chunks (16 scanlines with zip) are packed and compressed on
- * worker threads, each through its own encode pipeline, and handed to the
- * calling thread, which writes them in increasing y: the file is the same
- * for any number of threads. A worker may run at most `window` chunks ahead
+ * worker threads, each through its own encode pipeline (ZIP through
+ * exr_zip.c), and handed to the calling thread, which writes
+ * them in increasing y: the file is the same for any number of threads. A worker may run at most `window` chunks ahead
  * of the writer, so the compressed chunks held at once stay few. The
  * encoder converts our float input to the stored type (half: round to
  * nearest even). */
@@ -219,11 +220,23 @@ typedef struct chunk_job {
     chunk_slot *slots;
 } chunk_job;
 
+/* What a worker's pipeline carries: the slot of the chunk it encodes and
+ * the file's zip level. */
+typedef struct worker_state {
+    chunk_slot *slot;
+    int zip_level;
+} worker_state;
+
+static exr_result_t compress_zip(exr_encode_pipeline_t *encoder)
+{
+    return exr_zip_compress(encoder, ((worker_state *)encoder->encoding_user_data)->zip_level);
+}
+
 /* The encode pipeline's last step, replaced: keep the stored bytes for the
  * writer instead of writing them from this thread. */
 static exr_result_t capture_chunk(exr_encode_pipeline_t *encoder)
 {
-    chunk_slot *slot = encoder->encoding_user_data;
+    chunk_slot *slot = ((worker_state *)encoder->encoding_user_data)->slot;
     slot->size = encoder->compressed_bytes;
     slot->bytes = malloc(slot->size ? slot->size : 1);
     if (!slot->bytes)
@@ -241,18 +254,23 @@ static exr_result_t no_turn_to_wait(exr_encode_pipeline_t *encoder)
 }
 
 static exr_result_t encode_chunk(chunk_job *job, int index, exr_encode_pipeline_t *encoder,
-                                 int *initialized)
+                                 worker_state *state, int *initialized)
 {
     const dr_exr_desc *d = job->desc;
     exr_chunk_info_t chunk;
     exr_result_t rv = exr_write_scanline_chunk_info(job->ctxt, 0, index * job->lines, &chunk);
     if (rv != EXR_ERR_SUCCESS)
         return rv;
-    rv = *initialized ? exr_encoding_update(job->ctxt, 0, &chunk, encoder)
-                      : exr_encoding_initialize(job->ctxt, 0, &chunk, encoder);
+    int first = !*initialized;
+    rv = first ? exr_encoding_initialize(job->ctxt, 0, &chunk, encoder)
+               : exr_encoding_update(job->ctxt, 0, &chunk, encoder);
     if (rv != EXR_ERR_SUCCESS)
         return rv;
     *initialized = 1;
+    if (first) { /* every buffer of the pipeline through one allocator */
+        encoder->alloc_fn = exr_zip_alloc;
+        encoder->free_fn = exr_zip_free;
+    }
     for (int16_t c = 0; c < encoder->channel_count; c++) {
         exr_coding_channel_info_t *info = &encoder->channels[c];
         const dr_exr_channel *src = find_channel(job->sorted, d->channel_count, info->channel_name);
@@ -268,9 +286,12 @@ static exr_result_t encode_chunk(chunk_job *job, int index, exr_encode_pipeline_
     rv = exr_encoding_choose_default_routines(job->ctxt, 0, encoder);
     if (rv != EXR_ERR_SUCCESS)
         return rv;
+    if (d->compression == DR_EXR_COMPRESSION_ZIP)
+        encoder->compress_fn = compress_zip;
     encoder->yield_until_ready_fn = no_turn_to_wait;
     encoder->write_fn = capture_chunk;
-    encoder->encoding_user_data = &job->slots[index];
+    state->slot = &job->slots[index];
+    encoder->encoding_user_data = state;
     return exr_encoding_run(job->ctxt, 0, encoder);
 }
 
@@ -280,6 +301,8 @@ static void *chunk_worker(void *arg)
     exr_encode_pipeline_t encoder;
     memset(&encoder, 0, sizeof encoder);
     int initialized = 0;
+    const dr_exr_desc *d = job->desc;
+    worker_state state = {NULL, d->zip_level ? d->zip_level : DR_EXR_DEFAULT_ZIP_LEVEL};
     for (;;) {
         pthread_mutex_lock(&job->lock);
         while (!job->failed && job->next_chunk < job->chunk_count &&
@@ -289,7 +312,7 @@ static void *chunk_worker(void *arg)
         pthread_mutex_unlock(&job->lock);
         if (index >= job->chunk_count)
             break;
-        exr_result_t rv = encode_chunk(job, index, &encoder, &initialized);
+        exr_result_t rv = encode_chunk(job, index, &encoder, &state, &initialized);
         pthread_mutex_lock(&job->lock);
         job->slots[index].rv = rv;
         job->slots[index].ready = 1;

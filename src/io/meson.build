@@ -1,5 +1,5 @@
-# The image layer: OpenEXR through its Core C API only, PNG previews through
-# libpng, reading every other format through OpenImageIO behind one C++ file
+# The image layer: OpenEXR through its Core C API only (its ZIP chunks
+# compressed by exr_zip.c), PNG previews through libpng, reading every other format through OpenImageIO behind one C++ file
 # (oiio_bridge.cpp).
 #
 # dependency('OpenEXR') would link the whole C++ stack (OpenEXR, Util, Iex,
@@ -44,6 +44,7 @@ io_lib = static_library('dropref_io',
   'output_path.c',
   'exr_common.c',
   'exr_write.c',
+  'exr_zip.c',
   'exr_read.c',
   'exr_image.c',
   'oiio_loader.c',
@@ -53,8 +54,8 @@ io_lib = static_library('dropref_io',
     '-DDROPREF_OIIO_BUILD_PATH="' + meson.current_build_dir() / oiio_module_name + '"',
     '-DDROPREF_OIIO_INSTALL_PATH="' + get_option('prefix') / get_option('libdir') / 'dropref' / oiio_module_name + '"',
   ],
-  dependencies : [openexr_dep, dl_dep, png_dep],
+  dependencies : [openexr_dep, dl_dep, png_dep, zlib_dep],
   link_with : base_lib)
 io_dep = declare_dependency(link_with : [io_lib, base_lib],
   include_directories : inc,
-  dependencies : [openexr_dep, dl_dep, png_dep, libm])
+  dependencies : [openexr_dep, dl_dep, png_dep, zlib_dep, libm])

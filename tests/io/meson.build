@@ -4,6 +4,12 @@ io_tests = [
   'test_exr_errors',
   'test_png_linear',
 ]
+# the ZIP chunk compressor's own parts (src/io/exr_zip.h, private)
+exe = executable('test_exr_zip', 'test_exr_zip.c',
+  include_directories : [inc, test_inc, include_directories('../../src/io')],
+  dependencies : [io_dep])
+test('test_exr_zip', exe, suite : 'io', timeout : 60)
+
 foreach name : io_tests
   exe = executable(name, name + '.c',
     include_directories : [inc, test_inc],
