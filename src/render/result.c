@@ -6,6 +6,7 @@
 #include "dropref/dr_image.h"
 #include "dropref/dr_optics.h"
 #include "image_budget.h"
+#include "image_memory.h"
 #include "render_result.h"
 
 enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
@@ -14,7 +15,9 @@ struct dr_render_result {
     int width, height;
     size_t channel_count;
     char *names[RESULT_MAX_CHANNELS];
-    float *data[RESULT_MAX_CHANNELS];
+    float *data[RESULT_MAX_CHANNELS]; /* slices of `block` */
+    image_block block;
+    size_t block_used, block_bytes, plane_stride; /* planes 64-byte aligned */
     size_t attr_count;
     char *attr_names[RESULT_MAX_ATTRS];
     char *attr_values[RESULT_MAX_ATTRS];
@@ -31,19 +34,20 @@ const char *dr_term_name(int term)
     return term >= 0 && term < DR_TERM_COUNT ? names[term] : NULL;
 }
 
-/* Adds a zeroed channel; returns its data or NULL on allocation failure. */
+/* Adds a zeroed channel, the next slice of the result's block; returns its
+ * data or NULL when the block is full or out of memory. */
 static float *add_channel(dr_render_result *r, const char *name)
 {
     if (r->channel_count == RESULT_MAX_CHANNELS)
         return NULL; /* defensive: the renderer adds a fixed set */
     size_t pixels = (size_t)r->width * (size_t)r->height;
-    float *data = calloc(pixels, sizeof *data);
+    if (!r->block.bytes || r->block_used + r->plane_stride > r->block_bytes)
+        return NULL; /* defensive: the block holds every plane add_planes adds */
+    float *data = (float *)(void *)((char *)r->block.bytes + r->block_used);
     char *copy = strdup(name);
-    if (!data || !copy) {
-        free(data);
-        free(copy);
+    if (!copy)
         return NULL;
-    }
+    r->block_used += r->plane_stride;
     r->names[r->channel_count] = copy;
     r->data[r->channel_count] = data;
     r->channel_count++;
@@ -79,6 +83,15 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, result_planes *pl
     static const char *const xyz[3] = {"X", "Y", "Z"};
     char name[64];
     memset(pl, 0, sizeof *pl);
+    /* every plane in one zeroed block (image_memory.c says why) */
+    size_t pixels = (size_t)r->width * (size_t)r->height;
+    size_t count = render_result_plane_count(spp);
+    if (pixels > (SIZE_MAX / RESULT_MAX_CHANNELS - 64) / sizeof(float))
+        return DR_ERR_NOMEM;
+    r->plane_stride = (pixels * sizeof(float) + 63) / 64 * 64;
+    r->block_bytes = r->plane_stride * count;
+    if (!image_block_alloc(&r->block, r->block_bytes))
+        return DR_ERR_NOMEM;
     for (int k = 0; k < 4; k++)
         if (!(pl->beauty[k] = add_channel(r, rgba[k])))
             return DR_ERR_NOMEM;
@@ -205,10 +218,9 @@ void dr_render_result_destroy(dr_render_result *r)
 {
     if (!r)
         return;
-    for (size_t i = 0; i < r->channel_count; i++) {
+    for (size_t i = 0; i < r->channel_count; i++)
         free(r->names[i]);
-        free(r->data[i]);
-    }
+    image_block_free(&r->block);
     for (size_t i = 0; i < r->attr_count; i++) {
         free(r->attr_names[i]);
         free(r->attr_values[i]);
