@@ -51,5 +51,6 @@ libm = cc.find_library('m', required : true)
 inc = include_directories('include')
 
 subdir('src')
-subdir('tests')
+# bench before tests: the report's page test depends on the bench programs
 subdir('bench')
+subdir('tests')

@@ -4,3 +4,6 @@ subdir('optics')
 subdir('trace')
 subdir('gl')
 subdir('vof')
+# The speed–accuracy report (bench/report, Python): its one compiled helper,
+# exr_planes, hands it the pixels of an EXR through the library's reader.
+subdir('speed_accuracy')

@@ -1,0 +1,238 @@
+"""Backends side by side (time, error against the oracle and against
+physics), the scale from 10³ to 10⁷ droplets, and the tracer's memory
+choices.
+"""
+import math
+
+from . import plots
+from .context import stat
+from .document import Comparison, Missing, Plot, Section, Table, g
+from .oracle import knobs_scene, trace_bench, _f
+from .runner import CommandFailed, Timing, timing
+from .variants import VARIANTS
+
+
+def backends_section(ctx):
+    p = ctx.profile
+    scene = knobs_scene(ctx)
+    physics = next(v for v in VARIANTS if v.role == "physics")
+    oracle = next(v for v in VARIANTS if v.role == "oracle")
+    sec = Section("backends", "Backends: time, error against the oracle and against physics",
+                  f"Every row of the variant table (`bench/speed_accuracy/variants.py`) on the "
+                  f"knob scene at spp {p.backend_spp}. Error against the oracle: the beauty's "
+                  f"RMSE against the `{oracle.key}` row; against physics: against the "
+                  f"`{physics.key}` row rendered at spp {p.physics_spp}. A row this tree cannot "
+                  f"render stays in the table and says so. Frame: the pixel loop (model), every "
+                  f"pass after context creation and shader builds (GL); render call: all of "
+                  f"`dr_render`.")
+    available, missing = [], {}
+    for v in VARIANTS:
+        why = v.missing(ctx)
+        if why is None:
+            try:
+                ctx.render_once(scene, f"probe-{v.key}", v.args + ["--spp", "1"], preview=False)
+            except CommandFailed as e:
+                why = "cannot run here: " + str(e).split(": ")[-1]
+        if why:
+            missing[v.key] = why
+        else:
+            available.append(v)
+    phys_why = missing.get(physics.key)
+    if phys_why is None:
+        ctx.render_once(scene, "backend-physics-ref", physics.args + ["--spp", p.physics_spp])
+    jobs = [dict(key=v.key, scene=scene, out=ctx.exr(f"backend-{v.key}"),
+                 args=v.args + ["--spp", p.backend_spp], preview=ctx.image(f"backend-{v.key}"))
+            for v in available]
+    runs = ctx.timed(jobs, "backends")
+    t = sec.table(Table("backends", ["variant", "what", "frame s", "render call s",
+                                     "RMSE vs oracle", "interior mean |Δ| vs oracle",
+                                     "RMSE vs physics"]))
+    points = []
+    for v in VARIANTS:
+        if v.key in missing:
+            m = Missing(missing[v.key])
+            t.add(v.key, v.title, m, m, m, m, m)
+            continue
+        r = runs[v.key]
+        frame, call = timing(r, "frame_s"), timing(r, "render_s")
+        if v.key == oracle.key:
+            e_oracle, e_int = 0.0, 0.0
+        else:
+            c = ctx.compare(f"backend-{v.key}", f"backend-{oracle.key}",
+                            f"backend-{v.key}-vs-oracle", heatmap=True)
+            e_oracle, e_int = stat(c), stat(c, mask="interior", metric="mean_abs")
+        if phys_why:
+            e_phys = Missing(f"needs the `{physics.key}` row: {phys_why}")
+        else:
+            c = ctx.compare(f"backend-{v.key}", "backend-physics-ref",
+                            f"backend-{v.key}-vs-physics", heatmap=v.key == oracle.key)
+            e_phys = stat(c)
+            points.append((v.key, frame.median, e_phys, "against physics",
+                           (frame.min, frame.max)))
+        t.add(v.key, v.title, frame, call, e_oracle, e_int, e_phys)
+        points.append((v.key, frame.median, e_oracle, "against the oracle",
+                       (frame.min, frame.max)))
+    front = plots.error_vs_time(ctx.plot_path("backends"), "Backends: error vs frame time",
+                                points, ylabel="beauty RMSE",
+                                zero_note="0: the oracle against itself",
+                                front_series="against the oracle")
+    sec.plot(Plot(ctx.rel(ctx.plot_path("backends")),
+                  "Backends: error against the oracle (and physics, where built) vs time"))
+    t.pareto = {i for i, row in enumerate(t.rows)
+                if any(points[j][0] == row[0] and points[j][3] == "against the oracle"
+                       for j in front)}
+    for v in available:
+        if v.key != oracle.key:
+            sec.compare(Comparison(f"{v.key} against the oracle",
+                                   ctx.rel(ctx.image(f"backend-{oracle.key}")),
+                                   ctx.rel(ctx.image(f"backend-{v.key}")),
+                                   ctx.rel(ctx.image(f"backend-{v.key}-vs-oracle-heatmap")),
+                                   oracle.key, v.key))
+    if phys_why is None:
+        sec.compare(Comparison("the oracle against physics",
+                               ctx.rel(ctx.image("backend-physics-ref")),
+                               ctx.rel(ctx.image(f"backend-{oracle.key}")),
+                               ctx.rel(ctx.image(f"backend-{oracle.key}-vs-physics-heatmap")),
+                               f"{physics.key}, spp {p.physics_spp}", oracle.key))
+    for key, why in missing.items():
+        sec.text(f"**{key}**: {why}.")
+    model_row = next((r for r in t.rows if r[0] == oracle.key), None)
+    for r in t.rows:
+        if r[0] == oracle.key or isinstance(r[2], Missing) or model_row is None:
+            continue
+        sec.headline(f"Backends: {r[0]} renders the knob scene's frame in {g(r[2].median)} s "
+                     f"against the oracle's {g(model_row[2].median)} s (render call "
+                     f"{g(r[3].median)} s against {g(model_row[3].median)} s), beauty RMSE "
+                     f"{g(r[4])} against the oracle.")
+    for key, why in missing.items():
+        sec.headline(f"Backends: {key} — {why}.")
+    return sec
+
+
+def _power(n):
+    return f"10^{int(round(math.log10(n)))}"
+
+
+def scale_section(ctx):
+    p = ctx.profile
+    w, h = p.scale_size
+    sec = Section("scale", "Scale: 10³ … 10⁷ droplets",
+                  f"The built-in demo (`dropref render --demo --droplets N --width {w} "
+                  f"--height {h} --spp 1`: a tyre's splash, docs/scene.md) with N droplets: "
+                  f"the BVH build, the memory per droplet (Embree's peak over N plus the "
+                  f"scene's 32 bytes per droplet; the process's peak RSS over N) and the frame "
+                  f"time per backend (at small N the BVH of the demo's tyre and ground, about "
+                  f"1 MiB, dominates the bytes per droplet). The model runs with both BVH "
+                  f"layouts "
+                  f"(`--tracer-memory fast|small`, the same image); the GL rows to "
+                  f"{_power(p.scale_gl[-1])} (llvmpipe's tessellator is slow on a CPU, "
+                  f"platform notes).")
+    rows = [("model, fast BVH", ["--backend", "model", "--tracer-memory", "fast"], p.scale_model),
+            ("model, small BVH", ["--backend", "model", "--tracer-memory", "small"],
+             p.scale_model)]
+    missing = []
+    for v in VARIANTS:
+        if v.role == "oracle":
+            continue
+        why = v.missing(ctx)
+        if why:
+            missing.append((v.key, why))
+        else:
+            rows.append((v.key, v.args, p.scale_gl))
+    t = sec.table(Table("scale", ["N", "variant", "frame s", "render call s", "BVH build s",
+                                  "Embree peak MiB", "B/droplet (Embree + 32)",
+                                  "peak RSS MiB", "RSS B/droplet"]))
+    series = {}
+    for n in sorted({n for _, _, ns in rows for n in ns}):
+        jobs = [dict(key=name, scene="--demo", out=ctx.exr(f"scale-{i}"),
+                     args=args + ["--droplets", n, "--width", w, "--height", h, "--spp", "1"])
+                for i, (name, args, ns) in enumerate(rows) if n in ns]
+        try:
+            runs = ctx.timed(jobs, f"scale N={_power(n)}")
+        except CommandFailed as e:
+            for job in jobs:
+                t.add(_power(n), job["key"], *[Missing("failed: " + str(e)[-120:])] * 7)
+            continue
+        for job in jobs:
+            r = runs[job["key"]]
+            frame = timing(r, "frame_s")
+            embree = timing(r, "embree_peak_mib").median
+            rss = timing(r, "process_rss_mib").median
+            per = (embree * 2**20 / n + 32) if math.isfinite(embree) else float("nan")
+            t.add(_power(n), job["key"], frame, timing(r, "render_s"), timing(r, "bvh_s"),
+                  embree, per, rss, rss * 2**20 / n)
+            series.setdefault(job["key"], {})[n] = (frame.median, per, timing(r, "bvh_s").median)
+    for key, why in missing:
+        t.add("–", key, *[Missing(why)] * 7)
+    ns = sorted({n for s in series.values() for n in s})
+    for key in ("model, fast BVH", "model, small BVH"):
+        if key in series and series[key]:
+            n = max(series[key])
+            frame, per, bvh = series[key][n]
+            sec.headline(f"Scale ({key}): {_power(n)} droplets: frame {g(frame)} s, BVH "
+                         f"build {g(bvh)} s, {g(per)} bytes per droplet (Embree's peak + 32).")
+    plots.lines(ctx.plot_path("scale_frame"), "Frame time against droplet count", ns,
+                [(k, [s.get(n, (None,))[0] for n in ns]) for k, s in series.items()],
+                "droplets N", "frame s (median)")
+    sec.plot(Plot(ctx.rel(ctx.plot_path("scale_frame")), "Frame time per backend against N"))
+    plots.lines(ctx.plot_path("scale_memory"), "Memory per droplet against droplet count", ns,
+                [(k, [s.get(n, (None, None))[1] for n in ns]) for k, s in series.items()
+                 if k.startswith("model")],
+                "droplets N", "bytes per droplet", logy=False, hlines=[(64, "64 B")])
+    sec.plot(Plot(ctx.rel(ctx.plot_path("scale_memory")),
+                  "Bytes per droplet (Embree's peak + 32 B of scene data) against N"))
+    return sec
+
+
+def memory_section(ctx):
+    rows, header = trace_bench(ctx)
+    sec = Section("tracer-memory", "Tracer memory: bytes per droplet against ray speed",
+                  "`bench/trace/bench_trace`'s memory table (" + header + "): the choices of "
+                  "`dr_tracer_desc` (include/dropref/dr_trace.h) — the droplets copied or "
+                  "borrowed, Embree's compact scene flag, build quality, several neighbours "
+                  "per Embree primitive — each with its bytes per droplet (Embree's + the "
+                  "tracer's copy + the cluster order) and ray speed. `dropref render "
+                  "--tracer-memory fast` is \"borrow\", `small` is \"borrow + clusters of "
+                  "4\"; both keep the scene's 32 bytes per droplet.")
+    t = sec.table(Table("tracer_memory", ["N", "choice", "B/droplet", "B/droplet + scene 32",
+                                          "build s", "Mrays/s K=1", "Mrays/s K=4",
+                                          "speed K=1 / copy"]))
+    points, point_rows = [], []
+    base = {}
+    for r in rows:
+        if r["table"] != "memory":
+            continue
+        n = int(r["n"])
+        k1 = Timing([_f(r, "mrays_k1_min"), _f(r, "mrays_k1_max")])
+        k1.median = _f(r, "mrays_k1")
+        k4 = Timing([_f(r, "mrays_k4_min"), _f(r, "mrays_k4_max")])
+        k4.median = _f(r, "mrays_k4")
+        base.setdefault(n, k1.median)
+        b = _f(r, "bytes_per_droplet")
+        borrowed = r["variant"].startswith("borrow")
+        t.add(_power(n), r["variant"], b, b + 32 if borrowed else b, _f(r, "build_s"), k1, k4,
+              k1.median / base[n])
+        if n == max(int(x["n"]) for x in rows if x["table"] == "memory"):
+            us = 1.0 / k1.median
+            point_rows.append(len(t.rows) - 1)
+            points.append((r["variant"].replace("borrow + ", "").replace("clusters of ", "×"),
+                           us, b + 32 if borrowed else b, _power(n),
+                           (1.0 / k1.max if k1.max > 0 else us, 1.0 / k1.min if k1.min > 0
+                            else us)))
+    big = [r for r in t.rows if r[0] == _power(max(int(x["n"]) for x in rows
+                                                   if x["table"] == "memory"))]
+    fast = next((r for r in big if r[1] == "borrow"), None)
+    small = next((r for r in big if r[1] == "borrow + clusters of 4"), None)
+    if fast and small:
+        sec.headline(f"Tracer memory ({fast[0]} droplets): the small BVH holds "
+                     f"{g(small[3])} bytes per droplet with the scene's 32 (fast: "
+                     f"{g(fast[3])}) and traces {g(small[5].median / fast[5].median)}× as fast "
+                     f"(K=1).")
+    front = plots.error_vs_time(ctx.plot_path("tracer_memory"),
+                                "Tracer memory choices at the largest N: bytes vs time per ray",
+                                points, xlabel="µs per ray, K=1 (median)",
+                                ylabel="bytes per droplet (with the scene's 32)")
+    t.pareto = {point_rows[i] for i in front}
+    sec.plot(Plot(ctx.rel(ctx.plot_path("tracer_memory")),
+                  "Memory against ray time, Pareto front ringed (largest N)"))
+    return sec
