@@ -80,7 +80,9 @@ typedef struct dr_suite_result dr_suite_result;
  * limits. A case that cannot run (its scene cannot be loaded, a backend
  * fails, e.g. no GL context) still gives DR_OK and a result that failed,
  * with the reason in dr_suite_result_error(); a non-OK status means no
- * result (bad arguments, out of memory for the result itself). */
+ * result (bad arguments, out of memory for the result itself). The result
+ * keeps both rendered images until it is destroyed (dr_suite_page_add
+ * writes them): destroy each result when done with it. */
 dr_status dr_suite_run_case(const dr_suite *suite, size_t index, dr_suite_result **out,
                             dr_error *err);
 void dr_suite_result_destroy(dr_suite_result *result);
