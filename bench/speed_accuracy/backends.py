@@ -119,8 +119,10 @@ def scale_section(ctx):
     sec = Section("scale", "Scale: 10³ … 10⁷ droplets",
                   f"The built-in demo (`dropref render --demo --droplets N --width {w} "
                   f"--height {h} --spp 1`: a tyre's splash, docs/scene.md) with N droplets: "
-                  f"the BVH build, the memory per droplet (Embree's peak over N plus the "
-                  f"scene's 32 bytes per droplet; the process's peak RSS over N) and the frame "
+                  f"the BVH build, the memory per droplet (Embree's peak over N — during the "
+                  f"build, above what the finished BVH holds, which the tracer-memory table "
+                  f"gives — plus the scene's 32 bytes per droplet; the process's peak RSS "
+                  f"over N) and the frame "
                   f"time per backend (at small N the BVH of the demo's tyre and ground, about "
                   f"1 MiB, dominates the bytes per droplet). The model runs with both BVH "
                   f"layouts "

@@ -90,8 +90,10 @@ def lod_section(ctx):
                   f"the sagitta's mean is about ⅔ of its maximum, so a polygon that keeps Δp "
                   f"has a mean deviation ≤ ⅔ Δp — the column to hold the worst droplet to. "
                   f"`edge px` is `dropref compare`'s silhouette deviation between the A > 0.5 "
-                  f"masks (whole pixels). Time: the GL frame at spp 1 (every pass after "
-                  f"context creation and shader builds).")
+                  f"masks (whole pixels); at large Δp the culling pass drops the droplets "
+                  f"whose diameter is below Δp (method §2), whose outlines are then missing "
+                  f"from the GL image. Time: the GL frame at spp 1 (every pass after context "
+                  f"creation and shader builds).")
     why = gl_available(ctx)
     if why:
         sec.text(f"GL rows: {why}.")
@@ -199,9 +201,11 @@ def newton_section(ctx):
         t.add("gl", Missing(why), None, None, None, None)
     for name, _, _ in backends:
         rows = [r for r in t.rows if r[0] == name and r[1] != "exact"]
-        sec.headline(f"Newton steps ({name}): max |Δ| in the lit terms " +
-                     ", ".join(f"{g(r[4])} at K={r[1]}" for r in rows) +
-                     f"; K={rows[0][1]} takes {g(rows[0][3])}× the time of the exact solve.")
+        sec.headline(f"Newton steps ({name}): beauty RMSE against the exact solve " +
+                     ", ".join(f"{g(r[5])} at K={r[1]}" for r in rows) +
+                     " (max |Δ| in the lit terms " +
+                     ", ".join(f"{g(r[4])}" for r in rows) +
+                     f"); K={rows[0][1]} takes {g(rows[0][3])}× the time of the exact solve.")
     front = plots.error_vs_time(ctx.plot_path("method_newton"),
                                 "Method: Newton steps K (labels) — error vs time", points,
                                 ylabel="max |Δ| in the lit term layers",
@@ -222,18 +226,22 @@ def normals_section(ctx):
     sec = Section("method-normals", "Method: interpolated against exact normals (GL)",
                   "The GL path with the paper's interpolated hemisphere normals (default) and "
                   "with the per-fragment sphere normal (`--exact-normal`), both against the "
-                  "oracle with the hemisphere outline at spp 1 (pixel centres in both). The "
-                  "error is measured in the interior mask (a droplet in both images, off every "
-                  "coverage edge, dr_compare.h): the outline is the LOD's business.")
+                  "oracle with the hemisphere outline at spp 1 (pixel centres in both), both "
+                  "without the culling pass (`--no-cull`: its artefact is the culling "
+                  "section's). The error is measured in the interior mask (a droplet in both "
+                  "images, off every coverage edge, dr_compare.h): the outline is the LOD's "
+                  "business. What remains with the exact normal is float against double, "
+                  "largest where a reflection crosses the sun disc's edge.")
     why = gl_available(ctx)
     if why:
         sec.text(f"GL rows: {why}.")
         return sec
     ctx.render_once(scene, "normals-ref", ["--spp", "1", "--silhouette", "hemisphere"])
     jobs = [dict(key="interpolated (paper)", scene=scene, out=ctx.exr("normals-interp"),
-                 args=["--backend", "gl", "--spp", "1"], preview=ctx.image("normals-interp")),
+                 args=["--backend", "gl", "--spp", "1", "--no-cull"],
+                 preview=ctx.image("normals-interp")),
             dict(key="exact (--exact-normal)", scene=scene, out=ctx.exr("normals-exact"),
-                 args=["--backend", "gl", "--spp", "1", "--exact-normal"])]
+                 args=["--backend", "gl", "--spp", "1", "--no-cull", "--exact-normal"])]
     runs = ctx.timed(jobs, "normals")
     t = sec.table(Table("method_normals", ["normal", "GL frame s", "interior max |Δ|",
                                            "interior mean |Δ|", "edge px"]))

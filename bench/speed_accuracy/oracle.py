@@ -137,10 +137,14 @@ def intersection_section(ctx):
                      f"{g(_f(e, 'native_pos_err_median_r'))} r (median) and "
                      f"{g(_f(e, 'native_pos_err_max_r'))} r (max) and "
                      f"{int(float(e['disagreeing'] or 0))} disagreeing rays.")
+    largest = max((p[0] for p in points), key=lambda label: int(label[3:]), default="")
     front = plots.error_vs_time(ctx.plot_path("oracle_intersection"),
-                                "Hit position error vs time per ray (labels: N)", points,
+                                "Hit position error vs time per ray (labels: N; Pareto front at "
+                                f"{largest})", points,
                                 xlabel="µs per ray (median)", ylabel="median hit error (× r)",
-                                zero_note="0: dropref's double hit (the reference)")
+                                zero_note="0: dropref's double hit (the reference)",
+                                front_among={i for i, p in enumerate(points)
+                                             if p[0] == largest})
     _mark(t, points, front)
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_intersection")),
                   "Float native spheres against the double user geometry"))

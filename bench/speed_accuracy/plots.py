@@ -30,14 +30,16 @@ def pareto_front(points):
 
 
 def error_vs_time(path, title, points, xlabel="time (s, median)", ylabel="error",
-                  zero_note="0: the reference itself", front_series=None):
+                  zero_note="0: the reference itself", front_series=None, front_among=None):
     """points: [(label, time, error, series, (tmin, tmax))]; an error of 0
     (the reference, or an identical image) is drawn on a floor line below
     the smallest positive error. The Pareto front is taken over every point,
     or over the points of `front_series` only (when the series measure
-    different things). Returns the front's indices into points."""
+    different things), or over the indices `front_among` (when the points
+    come from different scenes). Returns the front's indices into points."""
     pairs = [(p[1], p[2]) for p in points]
-    candidates = [i for i, p in enumerate(points) if front_series in (None, p[3])]
+    candidates = [i for i, p in enumerate(points) if front_series in (None, p[3]) and
+                  (front_among is None or i in front_among)]
     front = {candidates[i] for i in pareto_front([pairs[i] for i in candidates])}
     positive = [e for _, e in pairs if e > 0 and math.isfinite(e)]
     floor = (min(positive) / 10.0) if positive else 1e-6
