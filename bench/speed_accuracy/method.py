@@ -231,7 +231,8 @@ def normals_section(ctx):
                   "section's). The error is measured in the interior mask (a droplet in both "
                   "images, off every coverage edge, dr_compare.h): the outline is the LOD's "
                   "business. What remains with the exact normal is float against double, "
-                  "largest where a reflection crosses the sun disc's edge.")
+                  "largest in the specular terms of refracted light near grazing entry and "
+                  "the caustic, where the entry solve is ill-conditioned (docs/model.md §6).")
     why = gl_available(ctx)
     if why:
         sec.text(f"GL rows: {why}.")
