@@ -3,11 +3,19 @@ no display: the Agg backend): error against time on log–log axes with the
 Pareto front marked, and a few plain line plots.
 """
 import math
+import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+def _save(fig, path):
+    """Writes the figure to a temporary name and renames it."""
+    fig.savefig(path + ".tmp", format="png")
+    plt.close(fig)
+    os.replace(path + ".tmp", path)
 
 
 def pareto_front(points):
@@ -85,8 +93,7 @@ def error_vs_time(path, title, points, xlabel="time (s, median)", ylabel="error"
     ax.grid(True, which="both", lw=0.3, alpha=0.5)
     ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
     return sorted(front)
 
 
@@ -113,5 +120,4 @@ def lines(path, title, xs, series, xlabel, ylabel, logx=True, logy=True, hlines=
     ax.grid(True, which="both", lw=0.3, alpha=0.5)
     ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
