@@ -7,3 +7,6 @@ subdir('vof')
 if mpi_dep.found()
   subdir('scale')
 endif
+# The speed–accuracy report (bench/report, Python): its one compiled helper,
+# exr_planes, hands it the pixels of an EXR through the library's reader.
+subdir('speed_accuracy')

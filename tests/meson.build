@@ -45,3 +45,4 @@ if mpi_dep.found()
   subdir('mpi')
 endif
 subdir('fuzz')
+subdir('page')

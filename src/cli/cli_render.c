@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -160,6 +161,25 @@ static int parse_u64(const char *text, uint64_t *out)
     return 1;
 }
 
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Where the command's own time went, so the fixed costs of a small render
+ * (scene, set-up, writing the files) can be told from the pixel loop. */
+typedef struct render_times {
+    double start, scene, render, write;
+} render_times;
+
+static void print_times(const render_times *t, double pixel_seconds)
+{
+    printf("  seconds: scene %.3f, render call %.3f (pixels %.3f), write %.3f, command %.3f\n",
+           t->scene, t->render, pixel_seconds, t->write, now_seconds() - t->start);
+}
+
 /* wall >= 0: the render's wall time over MPI ranks, which replaces rank
  * 0's own (the rays are the whole image's either way). */
 static void print_summary(const dr_render_result *r, const char *out_path, double wall)
@@ -310,6 +330,7 @@ typedef struct render_run {
     dr_physical_stats physical_stats;
     cli_dist *dist;
     uint32_t tile_rows;
+    render_times times; /* the current frame's, from the command's start */
 } render_run;
 
 /* The names of one render's outputs (the frame's, with frames), checked
@@ -364,7 +385,9 @@ static int render_frame(render_run *run, int64_t frame)
     dr_error err;
     dr_error_clear(&err);
     dr_scene *scene = NULL;
+    double t0 = now_seconds();
     dr_status st = load_scene(run->args, run->scene_path, frame, &scene, &err);
+    run->times.scene = now_seconds() - t0;
     if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
         return usage_error(err.message); /* the same on every rank */
     /* The GL path's tessellation draws hemispheres; its impostors (asked for,
@@ -393,9 +416,13 @@ static int render_frame(render_run *run, int64_t frame)
     if (st == DR_OK) {
         run->desc.scene = scene;
         void (*progress)(void *, double) = root && isatty(STDERR_FILENO) ? progress_bar : NULL;
+        t0 = now_seconds();
         st = cli_dist_render(run->dist, &run->desc, run->tile_rows, progress, &result, &err);
+        run->times.render = now_seconds() - t0;
+        t0 = now_seconds();
         if (st == DR_OK && root)
             st = write_outputs(run, result, out_path, preview, &err);
+        run->times.write = now_seconds() - t0;
         st = cli_dist_agree(run->dist, st, &err);
     }
     if (st == DR_OK && root && run->desc.gl) {
@@ -420,6 +447,11 @@ static int render_frame(render_run *run, int64_t frame)
     if (st == DR_OK && root && preview)
         printf("wrote %s: tone-mapped sRGB preview of the beauty layer, exposure %g\n", preview,
                run->exposure);
+    if (st == DR_OK && root) {
+        dr_render_stats rs;
+        dr_render_result_stats(result, &rs);
+        print_times(&run->times, rs.seconds);
+    }
     int code = st == DR_OK ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
     if (st != DR_OK && usage) {
         code = usage_error(err.message);
@@ -472,6 +504,7 @@ static dr_status read_physical_options(const cli_args *args, dr_physical_options
 
 int cli_render_run(int argc, char **argv)
 {
+    render_times times = {now_seconds(), 0.0, 0.0, 0.0};
     if (cli_args_wants_help(argc - 1, argv + 1)) {
         print_render_help(stdout);
         return CLI_EXIT_OK;
@@ -601,6 +634,7 @@ int cli_render_run(int argc, char **argv)
     if (use_physical)
         run.desc.physical = &run.physical;
     run.tile_rows = (uint32_t)tile_rows;
+    run.times = times;
     if (cli_dist_start(cli_args_given(&args, "--mpi"), &run.dist, &err) != DR_OK) {
         fprintf(stderr, "dropref render: %s\n", err.message);
         cli_dist_finish(run.dist);

@@ -7,6 +7,7 @@
 #include "dropref/dr_image.h"
 #include "dropref/dr_optics.h"
 #include "image_budget.h"
+#include "image_memory.h"
 #include "render_result.h"
 
 enum { RESULT_MAX_CHANNELS = 48, RESULT_MAX_ATTRS = 16 };
@@ -15,7 +16,10 @@ struct dr_render_result {
     int width, height;
     size_t channel_count;
     char *names[RESULT_MAX_CHANNELS];
-    float *data[RESULT_MAX_CHANNELS];
+    float *data[RESULT_MAX_CHANNELS]; /* slices of `block`, or planes of their own */
+    unsigned char own_plane[RESULT_MAX_CHANNELS]; /* data[i] allocated apart (a backend's layer) */
+    image_block block;
+    size_t block_used, block_bytes, plane_stride; /* planes 64-byte aligned */
     size_t attr_count;
     char *attr_names[RESULT_MAX_ATTRS];
     char *attr_values[RESULT_MAX_ATTRS];
@@ -32,19 +36,27 @@ const char *dr_term_name(int term)
     return term >= 0 && term < DR_TERM_COUNT ? names[term] : NULL;
 }
 
-/* Adds a zeroed channel; returns its data or NULL on allocation failure. */
+/* Adds a zeroed channel: the next slice of the result's block while it has
+ * room (the common channels, add_planes), otherwise a plane of its own (a
+ * backend's layers, render_result_add_layer). Returns its data or NULL when
+ * the channel table is full or out of memory. */
 static float *add_channel(dr_render_result *r, const char *name)
 {
     if (r->channel_count == RESULT_MAX_CHANNELS)
         return NULL; /* defensive: the renderer adds a fixed set */
     size_t pixels = (size_t)r->width * (size_t)r->height;
-    float *data = calloc(pixels, sizeof *data);
-    char *copy = strdup(name);
-    if (!data || !copy) {
-        free(data);
-        free(copy);
+    int in_block = r->block.bytes && r->block_used + r->plane_stride <= r->block_bytes;
+    float *data = in_block ? (float *)(void *)((char *)r->block.bytes + r->block_used)
+                           : calloc(pixels, sizeof *data);
+    char *copy = data ? strdup(name) : NULL;
+    if (!copy) {
+        if (!in_block)
+            free(data);
         return NULL;
     }
+    if (in_block)
+        r->block_used += r->plane_stride;
+    r->own_plane[r->channel_count] = (unsigned char)!in_block;
     r->names[r->channel_count] = copy;
     r->data[r->channel_count] = data;
     r->channel_count++;
@@ -68,12 +80,15 @@ static int add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
+/* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
+static size_t plane_count(uint32_t spp, int term_layers)
+{
+    return 4 + (spp > 1 ? 3 : 0) + (term_layers ? 3 * (size_t)DR_TERM_COUNT : 0) + 1 + 3 + 1 + 1;
+}
+
 size_t render_result_plane_count(const render_plan *plan)
 {
-    /* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
-    uint32_t spp = plan->sampler.spp;
-    return 4 + (spp > 1 ? 3 : 0) + (plan->term_layers ? 3 * (size_t)DR_TERM_COUNT : 0) + 1 + 3 +
-           1 + 1;
+    return plane_count(plan->sampler.spp, plan->term_layers);
 }
 
 static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
@@ -83,6 +98,15 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
     static const char *const xyz[3] = {"X", "Y", "Z"};
     char name[64];
     memset(pl, 0, sizeof *pl);
+    /* every plane in one zeroed block (image_memory.c says why) */
+    size_t pixels = (size_t)r->width * (size_t)r->height;
+    size_t count = plane_count(spp, term_layers);
+    if (pixels > (SIZE_MAX / RESULT_MAX_CHANNELS - 64) / sizeof(float))
+        return DR_ERR_NOMEM;
+    r->plane_stride = (pixels * sizeof(float) + 63) / 64 * 64;
+    r->block_bytes = r->plane_stride * count;
+    if (!image_block_alloc(&r->block, r->block_bytes))
+        return DR_ERR_NOMEM;
     for (int k = 0; k < 4; k++)
         if (!(pl->beauty[k] = add_channel(r, rgba[k])))
             return DR_ERR_NOMEM;
@@ -286,8 +310,10 @@ void dr_render_result_destroy(dr_render_result *r)
         return;
     for (size_t i = 0; i < r->channel_count; i++) {
         free(r->names[i]);
-        free(r->data[i]);
+        if (r->own_plane[i])
+            free(r->data[i]);
     }
+    image_block_free(&r->block);
     for (size_t i = 0; i < r->attr_count; i++) {
         free(r->attr_names[i]);
         free(r->attr_values[i]);
