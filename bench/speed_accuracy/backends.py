@@ -21,7 +21,11 @@ def backends_section(ctx):
                   f"Every row of the variant table (`bench/speed_accuracy/variants.py`) on the "
                   f"knob scene at spp {p.backend_spp}. Error against the oracle: the beauty's "
                   f"RMSE against the `{oracle.key}` row; against physics: against the "
-                  f"`{physics.key}` row rendered at spp {p.physics_spp}. A row this tree cannot "
+                  f"`{physics.key}` row rendered at spp {p.physics_spp}, as RMSE and as mean |Δ|: "
+                  f"the RMSE against physics is dominated by the sun's glints on the droplets "
+                  f"(the sun's disc has the radiance E/(π sin²θs), about 1.5·10⁴ E; a pixel sample "
+                  f"finds a sub-pixel glint by chance), which the mean |Δ| weighs by their "
+                  f"area. A row this tree cannot "
                   f"render stays in the table and says so. Frame: the pixel loop (model), every "
                   f"pass after context creation and shader builds (GL); render call: all of "
                   f"`dr_render`.")
@@ -46,12 +50,12 @@ def backends_section(ctx):
     runs = ctx.timed(jobs, "backends")
     t = sec.table(Table("backends", ["variant", "what", "frame s", "render call s",
                                      "RMSE vs oracle", "interior mean |Δ| vs oracle",
-                                     "RMSE vs physics"]))
+                                     "RMSE vs physics", "mean |Δ| vs physics"]))
     points = []
     for v in VARIANTS:
         if v.key in missing:
             m = Missing(missing[v.key])
-            t.add(v.key, v.title, m, m, m, m, m)
+            t.add(v.key, v.title, m, m, m, m, m, m)
             continue
         r = runs[v.key]
         frame, call = timing(r, "frame_s"), timing(r, "render_s")
@@ -63,13 +67,14 @@ def backends_section(ctx):
             e_oracle, e_int = stat(c), stat(c, mask="interior", metric="mean_abs")
         if phys_why:
             e_phys = Missing(f"needs the `{physics.key}` row: {phys_why}")
+            e_phys_mean = e_phys
         else:
             c = ctx.compare(f"backend-{v.key}", "backend-physics-ref",
                             f"backend-{v.key}-vs-physics", heatmap=v.key == oracle.key)
-            e_phys = stat(c)
+            e_phys, e_phys_mean = stat(c), stat(c, metric="mean_abs")
             points.append((v.key, frame.median, e_phys, "against physics",
                            (frame.min, frame.max)))
-        t.add(v.key, v.title, frame, call, e_oracle, e_int, e_phys)
+        t.add(v.key, v.title, frame, call, e_oracle, e_int, e_phys, e_phys_mean)
         points.append((v.key, frame.median, e_oracle, "against the oracle",
                        (frame.min, frame.max)))
     front = plots.error_vs_time(ctx.plot_path("backends"), "Backends: error vs frame time",
@@ -103,7 +108,9 @@ def backends_section(ctx):
         sec.headline(f"Backends: {r[0]} renders the knob scene's frame in {g(r[2].median)} s "
                      f"against the oracle's {g(model_row[2].median)} s (render call "
                      f"{g(r[3].median)} s against {g(model_row[3].median)} s), beauty RMSE "
-                     f"{g(r[4])} against the oracle.")
+                     f"{g(r[4])} against the oracle"
+                     + (f", mean |Δ| {g(r[7])} against physics (the oracle's "
+                        f"{g(model_row[7])})." if not isinstance(r[7], Missing) else "."))
     for key, why in missing.items():
         sec.headline(f"Backends: {key} — {why}.")
     return sec

@@ -80,10 +80,10 @@ typedef struct dr_exr_desc {
     int zip_level;
 } dr_exr_desc;
 
-/* The zip level dropref writes with unless told otherwise: zlib's fastest
- * useful level for float layers of mostly smooth or empty content (about
- * four times the speed of zlib's default 6 for files a few per cent
- * larger; bench/io measures it). */
+/* The zip level dropref writes with unless told otherwise: zlib's fastest,
+ * for float layers of mostly smooth or empty content. On the 34 channels of
+ * a one-droplet 640x480 render it deflated the predicted chunks in 0.58 of
+ * the time of zlib's default 6, into a file 9 % larger. */
 enum { DR_EXR_DEFAULT_ZIP_LEVEL = 1 };
 
 /* Writes a single-part scanline EXR (data window = display window =

@@ -56,3 +56,14 @@ foreach name, t : fuzz_targets
       dependencies : deps)
   endif
 endforeach
+
+# The VoF readers' target (OpenFOAM and VTK files from memory, both droplet
+# rules) defines libFuzzer's entry point itself: its corpus,
+# tests/corpus/vof/, is replayed through the same entry point by
+# tests/vof's vof_corpus test, so only the fuzzer is built here.
+if get_option('fuzz')
+  executable('fuzz_vof', 'fuzz_vof.c',
+    link_args : ['-fsanitize=fuzzer'],
+    include_directories : fuzz_common_inc,
+    dependencies : fuzz_common_deps)
+endif
