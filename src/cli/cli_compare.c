@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "dropref/dr_compare.h"
+#include "dropref/dr_output_path.h"
 #include "dropref/dr_image.h"
 #include "dropref/dr_limits.h"
 #include "dropref/dr_report.h"
@@ -323,6 +324,21 @@ int cli_compare_run(int argc, char **argv)
         any_mask |= cs.masks[m];
     if (!any_mask)
         return usage_error("--mask: no mask selected");
+    /* The outputs are checked before the images are read, as the render's
+     * are: neither may replace an input, a link, a device or a directory. */
+    const char *const inputs[2] = {path_a, path_b};
+    static const char *const output_options[2][2] = {{"--json", ".json"}, {"--heatmap", ".png"}};
+    for (int k = 0; k < 2; k++) {
+        const char *path = cli_args_text(&args, output_options[k][0]);
+        dr_output_path_desc od = {output_options[k][0], output_options[k][1], inputs, 2};
+        dr_status st = path ? dr_output_path_check(path, &od, &err) : DR_OK;
+        if (st == DR_ERR_INVALID)
+            return usage_error(err.message);
+        if (st != DR_OK) {
+            fprintf(stderr, "dropref compare: %s\n", err.message);
+            return CLI_EXIT_FAILURE;
+        }
+    }
 
     dr_exr_image *a = NULL, *b = NULL;
     dr_compare_report *report = NULL;

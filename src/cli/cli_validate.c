@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "dropref/dr_compare.h"
+#include "dropref/dr_output_path.h"
 #include "dropref/dr_report.h"
 #include "dropref/dr_suite.h"
 
@@ -95,12 +96,21 @@ int cli_validate_run(int argc, char **argv)
         fprintf(stderr, "dropref validate: %s (see 'dropref validate --help')\n", err.message);
         return CLI_EXIT_USAGE;
     }
+    /* The report is checked before the suite runs: it may not replace the
+     * suite, a link, a device or a directory. */
+    const char *json_out = cli_args_text(&args, "--json");
+    dr_output_path_desc od = {"--json", ".json", &suite_path, 1};
+    dr_status out_st = json_out ? dr_output_path_check(json_out, &od, &err) : DR_OK;
+    if (out_st != DR_OK) {
+        fprintf(stderr, "dropref validate: %s\n", err.message);
+        return out_st == DR_ERR_INVALID ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
+    }
     dr_suite *suite = NULL;
     if (dr_suite_load(suite_path, &suite, &err) != DR_OK) {
         fprintf(stderr, "dropref validate: %s\n", err.message);
         return CLI_EXIT_FAILURE;
     }
-    const char *json_path = cli_args_text(&args, "--json");
+    const char *json_path = json_out;
     dr_report_validate *doc = NULL;
     if (json_path && dr_report_validate_create(suite_path, &doc, &err) != DR_OK) {
         fprintf(stderr, "dropref validate: %s\n", err.message);

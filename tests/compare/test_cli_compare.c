@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -116,6 +117,25 @@ static void test_compare(void)
     rc = run("compare", a, b, "--json", json, "--heatmap", heat, NULL);
     th_check(rc == 1, "differing images, default --fail 1e-6: exit %d (1)", rc);
     th_check(strstr(out_text, "FAILURE") != NULL, "stdout says FAILURE");
+    /* The outputs are checked before the images are read: neither may
+     * replace an input or a directory, and each has its format's name. */
+    rc = run("compare", a, b, "--json", a, NULL);
+    th_check(rc == 2 && strstr(err_text, "--json") && strstr(err_text, "must end in .json"),
+             "--json onto the input image: exit %d (2), stderr: %s", rc, err_text);
+    char copy[300];
+    snprintf(copy, sizeof copy, "%s/a.png", dir);
+    rc = run("compare", a, b, "--heatmap", dir, NULL);
+    th_check(rc == 2 && strstr(err_text, "--heatmap") && strstr(err_text, "must end in .png"),
+             "--heatmap onto a directory: exit %d (2), stderr: %s", rc, err_text);
+    rc = run("compare", a, b, "--json", json, "--heatmap", json, NULL);
+    th_check(rc == 2 && strstr(err_text, "--heatmap"),
+             "--heatmap with a .json name: exit %d (2), stderr: %s", rc, err_text);
+    if (mkdir(copy, 0700) == 0) {
+        rc = run("compare", a, b, "--heatmap", copy, NULL);
+        th_check(rc == 2 && strstr(err_text, "is a directory"),
+                 "--heatmap onto a directory named .png: exit %d (2), stderr: %s", rc, err_text);
+        rmdir(copy);
+    }
     rc = run("compare", a, b, "--fail", "0.3", NULL);
     th_check(rc == 0, "--fail 0.3 above the max 0.25: exit %d (0)", rc);
     /* 2 of 48 pixels over 0.1: 4.17 % */
@@ -237,7 +257,11 @@ static void test_validate(const char *source_root)
              "\"silhouette_px\": 0, \"fail_abs\": 0, \"fail_percent\": 0}}]}",
              source_root);
     write_text(suite, text);
-    int rc = run("validate", suite, "--json", report, NULL);
+    /* The report may not replace the suite (checked before anything runs). */
+    int rc = run("validate", suite, "--json", suite, NULL);
+    th_check(rc == 2 && strstr(err_text, "is the input file"),
+             "validate --json onto the suite: exit %d (2), stderr: %s", rc, err_text);
+    rc = run("validate", suite, "--json", report, NULL);
     printf("%s", out_text);
     th_check(rc == 0 && strstr(out_text, "PASS"), "model vs model: exit %d (0), PASS; %s", rc,
              err_text);
