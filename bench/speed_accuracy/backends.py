@@ -72,19 +72,21 @@ def backends_section(ctx):
             c = ctx.compare(f"backend-{v.key}", "backend-physics-ref",
                             f"backend-{v.key}-vs-physics", heatmap=v.key == oracle.key)
             e_phys, e_phys_mean = stat(c), stat(c, metric="mean_abs")
-            points.append((v.key, frame.median, e_phys, "against physics",
+            # the plot takes the mean |Δ|: the RMSE against physics is the glints'
+            points.append((v.key, frame.median, e_phys_mean, "against physics (mean |Δ|)",
                            (frame.min, frame.max)))
         t.add(v.key, v.title, frame, call, e_oracle, e_int, e_phys, e_phys_mean)
-        points.append((v.key, frame.median, e_oracle, "against the oracle",
+        points.append((v.key, frame.median, e_oracle, "against the oracle (RMSE)",
                        (frame.min, frame.max)))
     front = plots.error_vs_time(ctx.plot_path("backends"), "Backends: error vs frame time",
-                                points, ylabel="beauty RMSE",
+                                points, ylabel="beauty error",
                                 zero_note="0: the oracle against itself",
-                                front_series="against the oracle")
+                                front_series="against the oracle (RMSE)")
     sec.plot(Plot(ctx.rel(ctx.plot_path("backends")),
-                  "Backends: error against the oracle (and physics, where built) vs time"))
+                  "Backends: error against the oracle (RMSE) and against physics (mean |Δ|, where "
+                  "built) vs time"))
     t.pareto = {i for i, row in enumerate(t.rows)
-                if any(points[j][0] == row[0] and points[j][3] == "against the oracle"
+                if any(points[j][0] == row[0] and points[j][3] == "against the oracle (RMSE)"
                        for j in front)}
     for v in available:
         if v.key != oracle.key:
