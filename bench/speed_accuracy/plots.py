@@ -18,6 +18,17 @@ def _save(fig, path):
     os.replace(path + ".tmp", path)
 
 
+def _finish(fig, ax, path, title, xlabel, ylabel):
+    """The labels, grid and legend every plot of the report has; then saves it."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", lw=0.3, alpha=0.5)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    _save(fig, path)
+
+
 def pareto_front(points):
     """Indices of the points no other point beats on both time and error
     (less or equal on both, less on one), fastest first."""
@@ -87,13 +98,7 @@ def error_vs_time(path, title, points, xlabel="time (s, median)", ylabel="error"
                 va="bottom", color="#555")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", lw=0.3, alpha=0.5)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    _save(fig, path)
+    _finish(fig, ax, path, title, xlabel, ylabel)
     return sorted(front)
 
 
@@ -114,10 +119,4 @@ def lines(path, title, xs, series, xlabel, ylabel, logx=True, logy=True, hlines=
         ax.set_xscale("log")
     if logy:
         ax.set_yscale("log")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", lw=0.3, alpha=0.5)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    _save(fig, path)
+    _finish(fig, ax, path, title, xlabel, ylabel)
