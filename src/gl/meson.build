@@ -87,7 +87,7 @@ gl_sources = files('gl_context.c', 'gl_shader.c') + files(gl_pipeline_sources)
 gl_generated_inc = include_directories('.')  # build dir twin holds the generated header
 gl_lib = static_library('dropref_gl',
   gl_sources, gl_shader_sources,
-  include_directories : [inc, gl_generated_inc],
+  include_directories : [inc, gl_generated_inc, base_inc],
   dependencies : [epoxy_dep, egl_dep, render_dep, scene_dep, io_dep, optics_dep])
 gl_dep = declare_dependency(link_with : gl_lib,
   sources : gl_shader_sources[1],

@@ -7,16 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base_clock.h"
 #include "pipeline_internal.h"
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
 
 static dr_status opaque_pass(pl_frame *f, dr_error *err)
 {
@@ -201,13 +194,13 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
                             int want_stats, unsigned char *kept_mask, dr_error *err)
 {
     dr_status st;
-    double t0 = now_ms();
+    double t0 = 1e3 * base_clock_seconds();
     glActiveTexture(GL_TEXTURE0 + PL_UNIT_OPAQUE_DEPTH);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
     if ((st = opaque_pass(f, err)) != DR_OK)
         return st;
-    double t1 = now_ms();
+    double t1 = 1e3 * base_clock_seconds();
     stats->opaque_ms += t1 - t0;
     glActiveTexture(GL_TEXTURE0 + PL_UNIT_OPAQUE_DEPTH);
     glBindTexture(GL_TEXTURE_2D, f->opaque_depth);
@@ -220,7 +213,7 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
             return st;
         src = 1;
     }
-    double t2 = now_ms();
+    double t2 = 1e3 * base_clock_seconds();
     stats->cull_ms += t2 - t1;
     if (want_stats) {
         stats->kept_after_cull = count;
@@ -236,7 +229,7 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
     int peels = (what & PL_PASS_AUX) ? f->layers : f->shaded_layers;
     for (int k = 0; k < peels && count > 0; k++) {
         if (k > 0 && f->cascade) {
-            double c0 = now_ms();
+            double c0 = 1e3 * base_clock_seconds();
             glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_DEPTH);
             glBindTexture(GL_TEXTURE_2D, f->layer_depth[(k - 1) % 2]);
             /* The colour targets still hold layer k − 1 (cleared only when
@@ -250,7 +243,7 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
             if ((st = cull_pass(f, &f->prog.cascade, src, dst, count, &count, what_pass, err)) != DR_OK)
                 return st;
             src = dst;
-            stats->cascade_ms += now_ms() - c0;
+            stats->cascade_ms += 1e3 * base_clock_seconds() - c0;
             if (want_stats)
                 stats->kept_after_cascade[k] = count;
             if (count == 0)
@@ -258,14 +251,14 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
         } else if (want_stats) {
             stats->kept_after_cascade[k] = count;
         }
-        double d0 = now_ms();
+        double d0 = 1e3 * base_clock_seconds();
         glActiveTexture(GL_TEXTURE0 + PL_UNIT_LAYER_ID);
         glBindTexture(GL_TEXTURE_2D, 0); /* about to be drawn into */
         glActiveTexture(GL_TEXTURE0);
         int drew = 0;
         if ((st = draw_layer(f, k, src, count, what, &drew, err)) != DR_OK)
             return st;
-        double d1 = now_ms();
+        double d1 = 1e3 * base_clock_seconds();
         stats->draw_ms[k] += d1 - d0;
         stats->draw_total_ms += d1 - d0;
         out->peels = k + 1;
@@ -276,13 +269,13 @@ dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats
         for (int t = 0; t < PL_LAYER_TARGETS; t++)
             if (need & (1u << t))
                 pl_read_target(f->layer_fbo[k % 2], t, f->width, f->height, out->layer[k][t]);
-        stats->readback_ms += now_ms() - d1;
+        stats->readback_ms += 1e3 * base_clock_seconds() - d1;
     }
-    double r0 = now_ms();
+    double r0 = 1e3 * base_clock_seconds();
     pl_read_target(f->opaque_fbo, 0, f->width, f->height, out->opaque_color);
     pl_read_target(f->opaque_fbo, 1, f->width, f->height, out->opaque_normal);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    stats->readback_ms += now_ms() - r0;
+    stats->readback_ms += 1e3 * base_clock_seconds() - r0;
     return gl_check("readback", err);
 }
 

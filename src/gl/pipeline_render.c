@@ -6,16 +6,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base_clock.h"
 #include "pipeline_internal.h"
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
 
 /* What the GL path can draw at all, whatever the context (checked before a
  * context is made). */
@@ -130,18 +123,18 @@ static dr_status run_samples(const render_plan *plan, const dr_gl_options *gl, p
         }
         if (po->peels > peels)
             peels = po->peels;
-        double c0 = now_ms();
+        double c0 = 1e3 * base_clock_seconds();
         if (what & PL_PASS_TERMS)
             pl_composite_pass(po, w, h, frame->shaded_layers, plan->refract_env, acc);
         if (centre)
             pl_aux_layers(po, w, h, &acc->planes);
-        stats->composite_ms += now_ms() - c0;
+        stats->composite_ms += 1e3 * base_clock_seconds() - c0;
         if (plan->progress)
             plan->progress(plan->progress_user, (double)(k + 1) / passes);
     }
-    double c0 = now_ms();
+    double c0 = 1e3 * base_clock_seconds();
     pl_accumulator_finish(acc);
-    stats->composite_ms += now_ms() - c0;
+    stats->composite_ms += 1e3 * base_clock_seconds() - c0;
     /* The peels actually drawn (the most in one pass): peeling stops at the
      * first peel that draws nothing. */
     stats->layers = peels;
@@ -158,7 +151,7 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
         gl = &defaults;
     const pl_geometry_hook *hook = options ? options->hook : NULL;
     const dr_scene_data *s = plan->scene;
-    double start = now_ms();
+    double start = 1e3 * base_clock_seconds();
     *out = NULL;
     dr_status st = check_scene(s, err);
     if (st != DR_OK)
@@ -223,7 +216,7 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
                                     err)) != DR_OK)
             goto done;
     }
-    stats.setup_ms = now_ms() - start;
+    stats.setup_ms = 1e3 * base_clock_seconds() - start;
     if ((st = run_samples(plan, gl, &frame, &po, &acc, &stats, &passes, err)) != DR_OK)
         goto done;
     stats.droplets = s->droplet_count;
@@ -239,7 +232,7 @@ done:
     pl_accumulator_release(&acc);
     render_env_release(&env);
     gl_context_destroy(ctx);
-    stats.total_ms = now_ms() - start;
+    stats.total_ms = 1e3 * base_clock_seconds() - start;
     if (st != DR_OK) {
         dr_render_result_destroy(r);
         return st;

@@ -7,7 +7,7 @@ model_lib = static_library('dropref_model',
   'opaque_shading.c',
   'view_ray.c',
   'model_render.c',
-  include_directories : inc,
+  include_directories : [inc, base_inc],
   dependencies : [render_dep, trace_dep])
 model_dep = declare_dependency(link_with : model_lib,
   include_directories : [inc, model_inc],

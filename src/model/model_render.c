@@ -5,8 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base_clock.h"
 #include "dropref/dr_optics.h"
 #include "model_internal.h"
 #include "opaque_shading.h"
@@ -19,13 +19,6 @@ typedef struct model_job {
     const model_ctx *ctx;
     result_planes planes;
 } model_job;
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Depth, normal, id and layer count from what the pixel-centre ray meets
  * (§11). */
@@ -131,9 +124,9 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
     }
     ctx.tracer = tracer;
 
-    double start = now_seconds();
+    double start = base_clock_seconds();
     st = render_rows_run(plan, s->camera.height, render_row, &job, err);
-    double seconds = now_seconds() - start;
+    double seconds = base_clock_seconds() - start;
 
     dr_tracer_stats ts;
     dr_tracer_get_stats(tracer, &ts);

@@ -7,7 +7,7 @@ physical_lib = static_library('dropref_physical',
   'connection_light.c',
   'path_trace.c',
   'physical_render.c',
-  include_directories : inc,
+  include_directories : [inc, base_inc],
   dependencies : [render_dep, trace_dep])
 physical_dep = declare_dependency(link_with : physical_lib,
   include_directories : [inc, physical_inc],

@@ -10,8 +10,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base_clock.h"
 #include "physical_internal.h"
 #include "render_result.h"
 #include "render_rgb.h"
@@ -38,13 +38,6 @@ typedef struct phys_job {
     int first_round;
     atomic_ullong segments, connections, connection_paths;
 } phys_job;
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* depth.Z, normal.*, id.id, layers.count from the pixel-centre ray, as the
  * model stores them (docs/model.md §11), with the exact silhouette. */
@@ -305,7 +298,7 @@ dr_status physical_backend_render(const render_plan *plan_in, const dr_physical_
         plan.progress = mapped_progress;
         plan.progress_user = &pm;
     }
-    double start = now_seconds();
+    double start = base_clock_seconds();
     uint32_t done = 0;
     int rounds = 0;
     double noise = 0.0;
@@ -355,7 +348,7 @@ dr_status physical_backend_render(const render_plan *plan_in, const dr_physical_
         if (noise <= o->target_noise || done >= max_spp)
             break;
     }
-    double seconds = now_seconds() - start;
+    double seconds = base_clock_seconds() - start;
     if (st == DR_OK && rounds_mode)
         for (size_t p = 0; p < pixels; p++)
             finish_pixel(&job, p, &job.acc[p], done);

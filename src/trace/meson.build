@@ -13,7 +13,7 @@ trace_lib = static_library('dropref_trace',
   'silhouette.c',
   'embree_status.c',
   'tracer.c',
-  include_directories : inc,
+  include_directories : [inc, base_inc],
   dependencies : [embree, libm],
   link_with : base_lib)
 trace_dep = declare_dependency(link_with : [trace_lib, base_lib],

@@ -4,8 +4,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base_clock.h"
 #include "embree_status.h"
 #include "tracer_internal.h"
 
@@ -31,13 +31,6 @@ static void record_error(void *user, enum RTCError code, const char *message)
     log->error_code = (int)code;
     snprintf(log->error_message, sizeof log->error_message, "%s",
              message != NULL ? message : "(no message)");
-}
-
-static double seconds_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static dr_status new_scene(dr_tracer *tracer, const dr_tracer_desc *desc,
@@ -79,14 +72,14 @@ static dr_status create_tracer(dr_tracer *tracer, const dr_tracer_desc *desc,
     if (status != DR_OK)
         return status;
 
-    double start = seconds_now();
+    double start = base_clock_seconds();
     rtcCommitScene(tracer->droplet_scene);
     status = dr_trace_check_embree(tracer, "droplet BVH build", err);
     if (status != DR_OK)
         return status;
     rtcCommitScene(tracer->mesh_scene);
     status = dr_trace_check_embree(tracer, "mesh BVH build", err);
-    tracer->build_seconds = seconds_now() - start;
+    tracer->build_seconds = base_clock_seconds() - start;
     return status;
 }
 
