@@ -48,7 +48,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "dropref/dr_gl.h"
+#include "gl_options.h"
 #include "dropref/dr_optics.h"
 #include "dropref/dr_scene.h"
 #include "gl_compare.h"
@@ -215,7 +215,7 @@ enum { TESSELLATION, IMPOSTOR, NAIVE, VARIANTS };
 static const char *const variant_names[VARIANTS] = {"tessellation", "impostor", "naive sphere"};
 
 typedef struct run {
-    dr_gl_stats st;
+    gl_stats st;
     dr_render_result *image; /* kept when asked for */
     size_t covered;          /* pixels with a droplet fragment (what is shaded) */
     int ok;
@@ -225,22 +225,24 @@ static run render(const dr_scene *scene, int variant, naive_mesh *mesh, int no_c
 {
     run r;
     memset(&r, 0, sizeof r);
-    dr_gl_options gl = {0};
-    gl.geometry = variant == IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
-    gl.no_cull = no_cull;
-    gl.no_cascade = 1;
-    gl.stats = &r.st;
+    char options[96];
+    snprintf(options, sizeof options, "geometry=%s,no_cascade%s",
+             variant == IMPOSTOR ? "impostor" : "tessellation", no_cull ? ",no_cull" : "");
     dr_render_desc d = {0};
     d.scene = scene;
-    d.backend = DR_BACKEND_GL;
+    d.backend = "gl";
+    d.options = options;
     d.spp = 1;
-    d.gl = &gl;
     pl_geometry_hook hook = {naive_vertex_stage, naive_draw, mesh};
     naive_mesh_reset(mesh);
-    pl_render_options opt = {variant == NAIVE ? &hook : NULL, 1};
+    pl_render_options opt = {variant == NAIVE ? &hook : NULL, 1, NULL};
     dr_error err = {0};
     render_plan plan;
-    if (render_plan_make(&d, &plan, &err) != DR_OK || pl_render(&plan, &gl, &opt, &r.image, &err) != DR_OK) {
+    const dr_backend_info *info = NULL;
+    gl_options gl;
+    if (dr_backend_find("gl", &info, &err) != DR_OK ||
+        render_plan_make(&d, backend_registry_ops(info), &plan, &err) != DR_OK ||
+        (gl = gl_plan_options(&plan), pl_render(&plan, &gl, &opt, &r.image, &r.st, &err)) != DR_OK) {
         fprintf(stderr, "bench_gl: %s: %s\n", variant_names[variant], err.message);
         return r;
     }
@@ -256,7 +258,7 @@ static run render(const dr_scene *scene, int variant, naive_mesh *mesh, int no_c
     return r;
 }
 
-static double frame_ms(const dr_gl_stats *s)
+static double frame_ms(const gl_stats *s)
 {
     return s->opaque_ms + s->cull_ms + s->cascade_ms + s->draw_total_ms + s->readback_ms + s->composite_ms;
 }
@@ -335,7 +337,7 @@ static void progress(const char *what, size_t n, int round, int rounds)
 }
 
 /* Keeps the best (smallest) time of each pass over the runs. */
-static void keep_best(dr_gl_stats *best, const dr_gl_stats *s, int first)
+static void keep_best(gl_stats *best, const gl_stats *s, int first)
 {
     if (first) {
         *best = *s;
@@ -422,7 +424,7 @@ int main(int argc, char **argv)
         if (isatty(STDERR_FILENO))
             fprintf(stderr, "\r%70s\r", "");
         if (!header) {
-            const dr_gl_stats *t = &runs[TESSELLATION].st;
+            const gl_stats *t = &runs[TESSELLATION].st;
             int software = strstr(t->renderer, "llvmpipe") || strstr(t->renderer, "softpipe");
             printf("GL: %s, %s%s\n", t->renderer, t->version,
                    software ? " — a software renderer: no GPU was available to this run" : "");
@@ -437,7 +439,7 @@ int main(int argc, char **argv)
             header = 1;
         }
         for (int v = 0; v < VARIANTS; v++) {
-            const dr_gl_stats *s = &runs[v].st;
+            const gl_stats *s = &runs[v].st;
             char detail[64], err_text[64] = "";
             if (v == NAIVE)
                 snprintf(detail, sizeof detail, "UV %d×%d (%d tri)", segments, segments / 2,
@@ -449,7 +451,7 @@ int main(int argc, char **argv)
                          2 * s->level_min * s->level_min, 2 * s->level_max * s->level_max);
             if (accuracy_on && n == 1000)
                 snprintf(err_text, sizeof err_text, "%.3f px (%ld px differ)", acc[v].worst_px, acc[v].mismatched);
-            const dr_gl_stats *t = &runs[TESSELLATION].st;
+            const gl_stats *t = &runs[TESSELLATION].st;
             printf("| %zu | %s | %zu | %s | %zu | %.1f | %.1f | %.1f | %.2f | %.2f | %s |\n", n, variant_names[v],
                    s->kept_after_cull, detail, runs[v].covered, s->cull_ms, s->draw_total_ms, frame_ms(s),
                    t->draw_total_ms / s->draw_total_ms, frame_ms(t) / frame_ms(s), err_text);

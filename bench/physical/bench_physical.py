@@ -57,21 +57,26 @@ def loadavg():
         return -1.0
 
 
-def summary(text):
-    """The figures of dropref render's summary."""
+def summary(stats_path):
+    """The figures of a `dropref render --stats` file (docs/stats.md)."""
+    with open(stats_path) as f:
+        j = json.load(f)
+    r, c, ph = j.get("render", {}), j.get("command", {}), j.get("physical", {})
     out = {}
-    m = re.search(r"render ([0-9.]+) s, ([0-9.e+]+) rays/s, image [0-9.]+ MiB, peak memory ([0-9.]+) MiB", text)
-    if m:
-        out["seconds"], out["rays_per_s"], out["peak_mib"] = float(m.group(1)), float(m.group(2)), float(m.group(3))
-    m = re.search(r"BVH build ([0-9.]+) s", text)
-    if m:
-        out["build_s"] = float(m.group(1))
-    m = re.search(r"physical: (\d+) spp in (\d+) rounds?, relative noise ([0-9.e+-]+|inf)", text)
-    if m:
-        out["spp"], out["rounds"], out["noise"] = int(m.group(1)), int(m.group(2)), float(m.group(3))
-    m = re.search(r"(\d+) sun connections \((\d+) light paths\)", text)
-    if m:
-        out["connections"], out["connection_paths"] = int(m.group(1)), int(m.group(2))
+    if "seconds" in r:
+        out["seconds"] = r["seconds"]
+        if r.get("rays") is not None and r["seconds"]:
+            out["rays_per_s"] = r["rays"] / r["seconds"]
+    if "peak_rss_bytes" in c:
+        out["peak_mib"] = c["peak_rss_bytes"] / (1 << 20)
+    if "build_seconds" in r:
+        out["build_s"] = r["build_seconds"]
+    if "paths" in ph:
+        out["spp"], out["rounds"] = int(r["spp"]), int(r["rounds"])
+        noise = r.get("relative_noise")
+        out["noise"] = float("inf") if noise is None else float(noise)
+        out["connections"] = int(ph.get("connections", 0))
+        out["connection_paths"] = int(ph.get("connection_paths", 0))
     return out
 
 
@@ -92,8 +97,10 @@ class Bench:
 
     def render(self, scene, out, *args):
         load0 = loadavg()
-        text, wall = self.dropref("render", scene, "-o", out, "--threads", 2, *args)
-        s = summary(text)
+        stats = os.path.splitext(out)[0] + ".stats.json"
+        text, wall = self.dropref("render", scene, "-o", out, "--threads", 2, "--stats", stats,
+                                  *args)
+        s = summary(stats)
         s["wall"] = wall
         s["load"] = max(load0, loadavg())
         return s

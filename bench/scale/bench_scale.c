@@ -216,13 +216,15 @@ static dr_status local_next(void *user, dr_tile_answer *answer, uint32_t *first,
     return DR_OK;
 }
 
-/* One dr_render of desc (with `tiles` when not NULL); keeps the best wall
- * time and its pixel-loop time. */
+/* One dr_render of desc (with `tiles` when not NULL) into stats (cleared
+ * first); keeps the best wall time and its pixel-loop time. */
 static void run_local(const dr_render_desc *desc, const dr_tile_source *tiles, double *best_wall,
-                      double *best_pixels, dr_render_stats *stats)
+                      double *best_pixels, dr_stats *stats)
 {
     dr_render_desc d = *desc;
     d.tiles = tiles;
+    dr_stats_clear(stats);
+    d.stats = stats;
     dr_render_result *r = NULL;
     dr_error err;
     double t0 = now_seconds();
@@ -231,10 +233,9 @@ static void run_local(const dr_render_desc *desc, const dr_tile_source *tiles, d
         MPI_Abort(MPI_COMM_WORLD, 1);
     }
     double wall = now_seconds() - t0;
-    dr_render_result_stats(r, stats);
     if (wall < *best_wall) {
         *best_wall = wall;
-        *best_pixels = stats->seconds;
+        *best_pixels = dr_stats_number_or(stats, "render.pixel_seconds", wall);
     }
     dr_render_result_destroy(r);
 }
@@ -319,14 +320,20 @@ int main(int argc, char **argv)
     double local_s = 1e300, local_pixels_s = 1e300;
     for (int k = 0; k < reps; k++) {
         if (rank == 0) {
-            dr_render_stats st;
-            run_local(&desc, NULL, &base_s, &base_pixels_s, &st);
-            build_s = st.build_seconds < build_s ? st.build_seconds : build_s;
-            embree_bytes = st.embree_peak_bytes;
-            image_bytes = st.image_bytes;
+            dr_stats *st = NULL;
+            if (dr_stats_create(&st, &err) != DR_OK) {
+                fprintf(stderr, "bench_scale: %s\n", err.message);
+                MPI_Abort(MPI_COMM_WORLD, 1);
+            }
+            run_local(&desc, NULL, &base_s, &base_pixels_s, st);
+            double b = dr_stats_number_or(st, "render.build_seconds", 0.0);
+            build_s = b < build_s ? b : build_s;
+            embree_bytes = (long long)dr_stats_number_or(st, "render.embree_peak_bytes", 0.0);
+            image_bytes = (size_t)dr_stats_number_or(st, "render.image_bytes", 0.0);
             local_tiles lt = {0, o.height, tile_rows};
             dr_tile_source src = {local_next, NULL, NULL, &lt};
-            run_local(&desc, &src, &local_s, &local_pixels_s, &st);
+            run_local(&desc, &src, &local_s, &local_pixels_s, st);
+            dr_stats_destroy(st);
             run_mpi(one, &desc, tile_rows, &one_s, &s1);
         }
         mpi_barrier(MPI_COMM_WORLD);

@@ -9,14 +9,14 @@ from .context import stat
 from .document import Comparison, Missing, Plot, Section, Table, g
 from .oracle import knobs_scene, trace_bench, _f
 from .runner import CommandFailed, Timing, timing
-from .variants import VARIANTS
+from .variants import variants
 
 
 def backends_section(ctx):
     p = ctx.profile
     scene = knobs_scene(ctx)
-    physics = next(v for v in VARIANTS if v.role == "physics")
-    oracle = next(v for v in VARIANTS if v.role == "oracle")
+    physics = next(v for v in variants(ctx) if v.role == "physics")
+    oracle = next(v for v in variants(ctx) if v.role == "oracle")
     sec = Section("backends", "Backends: time, error against the oracle and against physics",
                   f"Every row of the variant table (`bench/speed_accuracy/variants.py`) on the "
                   f"knob scene at spp {p.backend_spp}. Error against the oracle: the beauty's "
@@ -30,7 +30,7 @@ def backends_section(ctx):
                   f"pass after context creation and shader builds (GL); render call: all of "
                   f"`dr_render`.")
     available, missing = [], {}
-    for v in VARIANTS:
+    for v in variants(ctx):
         why = v.missing(ctx)
         if why is None:
             try:
@@ -52,7 +52,7 @@ def backends_section(ctx):
                                      "RMSE vs oracle", "interior mean |Δ| vs oracle",
                                      "RMSE vs physics", "mean |Δ| vs physics"]))
     points = []
-    for v in VARIANTS:
+    for v in variants(ctx):
         if v.key in missing:
             m = Missing(missing[v.key])
             t.add(v.key, v.title, m, m, m, m, m, m)
@@ -142,7 +142,7 @@ def scale_section(ctx):
             ("model, small BVH", ["--backend", "model", "--tracer-memory", "small"],
              p.scale_model)]
     missing = []
-    for v in VARIANTS:
+    for v in variants(ctx):
         if v.role == "oracle":
             continue
         why = v.missing(ctx)

@@ -93,19 +93,27 @@ class Context:
 
     # ---- what this tree's dropref offers -------------------------------------------
 
-    def render_help(self):
+    def registry(self):
+        """`dropref backends --json`, read once."""
         if self._help is None:
-            self._help = self.dropref.help_text("render")
+            self._help = self.dropref.backends()["backends"]
         return self._help
 
+    def backend_names(self):
+        return [b["name"] for b in self.registry()]
+
     def option_values(self, option):
-        """The values `dropref render --help` lists for an option
-        ("--backend model|gl" -> ["model", "gl"]); [] when it has no such
-        option."""
-        m = re.search(r"^\s*" + re.escape(option) + r"\s+(\S+)", self.render_help(), re.M)
-        if not m:
-            return []
-        return [v for v in m.group(1).split("|") if re.fullmatch(r"[a-z][a-z0-9_-]*", v)]
+        """What this tree's `dropref render` takes for an option, from the
+        registry: "--backend" -> the backends' names; a backend option's flag
+        ("--geometry") -> its choices (any backend that has it); [] when no
+        backend has such an option."""
+        if option == "--backend":
+            return self.backend_names()
+        for b in self.registry():
+            for o in b["options"]:
+                if o["flag"] == option:
+                    return o.get("choices", [])
+        return []
 
     # ---- rendering -----------------------------------------------------------
 

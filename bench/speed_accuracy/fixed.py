@@ -3,7 +3,7 @@ loop — process start-up, the scene, the set-up, writing the EXR (and the
 PNG preview) — measured as a ratio to the pixel loop.
 """
 from .document import Missing, Section, Table, g
-from .runner import Dropref, Timing, parse_render, timing
+from .runner import Dropref, Timing, read_stats, timing
 
 
 def fixed_section(ctx, baseline=None):
@@ -37,8 +37,9 @@ def fixed_section(ctx, baseline=None):
                 args = ["render", "--demo", "--droplets", "1", "--width", w, "--height", h,
                         "-o", ctx.exr(tag)]
                 args += [ctx.image(tag) if a is None else a for a in extra]
+                args, stats_path = d.render_argv(args)
                 _, out, wall, rss = d.run(args)
-                s = parse_render(out)
+                s = read_stats(stats_path)
                 s["wall"] = wall
                 samples.setdefault(key, []).append(s)
     t = sec.table(Table("fixed_costs", ["build", "outputs", "wall s", "pixels s", "scene s",

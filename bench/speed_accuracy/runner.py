@@ -1,5 +1,6 @@
 """Running `dropref`: renders timed in repeated, interleaved rounds,
-comparisons, and the numbers the commands print.
+comparisons, and the figures they write as data (`render --stats`,
+`compare --json`, `backends --json`; never the human summary).
 
 Every timing is the median of `repeats` runs with its min and max. The
 runs of the variants of one table are interleaved (round 1 of every
@@ -9,7 +10,6 @@ measured in the same run.
 """
 import json
 import os
-import re
 import shlex
 import statistics
 import subprocess
@@ -60,18 +60,28 @@ class Dropref:
             raise CommandFailed(argv, proc.returncode, out)
         return proc.returncode, out, wall, rss
 
-    def help_text(self, command="render"):
-        return self.run([command, "--help"])[1]
+    def backends(self):
+        """`dropref backends --json`: the registry as a dict."""
+        return json.loads(self.run(["backends", "--json"])[1])
+
+    def render_argv(self, args):
+        """`dropref render ARGS --stats STATS.json`: the statistics file next
+        to the EXR that -o names."""
+        args = [str(a) for a in args]
+        out = args[args.index("-o") + 1]
+        stats = os.path.splitext(out)[0] + ".stats.json"
+        return args + ["--stats", stats], stats
 
     def render(self, scene, out_exr, args=(), preview=None):
-        """One render: the parsed summary (parse_render) plus wall and RSS."""
+        """One render: its statistics (parse_stats) plus wall and RSS."""
         argv = ["render"]
         argv += ["--demo"] if scene == "--demo" else [scene]
         argv += ["-o", out_exr] + list(args)
         if preview:
             argv += ["--preview", preview]
+        argv, stats_path = self.render_argv(argv)
         _, out, wall, rss = self.run(argv)
-        summary = parse_render(out)
+        summary = read_stats(stats_path)
         summary["wall"] = wall
         summary["process_rss_mib"] = rss
         summary["argv"] = argv
@@ -90,73 +100,51 @@ class Dropref:
             return json.load(f)
 
 
-# ---- what the commands print --------------------------------------------------
+# ---- what the commands write ---------------------------------------------------
 
-_NUMBER = r"([-+0-9.eE]+|nan|inf)"
-
-
-def _num(pattern, text, default=None):
-    m = re.search(pattern, text)
-    return float(m.group(1)) if m else default
-
-
-def parse_render(text):
-    """The figures of `dropref render`'s summary (both backends); a figure
-    a backend does not print is absent."""
+def read_stats(path):
+    """The figures of a `render --stats` file (docs/stats.md) under the names
+    the tables use; a figure a backend does not have is absent."""
+    with open(path) as f:
+        j = json.load(f)
+    r, c, g = j.get("render", {}), j.get("command", {}), j.get("gl", {})
     s = {}
-    m = re.search(r"seconds: scene " + _NUMBER + r", render call " + _NUMBER +
-                  r" \(pixels " + _NUMBER + r"\), write " + _NUMBER + r", command " +
-                  _NUMBER, text)
-    if m:
-        s.update(scene_s=float(m.group(1)), render_s=float(m.group(2)),
-                 pixels_s=float(m.group(3)), write_s=float(m.group(4)),
-                 command_s=float(m.group(5)))
-    v = _num(r"BVH build " + _NUMBER + " s", text)
-    if v is not None:
-        s["bvh_s"] = v
-    v = _num(r"Embree peak memory " + _NUMBER + " MiB", text)
-    if v is not None:
-        s["embree_peak_mib"] = v
-    v = _num(r"droplets (\d+), triangles", text)
-    if v is not None:
-        s["droplets"] = v
-    v = _num(r", peak memory " + _NUMBER + " MiB", text)
-    if v is not None:
-        s["rss_mib"] = v
-    v = _num(r", " + _NUMBER + r" rays/s", text)
-    if v is not None:
-        s["rays_per_s"] = v
-    m = re.search(r"GL: (.*)", text)
-    if m:
-        s["gl_renderer"] = m.group(1).strip()
-    m = re.search(r"ms: setup " + _NUMBER + r", opaque " + _NUMBER + r", cull " + _NUMBER +
-                  r", cascade " + _NUMBER + r", draw " + _NUMBER + r" \(([^)]*)\), readback " +
-                  _NUMBER + r", composite " + _NUMBER + r", total " + _NUMBER, text)
-    if m:
-        s.update(gl_setup_ms=float(m.group(1)), gl_opaque_ms=float(m.group(2)),
-                 gl_cull_ms=float(m.group(3)), gl_cascade_ms=float(m.group(4)),
-                 gl_draw_ms=float(m.group(5)), gl_readback_ms=float(m.group(7)),
-                 gl_composite_ms=float(m.group(8)), gl_total_ms=float(m.group(9)))
-        # the frame: every pass after the context, programs and uploads
-        s["frame_s"] = (s["gl_total_ms"] - s["gl_setup_ms"]) / 1000.0
-    m = re.search(r"kept after culling (\d+)", text)
-    if m:
-        s["gl_kept"] = int(m.group(1))
-    m = re.search(r"peels drawn (\d+) of (\d+)", text)
-    if m:
-        s["gl_peels"] = int(m.group(1))
-    m = re.search(r"tessellation levels (\d+)\.\.(\d+) \(cap (\d+)\), bound broken at the cap "
-                  r"for (\d+) droplets", text)
-    if m:
-        s.update(gl_level_min=int(m.group(1)), gl_level_max=int(m.group(2)),
-                 gl_level_cap=int(m.group(3)), gl_bound_broken=int(m.group(4)))
-    # the model's "render X s" is its pixel loop (a build without the
-    # `seconds:` line says only that)
-    v = _num(r"\n  render " + _NUMBER + r" s, ", text)
-    if v is not None and "pixels_s" not in s:
-        s["pixels_s"] = v
+
+    def put(key, group, name, scale=1.0):
+        v = group.get(name)
+        if isinstance(v, (int, float)):
+            s[key] = v * scale
+    put("scene_s", c, "scene_seconds")
+    put("render_s", c, "render_seconds")
+    put("write_s", c, "write_seconds")
+    put("command_s", c, "seconds")
+    put("rss_mib", c, "peak_rss_bytes", 1.0 / (1 << 20))
+    put("pixels_s", r, "pixel_seconds")
+    put("bvh_s", r, "build_seconds")
+    put("embree_peak_mib", r, "embree_peak_bytes", 1.0 / (1 << 20))
+    put("droplets", r, "droplets")
+    if isinstance(r.get("rays"), (int, float)) and r.get("seconds"):
+        s["rays_per_s"] = r["rays"] / r["seconds"]
+    if "renderer" in g:
+        s["gl_renderer"] = f"{g['renderer']}, {g.get('version', '')}"
+    for name in ("setup", "opaque", "cull", "cascade", "draw_total", "readback", "composite",
+                 "total", "frame"):
+        put("gl_" + ("draw" if name == "draw_total" else name) + "_ms", g, name + "_ms")
+    if "gl_frame_ms" in s:
+        s["frame_s"] = s.pop("gl_frame_ms") / 1000.0
+    put("gl_kept", g, "kept_after_cull")
+    put("gl_peels", g, "layers")
+    put("gl_level_min", g, "level_min")
+    put("gl_level_max", g, "level_max")
+    put("gl_level_cap", g, "level_cap")
+    put("gl_bound_broken", g, "bound_broken")
+    # the CPU backends' frame is their pixel loop; a GL render's pixels are
+    # its frame
+    if "pixels_s" not in s and "frame_s" in s:
+        s["pixels_s"] = s["frame_s"]
     if "frame_s" not in s and "pixels_s" in s:
         s["frame_s"] = s["pixels_s"]
+    s["stats"] = j
     return s
 
 

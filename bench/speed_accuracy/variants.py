@@ -1,9 +1,11 @@
 """The backends and geometries the report compares: ONE list. Each row is
-one `dropref render` configuration; a row runs when this tree's `dropref
-render --help` lists what it needs, and otherwise stays in every table
-with "not built in this tree" (a row is never dropped silently).
+one `dropref render` configuration; a row runs when this tree's registry
+(`dropref backends --json`) has what it needs, and otherwise stays in every
+table with "not built in this tree" (a row is never dropped silently).
 
-Adding a backend or a geometry is adding a row here.
+The rows below are the ones the report gives a role or a geometry of their
+own; every other registered backend joins as a row of its own defaults
+(variants(ctx)), so a new backend reaches the report without a line here.
 """
 
 
@@ -19,7 +21,7 @@ class Variant:
         """None when this tree can render the row, else why not."""
         for option, value in self.needs:
             if value not in ctx.option_values(option):
-                return f"not built in this tree (`dropref render --help` lists no " \
+                return f"not built in this tree (`dropref backends` has no " \
                        f"`{option} {value}`)"
         return None
 
@@ -39,3 +41,13 @@ VARIANTS = [
     Variant("physical", "physical: path-traced physics",
             ["--backend", "physical"], [("--backend", "physical")], role="physics"),
 ]
+
+
+def variants(ctx):
+    """VARIANTS, then a row for each registered backend none of them
+    names."""
+    named = {v.args[v.args.index("--backend") + 1] for v in VARIANTS}
+    extra = [Variant(b["name"], f"{b['name']}: {b['summary']}", ["--backend", b["name"]],
+                     [("--backend", b["name"])])
+             for b in ctx.registry() if b["name"] not in named]
+    return VARIANTS + extra

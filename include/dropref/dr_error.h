@@ -19,7 +19,8 @@ typedef enum dr_status {
     DR_ERR_IO,        /* reading or writing a file failed */
     DR_ERR_NOMEM,     /* an allocation failed or would exceed a limit */
     DR_ERR_BACKEND,   /* a library underneath (Embree, OpenEXR, GL) failed */
-    DR_ERR_UNSUPPORTED
+    DR_ERR_UNSUPPORTED, /* what the backend cannot do, or the machine lacks */
+    DR_ERR_NONFINITE    /* a computed value (a render's pixel) is not finite */
 } dr_status;
 
 enum { DR_ERROR_MESSAGE_SIZE = 1024 };

@@ -1,7 +1,7 @@
 /* dr_physical.h — the physical backend: droplets as exact smooth dielectric
  * spheres, path traced (docs/model.md §13).
  *
- * dr_render with desc.backend = DR_BACKEND_PHYSICAL renders the scene as
+ * dr_render with desc.backend = "physical" renders the scene as
  * physics would: droplets refract and reflect by the Fresnel equations with
  * any number of internal reflections and total internal reflection, absorb
  * by Beer's law per channel along every internal segment; opaque objects are
@@ -74,37 +74,6 @@ typedef enum dr_polarization {
      * averaged when the path leaves it. */
     DR_POLARIZATION_SP = 1
 } dr_polarization;
-
-/* What a physical render did (filled on success). */
-typedef struct dr_physical_stats {
-    uint32_t spp;            /* samples per pixel taken */
-    int rounds;              /* passes over the image (target noise: > 1) */
-    double relative_noise;   /* of the final image (docs/model.md §13) */
-    uint64_t paths;          /* camera paths */
-    uint64_t segments;       /* rays traced: path segments and shadow rays */
-    uint64_t connections;    /* exact sun connections attempted */
-    uint64_t connection_paths; /* light paths they found and used */
-    double seconds;          /* the sampling loop */
-} dr_physical_stats;
-
-/* Zero fields mean the defaults named. */
-struct dr_physical_options {
-    /* > 0: sample in rounds until the image's relative noise is ≤ this
-     * (then desc.spp, or the scene's spp, is the first round's count and
-     * max_spp the cap); 0: exactly spp samples per pixel. */
-    double target_noise;
-    uint32_t max_spp;              /* target noise: the cap, default 65536 */
-    dr_polarization polarization;  /* default unpolarised */
-    int no_connections;            /* nonzero: plain path tracing */
-    int connection_orders;         /* internal-reflection orders k = 0 …
-                                      orders − 1 the connection solves;
-                                      default 2, at most
-                                      DR_PHYSICAL_MAX_ORDERS */
-    int max_depth;                 /* path vertices at most, default 256 */
-    int roulette_depth;            /* Russian roulette from this vertex on,
-                                      default 4 */
-    dr_physical_stats *stats;      /* may be NULL */
-};
 
 #ifdef __cplusplus
 }

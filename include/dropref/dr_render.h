@@ -24,8 +24,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "dropref/dr_backend.h"
 #include "dropref/dr_error.h"
+#include "dropref/dr_progress.h"
 #include "dropref/dr_scene.h"
+#include "dropref/dr_stats.h"
 #include "dropref/dr_tables.h"
 
 #ifdef __cplusplus
@@ -44,20 +47,6 @@ typedef enum dr_term {
  * out of range. */
 const char *dr_term_name(int term);
 
-typedef enum dr_backend {
-    DR_BACKEND_MODEL = 0, /* the double-precision reference */
-    DR_BACKEND_GL = 1,    /* the paper's OpenGL 4 pipeline (dr_gl.h) */
-    DR_BACKEND_PHYSICAL = 2, /* path-traced physics (dr_physical.h) */
-    DR_BACKEND_COUNT
-} dr_backend;
-
-/* "model", "gl", "physical"; NULL when out of range. */
-const char *dr_backend_name(dr_backend backend);
-
-/* The backend called `name`. Fails with DR_ERR_INVALID naming the known
- * backends. */
-dr_status dr_backend_from_name(const char *name, dr_backend *out, dr_error *err);
-
 typedef enum dr_render_silhouette {
     DR_RENDER_SILHOUETTE_SCENE = 0, /* what the scene's render block says */
     DR_RENDER_SILHOUETTE_EXACT = 1,
@@ -74,11 +63,6 @@ typedef enum dr_tracer_memory {
                                    about half the speed */
 } dr_tracer_memory;
 
-/* The options only the GL backend has (dr_gl.h). */
-typedef struct dr_gl_options dr_gl_options;
-/* The options only the physical backend has (dr_physical.h). */
-typedef struct dr_physical_options dr_physical_options;
-
 /* Tiles: a render spread over processes renders only the tiles a source
  * hands it. A tile is a band of whole rows [first, first + count). A pixel's
  * value depends only on the scene, its coordinates, the sample index and
@@ -86,8 +70,9 @@ typedef struct dr_physical_options dr_physical_options;
  * computes it, so the tiles of several processes put together are the
  * single-process image bit for bit. The MPI layer (src/mpi/) is the source
  * `mpirun dropref render` uses; docs/scale.md describes it. Only the
- * backends that render rows on the CPU take a source (the model); the GL
- * backend refuses one with DR_ERR_UNSUPPORTED.
+ * backends that render rows on the CPU take a source (DR_BACKEND_CAP_ROWS:
+ * the model and the physical backend); the others refuse one with
+ * DR_ERR_UNSUPPORTED.
  *
  * The render asks for a tile whenever it holds fewer than two that its
  * workers have not finished, so the next one is at hand when a worker ends
@@ -113,61 +98,90 @@ typedef struct dr_tile_source {
     void *user;
 } dr_tile_source;
 
-/* Zero fields mean "the scene's value" or the default named. */
+/* Zero fields mean "the scene's value" or the default named
+ * (dr_render_desc_resolve says what each becomes). */
 typedef struct dr_render_desc {
     const dr_scene *scene;         /* required; must outlive the call */
-    dr_backend backend;            /* default: the model */
-    int threads;                   /* model: 0 = every core this process may run
-                                      on (its CPU affinity), at most 256;
-                                      the GL backend renders on the GPU and
-                                      ignores it */
+    /* A registered backend (dr_backend.h): "model" (NULL or "", the
+     * reference), "gl", "physical". */
+    const char *backend;
+    /* The backend's options, "key=value" pairs separated by commas
+     * (dr_backend.h; `dropref backends` lists them); NULL: its defaults. */
+    const char *options;
+    int threads;                   /* backends with DR_BACKEND_CAP_ROWS: 0 = every
+                                      core this process may run on (its CPU
+                                      affinity), at most 256; the others render
+                                      on the GPU and ignore it */
     uint32_t spp;                  /* 0: the scene's */
     int override_seed;             /* nonzero: use `seed` below */
     uint64_t seed;
-    /* SCENE: the scene's. The GL backend's tessellation draws hemispheres:
-     * it takes a scene's "exact" as the hemisphere outline (with the eye
-     * pole the two coincide, docs/model.md §3) and refuses an explicit
-     * EXACT with DR_ERR_UNSUPPORTED; its impostor (dr_gl.h) draws both.
-     * The physical backend draws exact spheres: a scene's "hemisphere" is
-     * drawn exact, an explicit HEMISPHERE is refused the same way. */
+    /* SCENE: the scene's, drawn by a backend that draws only the other
+     * outline as that one (with the eye pole the two coincide for rays from
+     * the eye, docs/model.md §3). An explicit outline the backend does not
+     * draw is refused with DR_ERR_UNSUPPORTED (the GL tessellation draws
+     * hemispheres, physics exact spheres). */
     dr_render_silhouette silhouette;
     /* The entry solve of refracted light (docs/model.md §6): 0 = exact
      * (Newton on the residual to convergence, the reference's choice);
      * K in 1..64 = the paper's K Newton steps on the quartic, as a shader
-     * with a fixed iteration count runs it. Both backends honour it. */
+     * with a fixed iteration count runs it. Backends with
+     * DR_BACKEND_CAP_ENTRY_SOLVE only; others refuse a nonzero value. */
     int entry_iterations;
-    dr_tracer_memory tracer_memory; /* CPU backends; default DR_TRACER_MEMORY_FAST */
-    /* Called from the calling thread, about ten times a second, with the
-     * fraction of rows done; may be NULL. */
-    void (*progress)(void *user, double fraction);
+    dr_tracer_memory tracer_memory; /* DR_BACKEND_CAP_ROWS; default DR_TRACER_MEMORY_FAST */
+    /* Called from the calling thread about ten times a second and once at
+     * the end of each stage (dr_progress.h): stage "render" with the
+     * fraction of rows done, or "round" per round toward a noise target;
+     * may be NULL. */
+    dr_progress_fn progress;
     void *progress_user;
-    const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
-    const dr_physical_options *physical; /* DR_BACKEND_PHYSICAL: NULL = the defaults */
     /* NULL: every row, in this process. Else only the tiles it hands out
      * are rendered; the other pixels of the result stay zero. */
     const dr_tile_source *tiles;
+    /* NULL, or filled with what the render cost and did (dr_stats.h; the
+     * keys are listed in docs/stats.md): the common "render.*" entries and
+     * the backend's own. */
+    dr_stats *stats;
 } dr_render_desc;
+
+enum { DR_RENDER_OPTIONS_SIZE = 1024, DR_RENDER_DESCRIPTION_SIZE = 2048 };
+
+/* Every decision of a render, made the one way dr_render makes it. */
+typedef struct dr_render_resolved {
+    const dr_backend_info *backend;
+    uint32_t spp;
+    uint64_t seed;
+    dr_render_silhouette silhouette; /* EXACT or HEMISPHERE: what is drawn */
+    int hemisphere_pole_axis;        /* 1: −view axis; 0: toward the eye (§3) */
+    uint32_t layers;                 /* K */
+    int threads;                     /* worker threads (1 for a GPU backend) */
+    int entry_iterations;            /* DR_ENTRY_EXACT or K */
+    dr_tracer_memory tracer_memory;
+    /* Every option of the backend with its value, in the order of its
+     * table: "key=value,..." (a flag 0/1, a choice its word). */
+    char options[DR_RENDER_OPTIONS_SIZE];
+    /* Everything that decides a pixel's bits, "key=value" joined by ';':
+     * scene hash, frame, size, backend, options, spp, seed, silhouette,
+     * pole, layers, entry solve. Threads and tracer memory are not in it:
+     * they change no bit. */
+    char description[DR_RENDER_DESCRIPTION_SIZE];
+    uint64_t hash; /* FNV-1a 64 of description */
+} dr_render_resolved;
+
+/* Resolves desc as dr_render would, without rendering: the defaults of the
+ * zero fields, the backend's options, what it can draw. Fails as dr_render
+ * fails before it renders (DR_ERR_INVALID, DR_ERR_UNSUPPORTED). */
+dr_status dr_render_desc_resolve(const dr_render_desc *desc, dr_render_resolved *out,
+                                 dr_error *err);
 
 typedef struct dr_render_result dr_render_result;
 
-typedef struct dr_render_stats {
-    double seconds;        /* wall time of the pixel loop */
-    double build_seconds;  /* Embree BVH build */
-    uint64_t rays;         /* rays traced (model: primary rays; physical:
-                              every path segment and shadow ray) */
-    size_t droplets;
-    size_t triangles;
-    long long embree_peak_bytes; /* the most Embree held during the render */
-    size_t image_bytes;    /* the float channels held by the result */
-    int threads;
-    uint32_t spp;
-} dr_render_stats;
-
 /* Renders the scene with desc->backend. Fails with DR_ERR_INVALID (a bad
- * desc, naming the field), DR_ERR_UNSUPPORTED (what the backend cannot do
- * or the machine lacks, e.g. no GL 4 context), DR_ERR_NOMEM, DR_ERR_BACKEND
- * (Embree or GL failed, naming the pass) or DR_ERR_IO (an environment
- * image). *out is NULL on failure. */
+ * desc, naming the field or option), DR_ERR_UNSUPPORTED (what the backend
+ * cannot do or the machine lacks, e.g. no GL 4 context), DR_ERR_NOMEM,
+ * DR_ERR_BACKEND (Embree or GL failed, naming the pass), DR_ERR_IO (an
+ * environment image) or DR_ERR_NONFINITE (a value of the image is not
+ * finite: the scene's domain should make that impossible, so it is
+ * reported, never written). *out is NULL on failure. */
 dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error *err);
 void dr_render_result_destroy(dr_render_result *result);
 
@@ -177,7 +191,6 @@ size_t dr_render_result_channel_count(const dr_render_result *result);
 const char *dr_render_result_channel_name(const dr_render_result *result, size_t index);
 /* width·height floats, row 0 at the top; NULL when there is no such channel. */
 const float *dr_render_result_channel(const dr_render_result *result, const char *name);
-void dr_render_result_stats(const dr_render_result *result, dr_render_stats *stats);
 
 /* Writes every channel and the metadata (scene hash, spp, seed, version,
  * effects, silhouette, layers; the frame of a time series) to an OpenEXR

@@ -211,6 +211,9 @@ typedef struct dr_scene_load_desc {
      * frame-dependent key is an error naming that key. */
     int has_frame;
     int64_t frame;
+    /* With has_frame, nonzero: a scene no key of which depends on the frame
+     * is an error (every frame of the series would be the same image). */
+    int require_frame_key;
 } dr_scene_load_desc;
 
 #define DR_SCENE_DEFAULT_MAX_DROPLETS ((size_t)100000000)

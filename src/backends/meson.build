@@ -1,11 +1,12 @@
-# dr_render: the backend table over the render set-up (src/render), the
-# model (src/model), the GL path (src/gl) and physics (src/physical).
+# dr_render: the backend registry (registry.def, one line per backend) and
+# the dispatch over the render set-up (src/render). backend_deps holds every
+# backend's dependency, each appended by its own folder's meson.build.
 # dropref_dep is every layer, for the CLI, the suite layer and the tests.
+backends_sources = files('registry.c', 'render.c')
 backends_lib = static_library('dropref_backends',
-  'backends.c',
-  include_directories : inc,
-  dependencies : [model_dep, gl_dep, physical_dep])
+  backends_sources,
+  include_directories : [inc, base_inc],
+  dependencies : backend_deps)
 dropref_dep = declare_dependency(link_with : backends_lib,
   include_directories : inc,
-  dependencies : [model_dep, gl_dep, physical_dep, compare_dep, vof_dep])
-
+  dependencies : backend_deps + [compare_dep, vof_dep])

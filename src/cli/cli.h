@@ -40,6 +40,10 @@ void cli_optics_print_overview(FILE *out);
 int cli_render_run(int argc, char **argv);
 void cli_render_print_overview(FILE *out);
 
+/* `dropref backends [--json]` (cli_backends.c). */
+int cli_backends_run(int argc, char **argv);
+void cli_backends_print_overview(FILE *out);
+
 /* `dropref compare A.exr B.exr ...` (cli_compare.c). */
 int cli_compare_run(int argc, char **argv);
 void cli_compare_print_overview(FILE *out);

@@ -6,7 +6,10 @@
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
+
+#include "base_nearest.h"
 
 const cli_interval CLI_ANY_REAL = {-HUGE_VAL, HUGE_VAL, 1, 1};
 const cli_interval CLI_POSITIVE = {0.0, HUGE_VAL, 1, 1};
@@ -59,9 +62,18 @@ dr_status cli_args_parse(cli_args *args, const cli_option *options,
         const char *equals = strchr(word, '=');
         size_t name_length = equals ? (size_t)(equals - word) : strlen(word);
         int index = find_option(options, option_count, word, name_length);
-        if (index < 0)
-            return dr_error_set(err, DR_ERR_INVALID, "unknown option '%.*s'",
-                                (int)name_length, word);
+        if (index < 0) {
+            char typed[128];
+            snprintf(typed, sizeof typed, "%.*s", (int)name_length, word);
+            const char *names[CLI_MAX_OPTIONS];
+            for (size_t k = 0; k < option_count; k++)
+                names[k] = options[k].name;
+            const char *near = base_nearest_word(typed, names, option_count);
+            if (near)
+                return dr_error_set(err, DR_ERR_INVALID,
+                                    "unknown option '%s' (did you mean '%s'?)", typed, near);
+            return dr_error_set(err, DR_ERR_INVALID, "unknown option '%s'", typed);
+        }
         const cli_option *option = &options[index];
         if (args->value[index])
             return dr_error_set(err, DR_ERR_INVALID,

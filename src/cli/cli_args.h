@@ -34,7 +34,7 @@ typedef struct cli_option {
     const char *help;       /* one line or more, '\n'-separated, no final '\n' */
 } cli_option;
 
-enum { CLI_MAX_OPTIONS = 40 };
+enum { CLI_MAX_OPTIONS = 64 };
 
 typedef struct cli_args {
     const cli_option *options;
@@ -61,7 +61,8 @@ int cli_args_wants_help(int argc, char **argv);
 /* Parses argv[0..argc) against the table. Fails with DR_ERR_INVALID on an
  * argument that is not an option, an unknown option, a repeated option, a
  * value option without a value (end of line, or the next word starts with
- * "--") and a flag given a value with "=". */
+ * "--") and a flag given a value with "="; an unknown option's message
+ * names the nearest known one when a typo is plausible. */
 dr_status cli_args_parse(cli_args *args, const cli_option *options,
                          size_t option_count, int argc, char **argv,
                          dr_error *err);

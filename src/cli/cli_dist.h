@@ -38,15 +38,12 @@ dr_status cli_dist_agree(cli_dist *d, dr_status mine, dr_error *err);
 /* The render: dr_render here, or its tiles over the ranks (tile_rows 0:
  * the default). *out is NULL on every rank but rank 0. */
 dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile_rows,
-                          void (*progress)(void *user, double fraction),
-                          dr_render_result **out, dr_error *err);
+                          dr_progress_fn progress, void *progress_user, dr_render_result **out,
+                          dr_error *err);
 
-/* Rank 0: lines on the last render's ranks, tiles and gather (nothing when
- * local). */
-void cli_dist_print_summary(const cli_dist *d, FILE *out);
-
-/* Rank 0: the last render's wall time over the ranks; -1 when local. */
-double cli_dist_wall_seconds(const cli_dist *d);
+/* Rank 0: the last render's figures over the ranks as mpi.* statistics
+ * (docs/stats.md; nothing when local). */
+dr_status cli_dist_export_stats(const cli_dist *d, dr_stats *stats, dr_error *err);
 
 /* Ends MPI (when it was started) and frees d; NULL is allowed. */
 void cli_dist_finish(cli_dist *d);

@@ -69,26 +69,23 @@ dr_status cli_dist_agree(cli_dist *d, dr_status mine, dr_error *err)
 }
 
 dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile_rows,
-                          void (*progress)(void *user, double fraction),
-                          dr_render_result **out, dr_error *err)
+                          dr_progress_fn progress, void *progress_user, dr_render_result **out,
+                          dr_error *err)
 {
     (void)d;
     (void)tile_rows;
     dr_render_desc local = *desc;
     local.progress = progress;
+    local.progress_user = progress_user;
     return dr_render(&local, out, err);
 }
 
-void cli_dist_print_summary(const cli_dist *d, FILE *out)
+dr_status cli_dist_export_stats(const cli_dist *d, dr_stats *stats, dr_error *err)
 {
     (void)d;
-    (void)out;
-}
-
-double cli_dist_wall_seconds(const cli_dist *d)
-{
-    (void)d;
-    return -1.0;
+    (void)stats;
+    (void)err;
+    return DR_OK;
 }
 
 void cli_dist_finish(cli_dist *d) { free(d); }

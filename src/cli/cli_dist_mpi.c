@@ -2,11 +2,14 @@
  * mpirun/mpiexec/srun (or given --mpi) is spread over the ranks by the MPI
  * layer (src/mpi/mpi_tiles.h); anything else stays local, without
  * starting MPI. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli_dist.h"
 #include "mpi_tiles.h"
+
+enum { MPI_STATS_MAX_RANKS = 1024 };
 
 struct cli_dist {
     int mpi; /* MPI was started here */
@@ -67,8 +70,8 @@ dr_status cli_dist_agree(cli_dist *d, dr_status mine, dr_error *err)
 }
 
 dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile_rows,
-                          void (*progress)(void *user, double fraction),
-                          dr_render_result **out, dr_error *err)
+                          dr_progress_fn progress, void *progress_user, dr_render_result **out,
+                          dr_error *err)
 {
     if (d->have_stats)
         mpi_tiles_stats_release(&d->stats);
@@ -78,6 +81,7 @@ dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile
     if (!d->mpi || d->size == 1) {
         dr_render_desc local = *desc;
         local.progress = progress;
+        local.progress_user = progress_user;
         return dr_render(&local, out, err);
     }
     mpi_tiles_desc td;
@@ -85,28 +89,65 @@ dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile
     td.comm = d->comm;
     td.tile_rows = tile_rows;
     td.progress = progress;
+    td.progress_user = progress_user;
     dr_status st = mpi_tiles_render(&td, desc, out, &d->stats, err);
     d->have_stats = st == DR_OK && d->rank == 0;
     return st;
 }
 
-void cli_dist_print_summary(const cli_dist *d, FILE *out)
+dr_status cli_dist_export_stats(const cli_dist *d, dr_stats *stats, dr_error *err)
 {
     if (!d->have_stats)
-        return;
+        return DR_OK;
     const mpi_tiles_stats *s = &d->stats;
-    fprintf(out, "  MPI: %d ranks, %u tiles of %u rows: tiles %.3f s, gather %.3f s (%.1f MiB)\n",
-            s->ranks, s->tiles, s->tile_rows, s->tiles_seconds, s->gather_seconds,
-            (double)s->gather_bytes / (1 << 20));
-    for (int r = 0; s->per_rank && r < s->ranks; r++)
-        fprintf(out, "    rank %d on %s: %u tiles, %u rows, render %.3f s (set-up %.3f s)\n", r,
-                s->per_rank[r].host, s->per_rank[r].tiles, s->per_rank[r].rows,
-                s->per_rank[r].render_seconds, s->per_rank[r].setup_seconds);
-}
-
-double cli_dist_wall_seconds(const cli_dist *d)
-{
-    return d->have_stats ? d->stats.tiles_seconds + d->stats.gather_seconds : -1.0;
+    double tiles[MPI_STATS_MAX_RANKS], rows[MPI_STATS_MAX_RANKS], render[MPI_STATS_MAX_RANKS],
+        setup[MPI_STATS_MAX_RANKS];
+    size_t n = s->per_rank ? (size_t)s->ranks : 0;
+    if (n > MPI_STATS_MAX_RANKS)
+        n = MPI_STATS_MAX_RANKS; /* the lists keep the first ranks; the totals are whole */
+    for (size_t r = 0; r < n; r++) {
+        tiles[r] = s->per_rank[r].tiles;
+        rows[r] = s->per_rank[r].rows;
+        render[r] = s->per_rank[r].render_seconds;
+        setup[r] = s->per_rank[r].setup_seconds;
+    }
+    const struct {
+        const char *key;
+        double value;
+    } numbers[] = {
+        {"mpi.ranks", s->ranks},
+        {"mpi.tiles", s->tiles},
+        {"mpi.tile_rows", s->tile_rows},
+        {"mpi.tiles_seconds", s->tiles_seconds},
+        {"mpi.gather_seconds", s->gather_seconds},
+        {"mpi.gather_bytes", (double)s->gather_bytes},
+        /* the render's wall time over the ranks */
+        {"mpi.wall_seconds", s->tiles_seconds + s->gather_seconds},
+    };
+    dr_status st = DR_OK;
+    for (size_t i = 0; st == DR_OK && i < sizeof numbers / sizeof numbers[0]; i++)
+        st = dr_stats_set_number(stats, numbers[i].key, numbers[i].value, err);
+    if (st == DR_OK)
+        st = dr_stats_set_numbers(stats, "mpi.rank_tiles", tiles, n, err);
+    if (st == DR_OK)
+        st = dr_stats_set_numbers(stats, "mpi.rank_rows", rows, n, err);
+    if (st == DR_OK)
+        st = dr_stats_set_numbers(stats, "mpi.rank_render_seconds", render, n, err);
+    if (st == DR_OK)
+        st = dr_stats_set_numbers(stats, "mpi.rank_setup_seconds", setup, n, err);
+    char hosts[8192];
+    size_t used = 0;
+    hosts[0] = '\0';
+    for (size_t r = 0; r < n && used < sizeof hosts; r++) {
+        int w = snprintf(hosts + used, sizeof hosts - used, "%s%s", r ? "," : "",
+                         s->per_rank[r].host);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+    if (st == DR_OK)
+        st = dr_stats_set_text(stats, "mpi.rank_hosts", hosts, err);
+    return st;
 }
 
 void cli_dist_finish(cli_dist *d)

@@ -17,6 +17,8 @@ static const cli_command commands[] = {
      cli_optics_run, cli_optics_print_overview},
     {"render", "render a scene (or the demo) to a layered OpenEXR",
      cli_render_run, cli_render_print_overview},
+    {"backends", "list the backends, what each can do and its options",
+     cli_backends_run, cli_backends_print_overview},
     {"compare", "compare a layered EXR with a reference, per layer and mask",
      cli_compare_run, cli_compare_print_overview},
     {"validate", "render a suite with two backends and compare them",

@@ -8,6 +8,11 @@ cli_sources = files(
   'cli_json.c',
   'cli_optics.c',
   'cli_render.c',
+  'cli_render_line.c',
+  'cli_render_frame.c',
+  'cli_render_report.c',
+  'cli_backend_flags.c',
+  'cli_backends.c',
   'cli_compare.c',
   'cli_validate.c',
   'cli_extract.c',
@@ -25,6 +30,6 @@ endif
 
 dropref_exe = executable('dropref',
   cli_sources,
-  include_directories : inc,
+  include_directories : [inc, base_inc],
   dependencies : cli_deps,
   install : true)

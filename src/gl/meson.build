@@ -15,6 +15,8 @@ gl_pipeline_sources = [
   'pipeline_readback.c',
   'pipeline_composite.c',
   'pipeline_render.c',
+  'gl_stats.c',
+  'gl_backend.c',
 ]
 gl_pipeline_shaders = [
   'pipeline.glsl',
@@ -93,3 +95,4 @@ gl_dep = declare_dependency(link_with : gl_lib,
   sources : gl_shader_sources[1],
   include_directories : [inc, gl_generated_inc],
   dependencies : [epoxy_dep, egl_dep, render_dep, scene_dep, io_dep, optics_dep])
+backend_deps += gl_dep

@@ -81,7 +81,7 @@ void pl_composite_pass(const pl_pass_output *o, int width, int height, int shade
                     if (a->term_sum)
                         a->term_sum[((size_t)q * 3 + (size_t)c) * a->pixels + p] += v[c];
                     else
-                        a->planes.term[q][c][p] = (float)v[c];
+                        a->planes.layer[q][c][p] = (float)v[c];
                     b[c] += v[c];
                 }
             }
@@ -135,13 +135,13 @@ void pl_accumulator_finish(const pl_accumulator *a)
             double v[3];
             for (int c = 0; c < 3; c++)
                 v[c] = a->term_sum ? a->term_sum[((size_t)t * 3 + (size_t)c) * a->pixels + p]
-                                   : (double)a->planes.term[t][c][p];
+                                   : (double)a->planes.layer[t][c][p];
             term_sums[t] = (dr_rgb){v[0], v[1], v[2]};
         }
         const double *bs = a->beauty_sum + 3 * p;
         dr_rgb bsum = {bs[0], bs[1], bs[2]}, bsq = {0.0, 0.0, 0.0};
         if (a->beauty_sq)
             bsq = (dr_rgb){a->beauty_sq[3 * p], a->beauty_sq[3 * p + 1], a->beauty_sq[3 * p + 2]};
-        result_finish_pixel(&a->planes, p, a->spp, term_sums, bsum, bsq, a->covered[p]);
+        result_finish_pixel(&a->planes, p, a->spp, DR_TERM_COUNT, term_sums, bsum, bsq, a->covered[p]);
     }
 }

@@ -6,9 +6,10 @@
 
 #include <epoxy/gl.h>
 
-#include "dropref/dr_gl.h"
+#include "gl_options.h"
 #include "dropref/dr_tables.h"
-#include "gl_backend.h"
+#include "render_plan.h"
+#include "render_result.h"
 #include "gl_context.h"
 #include "gl_shader.h"
 #include "render_env.h"
@@ -211,7 +212,7 @@ void pl_set_rgb(const pl_program *p, pl_uniform u, dr_rgb v);
  * back into out (buffers owned by out, allocated by the caller through
  * pl_pass_output_alloc). A pass without PL_PASS_AUX peels only the shaded
  * layers. want_stats: fill the culling and level statistics. */
-dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats, unsigned what,
+dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, gl_stats *stats, unsigned what,
                             int want_stats, unsigned char *kept_mask, dr_error *err);
 
 /* The float planes (width x height floats each) pl_pass_output_alloc
@@ -249,14 +250,25 @@ void pl_aux_layers(const pl_pass_output *o, int width, int height, const result_
 void pl_accumulator_finish(const pl_accumulator *a);
 
 /* The GL backend with an optional geometry hook (NULL: the tessellated
- * hemispheres) and `warmup` untimed passes first (so a driver that compiles
- * shaders on first use, as llvmpipe does, is timed warm). */
+ * hemispheres), `warmup` untimed passes first (so a driver that compiles
+ * shaders on first use, as llvmpipe does, is timed warm), and, for the
+ * tests, the droplets the first culling pass kept (kept_mask: NULL, or
+ * droplet_count bytes set to 1 for each kept in the pixel-centre pass). */
 typedef struct pl_render_options {
     const pl_geometry_hook *hook;
     int warmup;
+    unsigned char *kept_mask;
 } pl_render_options;
 
-dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
-                    const pl_render_options *options, dr_render_result **out, dr_error *err);
+/* The options of a plan of the GL backend (its resolved option values). */
+gl_options gl_plan_options(const render_plan *plan);
+
+/* Renders the plan; stats (may be NULL) gets the figures of gl_options.h. */
+dr_status pl_render(const render_plan *plan, const gl_options *gl,
+                    const pl_render_options *options, dr_render_result **out, gl_stats *stats,
+                    dr_error *err);
+
+/* The gl.* statistics (docs/stats.md) of a render's figures. */
+dr_status gl_stats_export(const gl_stats *g, dr_stats *stats, dr_error *err);
 
 #endif

@@ -69,7 +69,7 @@ static dr_status cull_pass(pl_frame *f, const pl_program *program, int src, int 
 
 /* The levels the TCS emits for the droplets of array `src` (the same
  * dr_droplet_lod of pipeline.glsl), captured by transform feedback. */
-static dr_status probe_levels(pl_frame *f, int src, size_t count, dr_gl_stats *stats, dr_error *err)
+static dr_status probe_levels(pl_frame *f, int src, size_t count, gl_stats *stats, dr_error *err)
 {
     stats->level_min = stats->level_max = 0;
     stats->bound_broken = 0;
@@ -190,7 +190,7 @@ static dr_status mark_kept(pl_frame *f, int src, size_t count, unsigned char *ma
     return gl_check("kept droplet readback", err);
 }
 
-dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, dr_gl_stats *stats, unsigned what,
+dr_status pl_frame_run_pass(pl_frame *f, pl_pass_output *out, gl_stats *stats, unsigned what,
                             int want_stats, unsigned char *kept_mask, dr_error *err)
 {
     dr_status st;

@@ -65,13 +65,13 @@ static dr_status check_context(const dr_scene_data *s, const gl_context *ctx, dr
  * sphere's own (its normal is always the exact one); it tests the pole only
  * for the hemisphere silhouette of the view-axis pole, the one outline that
  * differs from the sphere's for rays from the eye (§3). */
-static pl_permutation choose_permutation(const render_plan *plan, const dr_gl_options *gl)
+static pl_permutation choose_permutation(const render_plan *plan, const gl_options *gl)
 {
     const dr_scene_data *s = plan->scene;
     pl_permutation perm;
     memset(&perm, 0, sizeof perm);
     perm.ortho = s->camera.type == DR_CAMERA_ORTHOGRAPHIC;
-    perm.impostor = plan->gl_geometry == DR_GL_GEOMETRY_IMPOSTOR;
+    perm.impostor = gl->geometry == GL_GEOMETRY_IMPOSTOR;
     perm.pole_axis = plan->silhouette.pole == DR_POLE_AXIS &&
                      (!perm.impostor || plan->silhouette.mode == DR_SILHOUETTE_HEMISPHERE);
     perm.env_type = (int)s->environment.type; /* PL_ENV's values are the types */
@@ -82,12 +82,12 @@ static pl_permutation choose_permutation(const render_plan *plan, const dr_gl_op
 }
 
 static dr_status add_gl_metadata(dr_render_result *r, const render_plan *plan,
-                                 const dr_gl_options *gl, const gl_context *ctx, dr_error *err)
+                                 const gl_options *gl, const gl_context *ctx, dr_error *err)
 {
     char buf[160];
-    int impostor = plan->gl_geometry == DR_GL_GEOMETRY_IMPOSTOR;
+    int impostor = gl->geometry == GL_GEOMETRY_IMPOSTOR;
     snprintf(buf, sizeof buf, "geometry=%s,cull=%s,cascade=%s,normal=%s",
-             dr_gl_geometry_name(plan->gl_geometry), gl->no_cull ? "off" : "on",
+             gl_geometry_name(gl->geometry), gl->no_cull ? "off" : "on",
              gl->no_cascade ? "off" : "on", gl->exact_normal || impostor ? "exact" : "interpolated");
     dr_status st = render_result_add_attr(r, "dropref:gl_renderer", gl_context_renderer(ctx), err);
     if (st == DR_OK)
@@ -101,13 +101,14 @@ static dr_status add_gl_metadata(dr_render_result *r, const render_plan *plan,
  * one jittered pass per sample, then the centre pass for the auxiliary
  * layers. GL jitters the whole image at once: each pass uses the model's
  * stratum and the jitter the model gives pixel 0 (docs/model.md §12). */
-static dr_status run_samples(const render_plan *plan, const dr_gl_options *gl, pl_frame *frame,
-                             pl_pass_output *po, pl_accumulator *acc, dr_gl_stats *stats,
+static dr_status run_samples(const render_plan *plan, unsigned char *kept_mask, pl_frame *frame,
+                             pl_pass_output *po, pl_accumulator *acc, gl_stats *stats,
                              uint32_t *passes_out, dr_error *err)
 {
     const render_sampler *sampler = &plan->sampler;
     int w = frame->width, h = frame->height;
     int peels = 0;
+    double started = base_clock_seconds();
     uint32_t passes = sampler->spp > 1 ? sampler->spp + 1 : 1;
     for (uint32_t k = 0; k < passes; k++) {
         int centre = k == passes - 1;
@@ -116,7 +117,7 @@ static dr_status run_samples(const render_plan *plan, const dr_gl_options *gl, p
             render_sampler_offset(sampler, 0, k, &ox, &oy);
         pl_frame_set_sample(frame, ox, oy);
         unsigned what = (centre ? PL_PASS_AUX : 0u) | (centre && sampler->spp > 1 ? 0u : PL_PASS_TERMS);
-        dr_status st = pl_frame_run_pass(frame, po, stats, what, centre, gl->kept_mask, err);
+        dr_status st = pl_frame_run_pass(frame, po, stats, what, centre, kept_mask, err);
         if (st != DR_OK) {
             dr_error_prefix(err, "%s", plan->scene->name);
             return st;
@@ -129,8 +130,14 @@ static dr_status run_samples(const render_plan *plan, const dr_gl_options *gl, p
         if (centre)
             pl_aux_layers(po, w, h, &acc->planes);
         stats->composite_ms += 1e3 * base_clock_seconds() - c0;
-        if (plan->progress)
-            plan->progress(plan->progress_user, (double)(k + 1) / passes);
+        if (plan->progress) {
+            dr_progress pr = {0};
+            pr.stage = "render";
+            pr.fraction = (double)(k + 1) / passes;
+            pr.done = k + 1 == passes;
+            pr.elapsed = base_clock_seconds() - started;
+            plan->progress(plan->progress_user, &pr);
+        }
     }
     double c0 = 1e3 * base_clock_seconds();
     pl_accumulator_finish(acc);
@@ -143,20 +150,19 @@ static dr_status run_samples(const render_plan *plan, const dr_gl_options *gl, p
     return DR_OK;
 }
 
-dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
-                    const pl_render_options *options, dr_render_result **out, dr_error *err)
+dr_status pl_render(const render_plan *plan, const gl_options *gl,
+                    const pl_render_options *options, dr_render_result **out, gl_stats *out_stats,
+                    dr_error *err)
 {
-    static const dr_gl_options defaults = {0};
-    if (!gl)
-        gl = &defaults;
     const pl_geometry_hook *hook = options ? options->hook : NULL;
+    unsigned char *kept_mask = options ? options->kept_mask : NULL;
     const dr_scene_data *s = plan->scene;
     double start = 1e3 * base_clock_seconds();
     *out = NULL;
     dr_status st = check_scene(s, err);
     if (st != DR_OK)
         return st;
-    dr_gl_stats stats;
+    gl_stats stats;
     memset(&stats, 0, sizeof stats);
 
     gl_context_desc cd = {4, 0, gl->debug};
@@ -210,18 +216,18 @@ dr_status pl_render(const render_plan *plan, const dr_gl_options *gl,
         goto done;
     }
     for (int k = 0; options && k < options->warmup; k++) {
-        dr_gl_stats scratch;
+        gl_stats scratch;
         memset(&scratch, 0, sizeof scratch);
         if ((st = pl_frame_run_pass(&frame, &po, &scratch, PL_PASS_TERMS | PL_PASS_AUX, 0, NULL,
                                     err)) != DR_OK)
             goto done;
     }
     stats.setup_ms = 1e3 * base_clock_seconds() - start;
-    if ((st = run_samples(plan, gl, &frame, &po, &acc, &stats, &passes, err)) != DR_OK)
+    if ((st = run_samples(plan, kept_mask, &frame, &po, &acc, &stats, &passes, err)) != DR_OK)
         goto done;
     stats.droplets = s->droplet_count;
     stats.level_cap = level_cap;
-    stats.geometry = frame.impostor ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
+    stats.geometry = frame.impostor ? GL_GEOMETRY_IMPOSTOR : GL_GEOMETRY_TESSELLATION;
     stats.passes = passes;
     snprintf(stats.renderer, sizeof stats.renderer, "%s", gl_context_renderer(ctx));
     snprintf(stats.version, sizeof stats.version, "%s", gl_context_version(ctx));
@@ -237,21 +243,8 @@ done:
         dr_render_result_destroy(r);
         return st;
     }
-    dr_render_stats rs = {0};
-    rs.seconds = stats.total_ms * 1e-3;
-    rs.droplets = s->droplet_count;
-    rs.spp = plan->sampler.spp;
-    rs.threads = 1;
-    rs.rays = (uint64_t)pixels * passes;
-    render_result_set_stats(r, &rs);
-    if (gl->stats)
-        *gl->stats = stats;
+    if (out_stats)
+        *out_stats = stats;
     *out = r;
     return DR_OK;
-}
-
-dr_status gl_backend_render(const render_plan *plan, const dr_gl_options *gl, dr_render_result **out,
-                    dr_error *err)
-{
-    return pl_render(plan, gl, NULL, out, err);
 }

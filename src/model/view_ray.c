@@ -1,23 +1,13 @@
-/* view_ray.c — docs/model.md §9: what one view ray meets, and its droplet
- * layers in depth order over the opaque background. */
+/* view_ray.c — docs/model.md §9: the droplet layers a view ray meets, in
+ * depth order over the opaque background. */
 #include <string.h>
 
 #include "layer_stack.h"
 #include "model_internal.h"
 #include "opaque_shading.h"
 
-void trace_ray(const model_ctx *c, const dr_ray *ray, int layers, ray_hits *h)
-{
-    h->hit_opaque = dr_tracer_intersect_opaque(c->tracer, ray, &h->opaque);
-    dr_ray peel = *ray;
-    if (h->hit_opaque)
-        peel.tmax = h->opaque.t; /* peel only what lies in front */
-    if (layers > DR_MAX_LAYERS)
-        layers = DR_MAX_LAYERS; /* defensive: the scene layer bounds K */
-    h->count = dr_tracer_droplet_layers(c->tracer, &peel, &c->plan->silhouette, layers, h->hits);
-}
-
-void composite_ray(const model_ctx *c, const dr_ray *ray, const ray_hits *h, ray_radiance *out)
+void composite_ray(const model_ctx *c, const dr_ray *ray, const cpu_view_hits *h,
+                   ray_radiance *out)
 {
     memset(out, 0, sizeof *out);
     const dr_scene_data *s = c->scene;
@@ -35,10 +25,10 @@ void composite_ray(const model_ctx *c, const dr_ray *ray, const ray_hits *h, ray
     if (!layer_stack_opaque(&stack)) {
         dr_rgb background;
         if (h->hit_opaque)
-            background = dr_opaque_shade(&s->light, &c->env, s->objects[h->opaque.mesh].mesh.albedo,
+            background = dr_opaque_shade(&s->light, c->env, s->objects[h->opaque.mesh].mesh.albedo,
                                          h->opaque.normal, ray->dir);
         else
-            background = dr_environment_lookup(&c->env, ray->dir);
+            background = dr_environment_lookup(c->env, ray->dir);
         layer_stack_end(&stack, background);
     }
     memcpy(out->term, stack.term, sizeof out->term);

@@ -24,20 +24,19 @@
 #include <string.h>
 #include <time.h>
 
-#include "dropref/dr_physical.h"
 #include "mpi_internal.h"
 #include "render_result.h"
 
-/* What every rank must agree on to render the same image. */
+/* What every rank must agree on to render the same image: the resolved
+ * plan (dr_render_desc_resolve: every decision that changes a bit) and the
+ * tile rows. */
 typedef struct mt_key {
-    uint64_t scene_hash, seed;
-    int64_t frame;
-    uint32_t width, height, spp, backend, silhouette, layers, tile_rows, has_frame;
-    int32_t entry_iterations;
-    /* the physical backend's options (zero elsewhere) */
-    uint32_t polarization, no_connections, connection_orders, max_depth, roulette_depth;
+    uint64_t hash;
+    uint32_t tile_rows;
     int32_t status; /* this rank's desc is usable */
     char host[64];
+    char description[DR_RENDER_DESCRIPTION_SIZE];
+    char message[DR_ERROR_MESSAGE_SIZE]; /* why it is not */
 } mt_key;
 
 typedef struct mt_end_report {
@@ -96,85 +95,57 @@ void mpi_tiles_stats_release(mpi_tiles_stats *s)
     memset(s, 0, sizeof *s);
 }
 
-static uint32_t effective_spp(const dr_render_desc *d)
-{
-    return d->spp ? d->spp : dr_scene_get(d->scene)->render.spp;
-}
-
-static uint64_t effective_seed(const dr_render_desc *d)
-{
-    return d->override_seed ? d->seed : dr_scene_get(d->scene)->render.seed;
-}
-
-static uint32_t effective_silhouette(const dr_render_desc *d)
-{
-    if (d->silhouette != DR_RENDER_SILHOUETTE_SCENE)
-        return (uint32_t)d->silhouette;
-    return dr_scene_get(d->scene)->render.silhouette == DR_SCENE_SILHOUETTE_HEMISPHERE
-               ? DR_RENDER_SILHOUETTE_HEMISPHERE
-               : DR_RENDER_SILHOUETTE_EXACT;
-}
-
 static void make_key(const dr_render_desc *d, uint32_t tile_rows, mt_key *k)
 {
     memset(k, 0, sizeof *k);
     mpi_host_name(k->host, sizeof k->host);
+    k->tile_rows = tile_rows;
     if (!d || !d->scene || d->tiles || d->progress) {
         k->status = DR_ERR_INVALID;
+        snprintf(k->message, sizeof k->message,
+                 "mpi render: no scene, or a desc with its own tiles or progress");
         return;
     }
-    const dr_scene_data *s = dr_scene_get(d->scene);
-    k->scene_hash = s->hash;
-    k->seed = effective_seed(d);
-    k->frame = s->frame;
-    k->has_frame = (uint32_t)s->has_frame;
-    k->width = s->camera.width;
-    k->height = s->camera.height;
-    k->spp = effective_spp(d);
-    k->backend = (uint32_t)d->backend;
-    k->silhouette = effective_silhouette(d);
-    k->layers = s->render.layers;
-    k->tile_rows = tile_rows;
-    k->entry_iterations = d->entry_iterations;
-    if (d->backend == DR_BACKEND_PHYSICAL && d->physical) {
-        const dr_physical_options *p = d->physical;
-        k->polarization = (uint32_t)p->polarization;
-        k->no_connections = p->no_connections != 0;
-        k->connection_orders = (uint32_t)p->connection_orders;
-        k->max_depth = (uint32_t)p->max_depth;
-        k->roulette_depth = (uint32_t)p->roulette_depth;
+    dr_render_resolved res;
+    dr_error err;
+    if (dr_render_desc_resolve(d, &res, &err) != DR_OK) {
+        k->status = (int32_t)err.status;
+        snprintf(k->message, sizeof k->message, "%s", err.message);
+        return;
     }
+    k->hash = res.hash;
+    memcpy(k->description, res.description, sizeof k->description);
     k->status = DR_OK;
 }
 
-/* Rank 0: the first way rank r's key differs from rank 0's. */
+/* Rank 0: the first way rank r's key differs from rank 0's: the first
+ * "key=value" of the descriptions that differs, or the tile rows. */
 static int key_differs(const mt_key *a, const mt_key *b, char *what, size_t size)
 {
-    if (a->scene_hash != b->scene_hash)
-        return snprintf(what, size, "scene hash %016" PRIx64 " (rank 0: %016" PRIx64 ")",
-                        b->scene_hash, a->scene_hash) > 0;
-#define MT_DIFF(field, name)                                                                   \
-    if (a->field != b->field)                                                                  \
-        return snprintf(what, size, "%s %llu (rank 0: %llu)", name,                            \
-                        (unsigned long long)b->field, (unsigned long long)a->field) > 0;
-    MT_DIFF(width, "width")
-    MT_DIFF(height, "height")
-    MT_DIFF(spp, "spp")
-    MT_DIFF(seed, "seed")
-    MT_DIFF(backend, "backend")
-    MT_DIFF(silhouette, "silhouette")
-    MT_DIFF(layers, "layers")
-    MT_DIFF(has_frame, "has_frame")
-    MT_DIFF(frame, "frame")
-    MT_DIFF(tile_rows, "tile rows")
-    MT_DIFF(entry_iterations, "entry iterations")
-    MT_DIFF(polarization, "physical polarization")
-    MT_DIFF(no_connections, "physical no_connections")
-    MT_DIFF(connection_orders, "physical connection orders")
-    MT_DIFF(max_depth, "physical max depth")
-    MT_DIFF(roulette_depth, "physical roulette depth")
-#undef MT_DIFF
-    return 0;
+    if (a->tile_rows != b->tile_rows)
+        return snprintf(what, size, "tile rows %u (rank 0: %u)", b->tile_rows, a->tile_rows) > 0;
+    if (a->hash == b->hash && strcmp(a->description, b->description) == 0)
+        return 0;
+    const char *pa = a->description, *pb = b->description;
+    const char *sep = ";";
+    while (*pa || *pb) {
+        size_t na = strcspn(pa, sep), nb = strcspn(pb, sep);
+        /* In the backend's options, the option that differs. */
+        if (sep[0] == ';' && strncmp(pa, "options=", 8) == 0 && strncmp(pb, "options=", 8) == 0 &&
+            (na != nb || strncmp(pa, pb, na) != 0)) {
+            pa += 8;
+            pb += 8;
+            sep = ",;";
+            continue;
+        }
+        if (na != nb || strncmp(pa, pb, na) != 0)
+            return snprintf(what, size, "%s%.*s (rank 0: %.*s)", sep[0] == ',' ? "option " : "",
+                            (int)nb, pb, (int)na, pa) > 0;
+        pa += na + (pa[na] != '\0');
+        pb += nb + (pb[nb] != '\0');
+    }
+    return snprintf(what, size, "plan hash %016" PRIx64 " (rank 0: %016" PRIx64 ")", b->hash,
+                    a->hash) > 0;
 }
 
 /* Step 1: the ranks agree that they render the same image. */
@@ -184,8 +155,7 @@ static dr_status agree_on_key(MPI_Comm comm, int rank, int size, const mt_key *m
     mt_key *all = rank == 0 ? malloc((size_t)size * sizeof *all) : NULL;
     dr_status st = DR_OK;
     if (mine->status != DR_OK)
-        st = dr_error_set(err, DR_ERR_INVALID,
-                          "mpi render: no scene, or a desc with its own tiles or progress");
+        st = dr_error_set(err, (dr_status)mine->status, "%s", mine->message);
     if (rank == 0 && !all && st == DR_OK)
         st = dr_error_set(err, DR_ERR_NOMEM, "mpi render: no memory for %d ranks' keys", size);
     /* A rank 0 without memory still takes part: the others gather into
@@ -199,12 +169,13 @@ static dr_status agree_on_key(MPI_Comm comm, int rank, int size, const mt_key *m
         for (int r = 1; r < size && st == DR_OK; r++) {
             char what[256];
             all[r].host[sizeof all[r].host - 1] = '\0';
-            if (all[r].status != DR_OK)
-                st = dr_error_set(err, DR_ERR_INVALID,
-                                  "rank %d of %d on %s: no scene, or a desc with its own tiles "
-                                  "or progress",
-                                  r, size, all[r].host);
-            else if (key_differs(mine, &all[r], what, sizeof what))
+            if (all[r].status != DR_OK) {
+                all[r].message[sizeof all[r].message - 1] = '\0';
+                st = dr_error_set(err, (dr_status)all[r].status, "rank %d of %d on %s: %s", r,
+                                  size, all[r].host, all[r].message);
+            }
+            else if ((all[r].description[sizeof all[r].description - 1] = '\0',
+                      key_differs(mine, &all[r], what, sizeof what)))
                 st = dr_error_set(err, DR_ERR_INVALID,
                                   "rank %d of %d on %s renders another image: %s; every rank "
                                   "must load the same scene with the same options",
@@ -232,7 +203,12 @@ static void report_progress(mt_ctx *c, int force)
     if (!force && t - c->last_progress < 0.1)
         return;
     c->last_progress = t;
-    c->td->progress(c->td->progress_user, c->height ? (double)c->rows_done / c->height : 1.0);
+    dr_progress p = {0};
+    p.stage = "render";
+    p.fraction = c->height ? (double)c->rows_done / c->height : 1.0;
+    p.done = force;
+    p.elapsed = t - c->started;
+    c->td->progress(c->td->progress_user, &p);
 }
 
 /* Answers every message waiting from the other ranks. */
@@ -651,8 +627,9 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
     dr_status st = agree_on_key(c.comm, c.rank, c.size, &key, err);
     if (st != DR_OK)
         return st;
-    c.width = key.width;
-    c.height = key.height;
+    const dr_scene_data *sd = dr_scene_get(desc->scene);
+    c.width = sd->camera.width;
+    c.height = sd->camera.height;
     if (c.rank == 0)
         st = make_queue(&c, err);
     if ((st = mpi_agree(c.comm, st, err)) != DR_OK) {

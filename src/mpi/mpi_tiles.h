@@ -62,15 +62,15 @@ typedef struct mpi_tiles_desc {
     uint32_t tile_rows; /* 0: mpi_tiles_default_rows */
     /* Rank 0: called from the calling thread about ten times a second with
      * the fraction of rows done on every rank; may be NULL. */
-    void (*progress)(void *user, double fraction);
+    dr_progress_fn progress;
     void *progress_user;
 } mpi_tiles_desc;
 
 /* Renders desc (every rank passes its own, with the same scene and options:
- * a rank whose scene hash, size, spp, seed, backend, silhouette, layers,
- * frame, entry iterations or tile rows differ from rank 0's is an error
- * naming both values; threads and tracer memory may differ, they change no
- * bit).
+ * a rank whose resolved plan (dr_render_desc_resolve: scene hash, size,
+ * spp, seed, backend and its options, silhouette, layers, frame, entry
+ * solve) or tile rows differ from rank 0's is an error naming both values;
+ * threads and tracer memory may differ, they change no bit).
  * desc->tiles and desc->progress must be NULL: the tiles are this layer's.
  * On rank 0 *out is the whole image; elsewhere NULL. stats may be NULL. A
  * rank that fails (the render, or a value that differs) makes every rank

@@ -23,7 +23,7 @@ static int segment_blocked(const phys_ctx *c, dr_vec3 origin, dr_vec3 dir, doubl
                            uint32_t skip, phys_counters *counters)
 {
     dr_ray ray = {origin, dir, 0.0, tmax};
-    counters->segments += 2;
+    counters[PHYS_SEGMENTS] += 2;
     return dr_tracer_occluded_opaque(c->tracer, &ray) ||
            dr_tracer_droplet_blocked(c->tracer, &ray, skip);
 }
@@ -43,7 +43,7 @@ dr_rgb phys_connect(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, uint32_t dropl
     double psi = acos(fmax(-1.0, fmin(1.0, (p.x * light_dir.x + p.y * light_dir.y +
                                             p.z * light_dir.z) / d)));
     double slack = asin(1.0 / d);
-    counters->connections++;
+    counters[PHYS_CONNECTIONS]++;
     /* k = −1: the light reflected off the droplet; then the orders inside. */
     for (int k = -1; k < c->orders; k++) {
         /* The exit-angle range rules most orders out at once. */
@@ -75,7 +75,7 @@ dr_rgb phys_connect(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, uint32_t dropl
                 continue;
             dr_rgb beer = rgb_beer(c->chi, r * path->length);
             sum = rgb_add(sum, rgb_scale(beer, w * path->jacobian * cosn));
-            counters->connection_paths++;
+            counters[PHYS_CONNECTION_PATHS]++;
         }
     }
     return sum;

@@ -1,16 +1,6 @@
-/* path_class.c — docs/model.md §13 "path classes": the names and the rule
- * that puts every path in exactly one class. */
+/* path_class.c — docs/model.md §13 "path classes": the rule that puts every
+ * path in exactly one class (the names are physical_backend.c's). */
 #include "physical_internal.h"
-
-const char *dr_path_class_name(int path_class)
-{
-    static const char *const names[DR_PATH_CLASS_COUNT] = {
-#define CLASS_NAME(NAME, layer) #layer,
-        DR_PATH_CLASS_TABLE(CLASS_NAME)
-#undef CLASS_NAME
-    };
-    return path_class >= 0 && path_class < DR_PATH_CLASS_COUNT ? names[path_class] : NULL;
-}
 
 dr_path_class phys_classify(int droplets, int opaque, int first_visit_kind)
 {

@@ -111,7 +111,7 @@ static surface_hit nearest(const phys_ctx *c, const dr_ray *ray, uint32_t skip,
 {
     surface_hit h;
     h.kind = 0;
-    counters->segments++;
+    counters[PHYS_SEGMENTS]++;
     int od = dr_tracer_intersect_opaque(c->tracer, ray, &h.opaque);
     dr_ray r = *ray;
     if (od)
@@ -134,10 +134,10 @@ static dr_path_class class_now(const path_state *s, int extra)
 static void escape(const phys_ctx *c, const path_state *s, dr_vec3 dir, phys_sample *out)
 {
     dr_rgb t = throughput(s);
-    dr_rgb env = dr_environment_lookup(&c->env, dir);
+    dr_rgb env = dr_environment_lookup(c->env, dir);
     double w_env = 1.0;
     if (s->after_lambert && s->visits_since == 0)
-        w_env = power_heuristic(s->lambert_pdf, render_env_pdf(&c->env_sampler, dir));
+        w_env = power_heuristic(s->lambert_pdf, render_env_pdf(c->env_sampler, dir));
     dr_rgb value = rgb_scale(env, w_env);
     if (phys_sun_contains(&c->sun, dir)) {
         double w_sun = 1.0;
@@ -182,16 +182,16 @@ static void next_event(const phys_ctx *c, const path_state *s, dr_vec3 x, dr_vec
     }
     /* The environment. */
     double pdf;
-    dr_vec3 d = render_env_sample(&c->env_sampler, phys_rng_next(rng), phys_rng_next(rng),
+    dr_vec3 d = render_env_sample(c->env_sampler, phys_rng_next(rng), phys_rng_next(rng),
                                   phys_rng_next(rng), &pdf);
     double ce = dot(d, facing);
     if (ce > 0.0 && pdf > 0.0) {
         dr_ray ray = {x, d, 0.0, INFINITY};
-        counters->segments += 2;
+        counters[PHYS_SEGMENTS] += 2;
         if (!dr_tracer_occluded_opaque(c->tracer, &ray) &&
             !dr_tracer_droplet_blocked(c->tracer, &ray, DR_NO_DROPLET)) {
             double w = power_heuristic(pdf, ce * DR_INV_PI);
-            dr_rgb env = dr_environment_lookup(&c->env, d);
+            dr_rgb env = dr_environment_lookup(c->env, d);
             add_class(out, class_now(s, 0), rgb_scale(rgb_mul(f, env), ce * w / pdf));
         }
     }

@@ -6,7 +6,6 @@
 
 #include "dropref/dr_physical.h"
 #include "dropref/dr_trace.h"
-#include "physical_backend.h"
 #include "render_env.h"
 #include "render_plan.h"
 
@@ -26,8 +25,8 @@ typedef struct phys_ctx {
     const render_plan *plan;
     const dr_scene_data *scene;
     const dr_tracer *tracer;
-    render_env env;             /* the scene's, the sky's own sun disc removed */
-    render_env_sampler env_sampler;
+    const render_env *env;      /* the scene's, the sky's own sun disc removed */
+    const render_env_sampler *env_sampler;
     phys_sun sun;
     double n;                   /* the liquid's index */
     dr_rgb chi;                 /* its absorption */
@@ -45,10 +44,10 @@ typedef struct phys_ctx {
  * tracer. */
 #define PHYS_CONNECTION_REACH 8.0
 
-/* Per-thread counters (added into the stats once per row). */
-typedef struct phys_counters {
-    uint64_t segments, connections, connection_paths;
-} phys_counters;
+/* Per-thread counters (the CPU shell sums them over the image): the
+ * indices of its counters array. */
+enum { PHYS_SEGMENTS = 0, PHYS_CONNECTIONS = 1, PHYS_CONNECTION_PATHS = 2, PHYS_COUNTERS = 3 };
+typedef uint64_t phys_counters;
 
 /* A counter-based random stream: a pure function of (seed, pixel, sample). */
 typedef struct phys_rng {

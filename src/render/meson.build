@@ -5,7 +5,7 @@
 threads_dep = dependency('threads')
 render_api_inc = include_directories('api')
 render_lib = static_library('dropref_render',
-  'backend_names.c',
+  'backend_options.c',
   'render_plan.c',
   'render_rows.c',
   'render_tiles.c',
@@ -19,8 +19,10 @@ render_lib = static_library('dropref_render',
   'result.c',
   'result_finite.c',
   'render_tracer.c',
-  include_directories : [inc, render_api_inc],
-  dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
+  'cpu_shell.c',
+  'view_hits.c',
+  include_directories : [inc, render_api_inc, base_inc],
+  dependencies : [optics_dep, scene_dep, io_dep, stats_dep, trace_dep, threads_dep])
 render_dep = declare_dependency(link_with : render_lib,
   include_directories : [inc, render_api_inc],
-  dependencies : [optics_dep, scene_dep, io_dep, trace_dep, threads_dep])
+  dependencies : [optics_dep, scene_dep, io_dep, stats_dep, trace_dep, threads_dep])

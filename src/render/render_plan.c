@@ -10,43 +10,6 @@
 
 #include "dropref/dr_optics.h"
 
-/* What each backend can draw (docs/model.md §3, §12, §13): the model both
- * outlines; the GL path's tessellation the hemisphere only, its impostor
- * (which meets every view ray with the sphere) both; physics the exact
- * sphere only. */
-typedef struct outlines {
-    int exact, hemisphere;
-} outlines;
-
-static const outlines silhouettes[DR_BACKEND_COUNT] = {
-    [DR_BACKEND_MODEL] = {1, 1},
-    [DR_BACKEND_GL] = {0, 1},
-    [DR_BACKEND_PHYSICAL] = {1, 0},
-};
-static const outlines gl_impostor_silhouettes = {1, 1};
-
-/* The GL geometry: the request, else the scene's render.gl_geometry. */
-static dr_status resolve_gl_geometry(const dr_render_desc *desc, const dr_scene_data *s,
-                                     dr_gl_geometry *out, dr_error *err)
-{
-    dr_gl_geometry g = desc->gl ? desc->gl->geometry : DR_GL_GEOMETRY_SCENE;
-    if (g == DR_GL_GEOMETRY_SCENE)
-        g = s->render.gl_geometry == DR_SCENE_GL_IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR
-                                                           : DR_GL_GEOMETRY_TESSELLATION;
-    if (!dr_gl_geometry_name(g))
-        return dr_error_set(err, DR_ERR_INVALID, "render: unknown GL geometry %d", (int)g);
-    *out = g;
-    return DR_OK;
-}
-
-/* The backends whose pixels are rendered by render_rows_run, so a tile
- * source (dr_tile_source) reaches them: the CPU backends. */
-static const int renders_rows[DR_BACKEND_COUNT] = {
-    [DR_BACKEND_MODEL] = 1,
-    [DR_BACKEND_GL] = 0,
-    [DR_BACKEND_PHYSICAL] = 1,
-};
-
 /* The cores this process may run on: fewer than the machine has under
  * taskset, a container's CPU set or mpirun's binding of one rank per core,
  * where more threads would only take turns. */
@@ -85,39 +48,36 @@ static dr_render_desc with_defaults(const dr_render_desc *desc, const dr_scene_d
  * "exact" as the hemisphere where only that is drawn (with the eye pole the
  * two outlines coincide); an explicit request it cannot draw is refused. */
 static dr_status resolve_silhouette(const dr_render_desc *desc, const dr_render_desc *filled,
-                                    const dr_scene_data *s, dr_gl_geometry geometry,
-                                    dr_silhouette_mode *mode, dr_error *err)
+                                    const dr_scene_data *s, const backend_ops *b,
+                                    const backend_outlines *can, dr_silhouette_mode *mode,
+                                    dr_error *err)
 {
     int exact = filled->silhouette == DR_RENDER_SILHOUETTE_EXACT;
-    const outlines *can = desc->backend == DR_BACKEND_GL && geometry == DR_GL_GEOMETRY_IMPOSTOR
-                              ? &gl_impostor_silhouettes
-                              : &silhouettes[desc->backend];
     if (exact ? can->exact : can->hemisphere) {
         *mode = exact ? DR_SILHOUETTE_EXACT : DR_SILHOUETTE_HEMISPHERE;
         return DR_OK;
     }
-    if (desc->silhouette == DR_RENDER_SILHOUETTE_SCENE) {
+    if (desc->silhouette == DR_RENDER_SILHOUETTE_SCENE && (exact ? can->hemisphere : can->exact)) {
         *mode = exact ? DR_SILHOUETTE_HEMISPHERE : DR_SILHOUETTE_EXACT;
         return DR_OK;
     }
-    if (exact)
-        return dr_error_set(err, DR_ERR_UNSUPPORTED,
-                            "%s: the %s backend's tessellation draws hemispheres; silhouette "
-                            "\"exact\" needs the model or physical backend or the GL impostor "
-                            "(gl_geometry \"impostor\")",
-                            s->name, dr_backend_name(desc->backend));
     return dr_error_set(err, DR_ERR_UNSUPPORTED,
-                        "%s: the %s backend draws exact spheres; silhouette \"hemisphere\" needs "
-                        "the model or GL backend",
-                        s->name, dr_backend_name(desc->backend));
+                        "%s: the %s backend%s does not draw the %s outline (silhouette \"%s\"); "
+                        "%s",
+                        s->name, b->info.name,
+                        (b->info.caps & DR_BACKEND_CAP_OUTLINE_BY_OPTION) ? " with these options"
+                                                                          : "",
+                        exact ? "exact" : "hemisphere", exact ? "exact" : "hemisphere",
+                        exact ? "the model and physical backends and the GL impostor "
+                                "(geometry=impostor) draw it"
+                              : "the model backend and the GL backend draw it");
 }
 
-dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_error *err)
+dr_status render_plan_make(const dr_render_desc *desc, const backend_ops *b, render_plan *out,
+                           dr_error *err)
 {
     if (!desc || !desc->scene)
         return dr_error_set(err, DR_ERR_INVALID, "render: no scene given");
-    if ((unsigned)desc->backend >= DR_BACKEND_COUNT)
-        return dr_error_set(err, DR_ERR_INVALID, "render: unknown backend %d", (int)desc->backend);
     if (desc->threads < 0 || desc->threads > RENDER_MAX_THREADS)
         return dr_error_set(err, DR_ERR_INVALID, "render: threads must be in [0, %d] (got %d)",
                             RENDER_MAX_THREADS, desc->threads);
@@ -134,23 +94,35 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
         return dr_error_set(err, DR_ERR_INVALID, "render: unknown silhouette %d",
                             (int)desc->silhouette);
     const dr_scene_data *s = dr_scene_get(desc->scene);
-    if (desc->tiles && !renders_rows[desc->backend])
+    unsigned caps = b->info.caps;
+    if (desc->tiles && !(caps & DR_BACKEND_CAP_ROWS))
         return dr_error_set(err, DR_ERR_UNSUPPORTED,
                             "%s: the %s backend renders the whole image at once; tiles spread over "
                             "processes are for the CPU backends",
-                            s->name, dr_backend_name(desc->backend));
+                            s->name, b->info.name);
+    if (desc->entry_iterations && !(caps & DR_BACKEND_CAP_ENTRY_SOLVE))
+        return dr_error_set(err, DR_ERR_UNSUPPORTED,
+                            "%s: the %s backend has no entry solve to set (entry_iterations is the "
+                            "method's, docs/model.md §6)",
+                            s->name, b->info.name);
     if (desc->tiles && !desc->tiles->next)
         return dr_error_set(err, DR_ERR_INVALID, "render: the tile source has no next()");
     dr_render_desc d = with_defaults(desc, s);
 
     render_plan p = {0};
     p.scene = s;
-    p.backend = desc->backend;
+    p.backend = b;
     render_sampler_init(&p.sampler, d.spp, d.seed);
-    dr_status st = resolve_gl_geometry(desc, s, &p.gl_geometry, err);
-    if (st == DR_OK)
-        st = resolve_silhouette(desc, &d, s, p.gl_geometry, &p.silhouette.mode, err);
-    if (st != DR_OK)
+    dr_status st = backend_values_parse(&b->info, desc->options, &p.options, err);
+    if (st != DR_OK) {
+        dr_error_prefix(err, "%s", s->name);
+        return st;
+    }
+    backend_outlines can = {(caps & DR_BACKEND_CAP_EXACT_OUTLINE) != 0,
+                            (caps & DR_BACKEND_CAP_HEMISPHERE_OUTLINE) != 0};
+    if (b->resolve && (st = b->resolve(s, &p.options, &can, err)) != DR_OK)
+        return st;
+    if ((st = resolve_silhouette(desc, &d, s, b, &can, &p.silhouette.mode, err)) != DR_OK)
         return st;
     p.forward = dr_camera_forward(&s->camera);
     dr_camera_rays_init(&s->camera, &p.rays);
@@ -168,10 +140,7 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
      * (docs/model.md §9), so only the first layer is shaded. */
     p.refract_env = (s->effects & DR_EFFECT_ENV_REFRACTION) != 0;
     p.shaded_layers = p.refract_env ? 1 : p.layers;
-    /* The model's term layers (§8) are the model's and the GL path's; the
-     * physical backend has its path classes instead (§13). */
-    p.term_layers = desc->backend != DR_BACKEND_PHYSICAL;
-    p.threads = d.threads;
+    p.threads = (caps & DR_BACKEND_CAP_ROWS) ? d.threads : 1;
     p.entry_iterations = d.entry_iterations ? d.entry_iterations : DR_ENTRY_EXACT;
     p.tracer_memory = d.tracer_memory;
     p.progress = d.progress;

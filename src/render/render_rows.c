@@ -29,7 +29,8 @@ static void *rows_worker(void *arg)
 }
 
 dr_status render_rows_run(const render_plan *plan, uint32_t height, render_row_fn row,
-                          void *user, dr_error *err)
+                          void *user, render_rows_progress progress, void *progress_ctx,
+                          dr_error *err)
 {
     if (plan->tiles)
         return render_tiles_run(plan, height, row, user, err);
@@ -51,14 +52,14 @@ dr_status render_rows_run(const render_plan *plan, uint32_t height, render_row_f
         return dr_error_set(err, DR_ERR_BACKEND, "%s: could not start a render thread",
                             plan->scene->name);
     /* Fewer threads than asked still give the same image, only slower. */
-    while (plan->progress && atomic_load(&job.rows_done) < height) {
-        plan->progress(plan->progress_user, (double)atomic_load(&job.rows_done) / height);
+    while (progress && atomic_load(&job.rows_done) < height) {
+        progress(progress_ctx, (double)atomic_load(&job.rows_done) / height);
         struct timespec pause = {0, 100000000L};
         nanosleep(&pause, NULL);
     }
     for (int t = 0; t < started; t++)
         pthread_join(tid[t], NULL);
-    if (plan->progress)
-        plan->progress(plan->progress_user, 1.0);
+    if (progress)
+        progress(progress_ctx, 1.0);
     return DR_OK;
 }

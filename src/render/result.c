@@ -23,17 +23,18 @@ struct dr_render_result {
     size_t attr_count;
     char *attr_names[RESULT_MAX_ATTRS];
     char *attr_values[RESULT_MAX_ATTRS];
-    dr_render_stats stats;
+    size_t image_bytes; /* the float channels held */
+};
+
+const char *const render_term_layers[DR_TERM_COUNT] = {
+#define TERM_NAME(NAME, layer) #layer,
+    DR_TERM_TABLE(TERM_NAME)
+#undef TERM_NAME
 };
 
 const char *dr_term_name(int term)
 {
-    static const char *const names[DR_TERM_COUNT] = {
-#define TERM_NAME(NAME, layer) #layer,
-        DR_TERM_TABLE(TERM_NAME)
-#undef TERM_NAME
-    };
-    return term >= 0 && term < DR_TERM_COUNT ? names[term] : NULL;
+    return term >= 0 && term < DR_TERM_COUNT ? render_term_layers[term] : NULL;
 }
 
 /* Adds a zeroed channel: the next slice of the result's block while it has
@@ -60,7 +61,7 @@ static float *add_channel(dr_render_result *r, const char *name)
     r->names[r->channel_count] = copy;
     r->data[r->channel_count] = data;
     r->channel_count++;
-    r->stats.image_bytes += pixels * sizeof *data;
+    r->image_bytes += pixels * sizeof *data;
     return data;
 }
 
@@ -80,18 +81,19 @@ static int add_attr(dr_render_result *r, const char *name, const char *value)
     return 1;
 }
 
-/* beauty RGBA, variance RGB, the terms' RGB, depth, normal XYZ, id, count */
-static size_t plane_count(uint32_t spp, int term_layers)
+/* beauty RGBA, variance RGB, the radiance layers' RGB, depth, normal XYZ,
+ * id, count */
+static size_t plane_count(uint32_t spp, size_t layers)
 {
-    return 4 + (spp > 1 ? 3 : 0) + (term_layers ? 3 * (size_t)DR_TERM_COUNT : 0) + 1 + 3 + 1 + 1;
+    return 4 + (spp > 1 ? 3 : 0) + 3 * layers + 1 + 3 + 1 + 1;
 }
 
 size_t render_result_plane_count(const render_plan *plan)
 {
-    return plane_count(plan->sampler.spp, plan->term_layers);
+    return plane_count(plan->sampler.spp, plan->backend->info.layer_count);
 }
 
-static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
+static dr_status add_planes(dr_render_result *r, uint32_t spp, const dr_backend_info *b,
                             result_planes *pl)
 {
     static const char *const rgba[4] = {"R", "G", "B", "A"};
@@ -100,7 +102,9 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
     memset(pl, 0, sizeof *pl);
     /* every plane in one zeroed block (image_memory.c says why) */
     size_t pixels = (size_t)r->width * (size_t)r->height;
-    size_t count = plane_count(spp, term_layers);
+    size_t count = plane_count(spp, b->layer_count);
+    if (b->layer_count > RENDER_MAX_LAYERS)
+        return DR_ERR_NOMEM; /* defensive: the registry's backends stay within */
     if (pixels > (SIZE_MAX / RESULT_MAX_CHANNELS - 64) / sizeof(float))
         return DR_ERR_NOMEM;
     r->plane_stride = (pixels * sizeof(float) + 63) / 64 * 64;
@@ -116,10 +120,10 @@ static dr_status add_planes(dr_render_result *r, uint32_t spp, int term_layers,
             if (!(pl->variance[k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
-    for (int t = 0; term_layers && t < DR_TERM_COUNT; t++)
+    for (size_t t = 0; t < b->layer_count; t++)
         for (int k = 0; k < 3; k++) {
-            snprintf(name, sizeof name, "%s.%s", dr_term_name(t), rgba[k]);
-            if (!(pl->term[t][k] = add_channel(r, name)))
+            snprintf(name, sizeof name, "%s.%s", b->layers[t], rgba[k]);
+            if (!(pl->layer[t][k] = add_channel(r, name)))
                 return DR_ERR_NOMEM;
         }
     if (!(pl->depth = add_channel(r, "depth.Z")))
@@ -148,7 +152,7 @@ static int add_common_attrs(dr_render_result *r, const render_plan *plan)
     snprintf(buf, sizeof buf, "%llu", (unsigned long long)plan->sampler.seed);
     ok = ok && add_attr(r, "dropref:seed", buf);
     ok = ok && add_attr(r, "dropref:version", DROPREF_VERSION);
-    ok = ok && add_attr(r, "dropref:backend", dr_backend_name(plan->backend));
+    ok = ok && add_attr(r, "dropref:backend", plan->backend->info.name);
     ok = ok && add_attr(r, "dropref:silhouette",
                         plan->silhouette.mode == DR_SILHOUETTE_EXACT ? "exact" : "hemisphere");
     ok = ok && add_attr(r, "dropref:hemisphere_pole",
@@ -174,7 +178,7 @@ dr_status render_result_create(const render_plan *plan, size_t host_planes,
     const dr_scene_data *s = plan->scene;
     *out = NULL;
     dr_status st = render_image_budget(s, render_result_plane_count(plan) + host_planes,
-                                       dr_backend_name(plan->backend), err);
+                                       plan->backend->info.name, err);
     if (st != DR_OK)
         return st;
     dr_render_result *r = calloc(1, sizeof *r);
@@ -182,7 +186,7 @@ dr_status render_result_create(const render_plan *plan, size_t host_planes,
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the render result", s->name);
     r->width = (int)s->camera.width;
     r->height = (int)s->camera.height;
-    if (add_planes(r, plan->sampler.spp, plan->term_layers, planes) != DR_OK) {
+    if (add_planes(r, plan->sampler.spp, &plan->backend->info, planes) != DR_OK) {
         dr_render_result_destroy(r);
         return dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a %ux%u image", s->name,
                             (unsigned)s->camera.width, (unsigned)s->camera.height);
@@ -268,10 +272,18 @@ dr_status render_result_add_layer(dr_render_result *r, const char *layer, int ch
     return DR_OK;
 }
 
-void result_finish_beauty(const result_planes *pl, size_t p, uint32_t spp, dr_rgb beauty_sum,
-                          dr_rgb beauty_sq, uint32_t covered)
+size_t render_result_bytes(const dr_render_result *r) { return r->image_bytes; }
+
+void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp, int layers,
+                         const dr_rgb *layer_sum, dr_rgb beauty_sum, dr_rgb beauty_sq,
+                         uint32_t covered)
 {
     double inv = 1.0 / spp;
+    for (int t = 0; t < layers; t++) {
+        pl->layer[t][0][p] = (float)(layer_sum[t].r * inv);
+        pl->layer[t][1][p] = (float)(layer_sum[t].g * inv);
+        pl->layer[t][2][p] = (float)(layer_sum[t].b * inv);
+    }
     double mean[3] = {beauty_sum.r * inv, beauty_sum.g * inv, beauty_sum.b * inv};
     double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
     for (int ch = 0; ch < 3; ch++) {
@@ -282,26 +294,6 @@ void result_finish_beauty(const result_planes *pl, size_t p, uint32_t spp, dr_rg
         }
     }
     pl->beauty[3][p] = (float)(covered * inv);
-}
-
-void render_result_set_stats(dr_render_result *r, const dr_render_stats *stats)
-{
-    size_t image_bytes = r->stats.image_bytes;
-    r->stats = *stats;
-    r->stats.image_bytes = image_bytes;
-}
-
-void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
-                         const dr_rgb term_sum[DR_TERM_COUNT], dr_rgb beauty_sum,
-                         dr_rgb beauty_sq, uint32_t covered)
-{
-    double inv = 1.0 / spp;
-    for (int t = 0; t < DR_TERM_COUNT; t++) {
-        pl->term[t][0][p] = (float)(term_sum[t].r * inv);
-        pl->term[t][1][p] = (float)(term_sum[t].g * inv);
-        pl->term[t][2][p] = (float)(term_sum[t].b * inv);
-    }
-    result_finish_beauty(pl, p, spp, beauty_sum, beauty_sq, covered);
 }
 
 void dr_render_result_destroy(dr_render_result *r)
@@ -338,7 +330,6 @@ const float *dr_render_result_channel(const dr_render_result *r, const char *nam
     return NULL;
 }
 
-void dr_render_result_stats(const dr_render_result *r, dr_render_stats *stats) { *stats = r->stats; }
 
 dr_status dr_render_write_exr(const dr_render_result *r, const char *path, int half, dr_error *err)
 {

@@ -206,6 +206,14 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
     sc->data.has_frame = ctx.has_frame;
     sc->data.frame = ctx.frame;
     sc->data.frame_dependent = ctx.frame_uses > 0;
+    if (ctx.has_frame && desc && desc->require_frame_key && !sc->data.frame_dependent) {
+        dr_error_set(err, DR_ERR_INVALID,
+                     "%s: no key of the scene depends on the frame (docs/scene.md \"Frames\"): "
+                     "every frame would be the same image",
+                     sc->name);
+        dr_scene_destroy(sc);
+        return DR_ERR_INVALID;
+    }
     sc->data.max_memory_bytes = ctx.max_memory_bytes;
     sc->data.memory_bytes = ctx.memory_used;
     droplet_bounds(&sc->data);

@@ -123,13 +123,13 @@ const char *dr_suite_case_scene(const dr_suite *suite, size_t index)
 const char *dr_suite_case_test_backend(const dr_suite *suite, size_t index)
 {
     const suite_case *c = case_at(suite, index);
-    return c ? c->test->name : NULL;
+    return c ? c->test.name : NULL;
 }
 
 const char *dr_suite_case_reference_backend(const dr_suite *suite, size_t index)
 {
     const suite_case *c = case_at(suite, index);
-    return c ? c->reference->name : NULL;
+    return c ? c->reference.name : NULL;
 }
 
 uint32_t dr_suite_case_spp(const dr_suite *suite, size_t index)

@@ -7,22 +7,23 @@
 
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
-#include "dropref/dr_gl.h"
 #include "dropref/dr_suite.h"
 
 /* ---- backends (suite_backends.c) ----------------------------------------- */
 
-/* A suite's backend: a render backend with its options fixed. */
+/* A suite's backend: a registered backend with its options and outline
+ * fixed (suite_backends.c). */
 typedef struct suite_backend {
-    const char *name;
-    dr_backend backend;
-    dr_render_silhouette silhouette;
-    int gl_exact_normal; /* DR_BACKEND_GL: the per-fragment sphere normal */
-    dr_gl_geometry gl_geometry; /* DR_BACKEND_GL: what the draw pass rasterises */
+    char name[128];                  /* as the suite names it */
+    const dr_backend_info *backend;
+    char options[256];               /* the backend's own, "key=value,..." */
+    dr_render_silhouette silhouette; /* SCENE unless the spec sets it */
 } suite_backend;
 
-/* The backend named `name`, or NULL. */
-const suite_backend *suite_backend_find(const char *name);
+/* Parses a backend spec ("gl", "gl-impostor", "model:silhouette=exact",
+ * "physical:target_noise=0.05"); 0 with the reason in why when it names no
+ * backend, an unknown option or a value outside its domain. */
+int suite_backend_parse(const char *spec, suite_backend *out, char *why, size_t why_size);
 
 /* Renders `scene` with b at spp samples per pixel (0: the scene's). */
 dr_status suite_backend_render(const suite_backend *b, const dr_scene *scene, uint32_t spp,
@@ -34,7 +35,7 @@ typedef struct suite_case {
     char *name;
     char *description; /* NULL when the file gives none */
     char *scene_path; /* resolved against the suite's directory */
-    const suite_backend *test, *reference;
+    suite_backend test, reference;
     uint32_t spp; /* 0: the scene's */
     int expect_fail;
     dr_limit *limits; /* layer names point to dr_compare_known_layer_name() */

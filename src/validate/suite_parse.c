@@ -350,8 +350,9 @@ static size_t directory_length(const char *path)
 static dr_status parse_backends(parse_ctx *ctx, const json_t *j, const json_path *path,
                                 suite_case *c)
 {
-    c->test = suite_backend_find("gl");
-    c->reference = suite_backend_find("model");
+    char why[512];
+    suite_backend_parse("gl", &c->test, why, sizeof why);
+    suite_backend_parse("model", &c->reference, why, sizeof why);
     const json_t *list = json_object_get(j, "backends");
     if (!list)
         return DR_OK;
@@ -359,22 +360,15 @@ static dr_status parse_backends(parse_ctx *ctx, const json_t *j, const json_path
     if (!json_is_array(list) || json_array_size(list) != 2)
         return fail(ctx, &at, "must be an array of two backend names [test, reference] (got %s%s)",
                     type_name(list), json_is_array(list) ? " of another length" : "");
-    const suite_backend **slots[2] = {&c->test, &c->reference};
+    suite_backend *slots[2] = {&c->test, &c->reference};
     for (size_t i = 0; i < 2; i++) {
         json_path at_i = path_index(&at, i);
         const char *name = NULL;
         dr_status st = string_value(ctx, json_array_get(list, i), &at_i, &name);
         if (st != DR_OK)
             return st;
-        if (!(*slots[i] = suite_backend_find(name))) {
-            char known[128] = "";
-            for (size_t b = 0; b < dr_suite_backend_count(); b++) {
-                size_t used = strlen(known);
-                snprintf(known + used, sizeof known - used, "%s\"%s\"", b ? ", " : "",
-                         dr_suite_backend_name(b));
-            }
-            return fail(ctx, &at_i, "must be one of %s (got \"%s\")", known, name);
-        }
+        if (!suite_backend_parse(name, slots[i], why, sizeof why))
+            return fail(ctx, &at_i, "\"%s\": %s", name, why);
     }
     return DR_OK;
 }

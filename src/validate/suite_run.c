@@ -60,9 +60,9 @@ static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
     if (st != DR_OK)
         dr_error_prefix(err, "case '%s': scene", c->name);
     if (st == DR_OK)
-        st = render_with(c, c->test, scene, &test, err);
+        st = render_with(c, &c->test, scene, &test, err);
     if (st == DR_OK)
-        st = render_with(c, c->reference, scene, &reference, err);
+        st = render_with(c, &c->reference, scene, &reference, err);
     if (st == DR_OK) {
         dr_compare_desc desc = {0};
         desc.test = result_view(test, r->test_label);
@@ -134,8 +134,8 @@ dr_status dr_suite_run_case(const dr_suite *suite, size_t index, dr_suite_result
     if (r) {
         r->index = index;
         r->name = text_of("%s", c->name);
-        r->test_label = text_of("%s [%s]", c->name, c->test->name);
-        r->reference_label = text_of("%s [%s]", c->name, c->reference->name);
+        r->test_label = text_of("%s [%s]", c->name, c->test.name);
+        r->reference_label = text_of("%s [%s]", c->name, c->reference.name);
         r->expect_fail = c->expect_fail;
     }
     if (!r || !r->name || !r->test_label || !r->reference_label) {

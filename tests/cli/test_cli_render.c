@@ -101,7 +101,7 @@ int main(int argc, char **argv)
     }
     unlink("cli_physical.exr");
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --target-noise 0.1", root);
-    expect(args, 2, "--target-noise applies to --backend physical only");
+    expect(args, 2, "--target-noise applies to --backend physical, not model");
     snprintf(args, sizeof args,
              "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --polarization circular", root);
     expect(args, 2, "--polarization");
@@ -110,10 +110,10 @@ int main(int argc, char **argv)
     expect(args, 2, "--target-noise");
     snprintf(args, sizeof args,
              "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --silhouette hemisphere", root);
-    expect(args, 2, "--silhouette hemisphere");
+    expect(args, 2, "does not draw the hemisphere outline");
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --backend physical --max-spp 9",
              root);
-    expect(args, 2, "--max-spp");
+    expect(args, 2, "max_spp applies with target_noise only");
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --backend raytrace", root);
     expect(args, 2, "physical");
     unlink("cli_render_stderr.txt");

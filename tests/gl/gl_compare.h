@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "dropref/dr_camera.h"
-#include "dropref/dr_gl.h"
+#include "gl_options.h"
 #include "dropref/dr_optics.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"

@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dropref/dr_gl.h"
+#include "gl_render_util.h"
 #include "dropref/dr_optics.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
@@ -151,23 +151,17 @@ static int nearest_point_hidden(const dr_scene_data *s, const dr_tracer *tracer,
     return dr_tracer_intersect_opaque(tracer, &ray, &oh) && oh.t < len - d->radius;
 }
 
-static dr_render_result *gl_render(const dr_scene *scene, dr_gl_geometry geometry, int no_cull, int no_cascade,
-                                   dr_gl_stats *st, unsigned char *mask)
+static dr_render_result *gl_render(const dr_scene *scene, gl_geometry geometry, int no_cull, int no_cascade,
+                                   gl_stats *st, unsigned char *mask)
 {
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
-    o.geometry = geometry;
-    d.backend = DR_BACKEND_GL;
-    d.gl = &o;
+    char options[128];
+    d.options = gru_options(options, sizeof options, geometry, no_cull, no_cascade, 0);
     d.scene = scene;
     d.spp = 1;
-    o.no_cull = no_cull;
-    o.no_cascade = no_cascade;
-    o.stats = st;
-    o.kept_mask = mask;
     dr_error err = {0};
     dr_render_result *r = NULL;
-    dr_status status = dr_render(&d, &r, &err);
+    dr_status status = gru_render(&d, st, mask, &r, &err);
     if (status == DR_ERR_UNSUPPORTED) {
         printf("SKIP test_gl_culling: %s\n", err.message);
         exit(77);
@@ -236,8 +230,8 @@ int main(void)
     int *layers_at = malloc(pixels * MAX_K * sizeof *layers_at);
     exact_visibility(s, tracer, visible, layers_at);
 
-    dr_gl_stats st_cull;
-    dr_render_result *culled = gl_render(scene, DR_GL_GEOMETRY_TESSELLATION, 0, 0, &st_cull, kept);
+    gl_stats st_cull;
+    dr_render_result *culled = gl_render(scene, GL_GEOMETRY_TESSELLATION, 0, 0, &st_cull, kept);
     if (!culled)
         return th_finish("test_gl_culling");
 
@@ -292,9 +286,9 @@ int main(void)
                 allowed[p] = 1;
     dr_render_result_destroy(culled);
     for (int g = 0; g < 2; g++) {
-        dr_gl_geometry geometry = g ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
-        const char *gname = dr_gl_geometry_name(geometry);
-        dr_gl_stats st_on, st_nocull, st_nocascade;
+        gl_geometry geometry = g ? GL_GEOMETRY_IMPOSTOR : GL_GEOMETRY_TESSELLATION;
+        const char *gname = gl_geometry_name(geometry);
+        gl_stats st_on, st_nocull, st_nocascade;
         dr_render_result *on = gl_render(scene, geometry, 0, 0, &st_on, NULL);
         dr_render_result *unculled = gl_render(scene, geometry, 1, 0, &st_nocull, NULL);
         dr_render_result *no_cascade = gl_render(scene, geometry, 0, 1, &st_nocascade, NULL);

@@ -237,12 +237,10 @@ static dr_render_result *render_oracle(const dr_scene *scene)
 static dr_render_result *render_gl(const dr_scene *scene, temp_dir *dir)
 {
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
-    d.backend = DR_BACKEND_GL;
-    d.gl = &o;
+    d.backend = "gl";
+    d.options = "exact_normal";
     d.scene = scene;
     d.spp = 1;
-    o.exact_normal = 1;
     dr_render_result *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);

@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "dropref/dr_trace.h"
+#include "gl_render_util.h"
 #include "gl_compare.h"
 #include "harness.h"
 
@@ -104,20 +105,18 @@ typedef enum variant { EXACT_NORMAL, INTERPOLATED, IMPOSTOR, VARIANT_COUNT } var
 static const char *const variant_names[VARIANT_COUNT] = {"exact normal", "interpolated normal",
                                                          "impostor"};
 
-static dr_render_result *render_gl(const dr_scene *scene, variant v, dr_gl_stats *stats)
+static dr_render_result *render_gl(const dr_scene *scene, variant v, gl_stats *stats)
 {
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
-    d.backend = DR_BACKEND_GL;
-    d.gl = &o;
+    char options[128];
+    d.options = gru_options(options, sizeof options,
+                            v == IMPOSTOR ? GL_GEOMETRY_IMPOSTOR : GL_GEOMETRY_TESSELLATION, 0, 0,
+                            v == EXACT_NORMAL);
     d.scene = scene;
     d.spp = 1;
-    o.exact_normal = v == EXACT_NORMAL;
-    o.geometry = v == IMPOSTOR ? DR_GL_GEOMETRY_IMPOSTOR : DR_GL_GEOMETRY_TESSELLATION;
-    o.stats = stats;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    dr_status st = dr_render(&d, &r, &err);
+    dr_status st = gru_render(&d, stats, NULL, &r, &err);
     if (st == DR_ERR_UNSUPPORTED) {
         printf("SKIP test_gl_images: %s\n", err.message);
         exit(77);
@@ -328,7 +327,7 @@ static void compare_case(const scene_case *c)
         return;
     }
     for (int v = 0; v < VARIANT_COUNT && oracle; v++) {
-        dr_gl_stats st;
+        gl_stats st;
         dr_render_result *gl = render_gl(scene, (variant)v, &st);
         if (!gl)
             break;

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "gl_compare.h"
+#include "gl_render_util.h"
 #include "harness.h"
 
 enum { WIDTH = 160, HEIGHT = 120 };
@@ -68,30 +69,28 @@ static const char ortho_cam[] =
     " \"up\": [0, 1, 0], \"ortho_height\": 3, \"near\": 0.05, \"far\": 40,"
     " \"width\": 160, \"height\": 120}";
 
-static dr_render_result *render(const dr_scene *scene, dr_backend backend, dr_gl_geometry geometry,
-                                dr_gl_stats *stats)
+static dr_render_result *render(const dr_scene *scene, int gl, gl_geometry geometry,
+                                gl_stats *stats)
 {
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
+    char options[128];
     d.scene = scene;
     d.spp = 1;
-    d.backend = backend;
-    if (backend == DR_BACKEND_GL) {
-        o.geometry = geometry;
-        o.exact_normal = 1;
-        o.stats = stats;
-        d.gl = &o;
-    } else {
-        d.silhouette = DR_RENDER_SILHOUETTE_EXACT;
-    }
     dr_render_result *r = NULL;
     dr_error err = {0};
-    dr_status st = dr_render(&d, &r, &err);
-    if (st == DR_ERR_UNSUPPORTED && backend == DR_BACKEND_GL) {
+    dr_status st;
+    if (gl) {
+        d.options = gru_options(options, sizeof options, geometry, 0, 0, 1);
+        st = gru_render(&d, stats, NULL, &r, &err);
+    } else {
+        d.silhouette = DR_RENDER_SILHOUETTE_EXACT;
+        st = dr_render(&d, &r, &err);
+    }
+    if (st == DR_ERR_UNSUPPORTED && gl) {
         printf("SKIP test_gl_outline: %s\n", err.message);
         exit(77);
     }
-    th_check(st == DR_OK, "%s render: %s", backend == DR_BACKEND_GL ? "GL" : "oracle", err.message);
+    th_check(st == DR_OK, "%s render: %s", gl ? "GL" : "oracle", err.message);
     return st == DR_OK ? r : NULL;
 }
 
@@ -169,19 +168,19 @@ static void run_case(const sphere_case *c)
         return;
     const dr_scene_data *s = dr_scene_get(scene);
     double d = sqrt(c->cx * c->cx + c->cy * c->cy + c->cz * c->cz);
-    dr_render_result *oracle = render(scene, DR_BACKEND_MODEL, DR_GL_GEOMETRY_SCENE, NULL);
+    dr_render_result *oracle = render(scene, 0, GL_GEOMETRY_SCENE, NULL);
     for (int g = 0; oracle && g < 2; g++) {
-        dr_gl_geometry geometry = g == 0 ? DR_GL_GEOMETRY_TESSELLATION : DR_GL_GEOMETRY_IMPOSTOR;
-        if (geometry == DR_GL_GEOMETRY_TESSELLATION && !c->tessellation)
+        gl_geometry geometry = g == 0 ? GL_GEOMETRY_TESSELLATION : GL_GEOMETRY_IMPOSTOR;
+        if (geometry == GL_GEOMETRY_TESSELLATION && !c->tessellation)
             continue;
-        dr_gl_stats st;
+        gl_stats st;
         memset(&st, 0, sizeof st);
-        dr_render_result *gl = render(scene, DR_BACKEND_GL, geometry, &st);
+        dr_render_result *gl = render(scene, 1, geometry, &st);
         if (!gl)
             continue;
         outline_result m = measure(s, oracle, gl);
         char name[256];
-        if (geometry == DR_GL_GEOMETRY_TESSELLATION) {
+        if (geometry == GL_GEOMETRY_TESSELLATION) {
             printf("%-44s R/d %.3f tessellation level %2d%s: %4d of %5d pixels differ (%d GL only), "
                    "max %.3f px from the exact outline\n",
                    c->label, c->r / d, st.level_max, st.bound_broken ? " (capped)" : "", m.mismatched,

@@ -17,10 +17,11 @@
 #include <string.h>
 #include <sys/wait.h>
 
-#include "dropref/dr_gl.h"
+#include "gl_options.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 #include "gl_test_util.h"
+#include "gl_render_util.h"
 #include "harness.h"
 
 static const char *const terms[] = {"front_diffuse", "front_specular", "back_diffuse", "back_specular",
@@ -58,28 +59,24 @@ static dr_scene *load(const char *json)
     return scene;
 }
 
-static dr_render_result *render_geometry(const dr_scene *scene, dr_gl_geometry geometry, int no_cascade,
-                                         uint32_t spp, dr_gl_stats *st)
+static dr_render_result *render_geometry(const dr_scene *scene, gl_geometry geometry, int no_cascade,
+                                         uint32_t spp, gl_stats *st)
 {
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
-    d.backend = DR_BACKEND_GL;
-    d.gl = &o;
+    char options[128];
+    d.options = gru_options(options, sizeof options, geometry, 0, no_cascade, 0);
     d.scene = scene;
     d.spp = spp;
-    o.geometry = geometry;
-    o.no_cascade = no_cascade;
-    o.stats = st;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    if (!th_check(dr_render(&d, &r, &err) == DR_OK, "GL render: %s", err.message))
+    if (!th_check(gru_render(&d, st, NULL, &r, &err) == DR_OK, "GL render: %s", err.message))
         return NULL;
     return r;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, dr_gl_stats *st)
+static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, gl_stats *st)
 {
-    return render_geometry(scene, DR_GL_GEOMETRY_SCENE, no_cascade, spp, st);
+    return render_geometry(scene, GL_GEOMETRY_SCENE, no_cascade, spp, st);
 }
 
 /* Channels of a and b whose bits differ somewhere (every channel, in a's
@@ -140,7 +137,7 @@ static void check_early_stop(const char *label, const char *droplets, int env_re
     free(json8);
     free(jsonk);
     for (int no_cascade = 0; s8 && sk && no_cascade <= 1; no_cascade++) {
-        dr_gl_stats st8, stk;
+        gl_stats st8, stk;
         dr_render_result *r8 = render_gl(s8, no_cascade, 1, &st8), *rk = render_gl(sk, no_cascade, 1, &stk);
         if (r8 && rk) {
             char name[200];
@@ -183,17 +180,17 @@ static void check_impostor_peeling(void)
         free(json8);
         free(json1);
         for (int no_cascade = 0; s8 && s1 && no_cascade <= 1; no_cascade++) {
-            dr_gl_stats st8, st1;
-            dr_render_result *r8 = render_geometry(s8, DR_GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st8);
-            dr_render_result *r1 = render_geometry(s1, DR_GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st1);
+            gl_stats st8, st1;
+            dr_render_result *r8 = render_geometry(s8, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st8);
+            dr_render_result *r1 = render_geometry(s1, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st1);
             if (r8 && r1) {
                 char label[160];
                 snprintf(label, sizeof label, "impostor, one droplet, env_refraction %s, cascade %s",
                          env_refraction ? "on" : "off", no_cascade ? "off" : "on");
                 printf("%s: K = 8 drew %d peels, K = 1 drew %d; geometry %s\n", label, st8.layers, st1.layers,
-                       dr_gl_geometry_name(st8.geometry));
-                th_check(st8.geometry == DR_GL_GEOMETRY_IMPOSTOR, "%s: the stats say %s", label,
-                         dr_gl_geometry_name(st8.geometry));
+                       gl_geometry_name(st8.geometry));
+                th_check(st8.geometry == GL_GEOMETRY_IMPOSTOR, "%s: the stats say %s", label,
+                         gl_geometry_name(st8.geometry));
                 char name[220];
                 snprintf(name, sizeof name, "%s: peels drawn with K = 8", label);
                 th_measure_le(name, st8.layers, 2);
@@ -222,9 +219,7 @@ static void check_size_limit(GLint max_texture_size)
     if (!scene)
         return;
     dr_render_desc d = {0};
-    dr_gl_options o = {0};
-    d.backend = DR_BACKEND_GL;
-    d.gl = &o;
+    d.backend = "gl";
     d.scene = scene;
     dr_render_result *r = NULL;
     dr_error err = {0};
@@ -248,7 +243,7 @@ static void check_term_sum(void)
                             32, 64);
     dr_scene *scene = load(json);
     free(json);
-    dr_gl_stats st;
+    gl_stats st;
     dr_render_result *r = scene ? render_gl(scene, 0, 64, &st) : NULL;
     if (r) {
         const float *beauty[3], *term[TERMS][3];

@@ -45,10 +45,13 @@ expect "rank 1 cannot load" "rank 1 of 2 on " out.exr -- \
 grep -q "missing.json: cannot open" err.log || fail "the load failure lacks the file's name"
 expect "rank 1 other options" "rank 1 of 2 on " out.exr -- \
   -np 1 "$dropref" render A/scene.json -o out.exr : -np 1 "$dropref" render A/scene.json --spp 2 -o out.exr
-grep -q "renders another image: spp 2 (rank 0: 4)" err.log || fail "the mismatch is not named"
-expect "rank 1 other entry solve" "renders another image: entry iterations 3 (rank 0: 0)" out.exr -- \
+grep -q "renders another image: spp=2 (rank 0: spp=4)" err.log || fail "the mismatch is not named"
+expect "rank 1 other entry solve" "renders another image: entry_solve=newton 3 (rank 0: entry_solve=exact)" out.exr -- \
   -np 1 "$dropref" render A/scene.json -o out.exr : \
   -np 1 "$dropref" render A/scene.json --entry-iterations 3 -o out.exr
+expect "rank 1 other backend option" "renders another image: option no_connections=1 (rank 0: no_connections=0)" out.exr -- \
+  -np 1 "$dropref" render A/scene.json --backend physical --spp 1 -o out.exr : \
+  -np 1 "$dropref" render A/scene.json --backend physical --spp 1 --no-connections -o out.exr
 expect "rank 2 render fails" "rank 2 of 3 on " out.exr -- \
   -np 2 "$dropref" render A/scene.json -o out.exr : -np 1 "$dropref" render B/scene.json -o out.exr
 grep -q "B/env.exr" err.log || fail "the render failure lacks the image's name"

@@ -23,16 +23,18 @@ static inline dr_scene *pt_scene(const char *json)
     return scene;
 }
 
-/* Renders with `backend`; opts may be NULL; spp 0 = the scene's. Exits the
- * test on failure (a broken set-up is not a measurement). */
-static inline dr_render_result *pt_render(const dr_scene *scene, dr_backend backend,
-                                          const dr_physical_options *opts, uint32_t spp,
-                                          uint64_t seed, int threads)
+/* Renders with `backend` and its options (may be NULL); spp 0 = the
+ * scene's; stats may be NULL. Exits the test on failure (a broken set-up is
+ * not a measurement). */
+static inline dr_render_result *pt_render_stats(const dr_scene *scene, const char *backend,
+                                                const char *options, uint32_t spp, uint64_t seed,
+                                                int threads, dr_stats *stats)
 {
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.backend = backend;
-    desc.physical = opts;
+    desc.options = options;
+    desc.stats = stats;
     desc.spp = spp;
     desc.override_seed = 1;
     desc.seed = seed;
@@ -44,6 +46,13 @@ static inline dr_render_result *pt_render(const dr_scene *scene, dr_backend back
         exit(EXIT_FAILURE);
     }
     return r;
+}
+
+static inline dr_render_result *pt_render(const dr_scene *scene, const char *backend,
+                                          const char *options, uint32_t spp, uint64_t seed,
+                                          int threads)
+{
+    return pt_render_stats(scene, backend, options, spp, seed, threads, NULL);
 }
 
 static inline const float *pt_channel(const dr_render_result *r, const char *name)

@@ -91,8 +91,8 @@ int main(void)
 {
     scene_text(1.33, 1);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *model = pt_render(scene, DR_BACKEND_MODEL, NULL, 4096, 21, 2);
-    dr_render_result *phys = pt_render(scene, DR_BACKEND_PHYSICAL, NULL, 4096, 21, 2);
+    dr_render_result *model = pt_render(scene, "model", NULL, 4096, 21, 2);
+    dr_render_result *phys = pt_render(scene, "physical", NULL, 4096, 21, 2);
     th_check(ztest(phys, model, "n = 1.33: physical vs model front reflection, z rejections", 1),
              "no z-test ran (variance layers missing)");
     /* The reflection is the only droplet term on both sides. */
@@ -104,9 +104,7 @@ int main(void)
     th_measure_le("physical: light through the opaque-absorbing droplets", leak, 0);
     dr_render_result_destroy(phys);
 
-    dr_physical_options sp = {0};
-    sp.polarization = DR_POLARIZATION_SP;
-    dr_render_result *phys_sp = pt_render(scene, DR_BACKEND_PHYSICAL, &sp, 4096, 22, 2);
+    dr_render_result *phys_sp = pt_render(scene, "physical", "polarization=sp", 4096, 22, 2);
     ztest(phys_sp, model, "n = 1.33: s/p physical vs model (one reflection: same mean), z rejections", 1);
     dr_render_result_destroy(phys_sp);
     dr_render_result_destroy(model);
@@ -115,10 +113,10 @@ int main(void)
     /* Control: the model without Fresnel reflects everything. */
     scene_text(1.33, 0);
     dr_scene *nofresnel = pt_scene(json);
-    dr_render_result *model_nf = pt_render(nofresnel, DR_BACKEND_MODEL, NULL, 4096, 21, 2);
+    dr_render_result *model_nf = pt_render(nofresnel, "model", NULL, 4096, 21, 2);
     scene_text(1.33, 1);
     dr_scene *again = pt_scene(json);
-    dr_render_result *phys2 = pt_render(again, DR_BACKEND_PHYSICAL, NULL, 4096, 21, 2);
+    dr_render_result *phys2 = pt_render(again, "physical", NULL, 4096, 21, 2);
     ztest(phys2, model_nf, "control: physical vs model without Fresnel", 0);
     dr_render_result_destroy(phys2);
     dr_render_result_destroy(model_nf);

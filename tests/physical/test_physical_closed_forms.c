@@ -57,7 +57,7 @@ static void test_n1_absorption(void)
     double chi = 0.9;
     sphere_scene(1.0, chi, 1);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *r = pt_render(scene, DR_BACKEND_PHYSICAL, NULL, 1, 7, 2);
+    dr_render_result *r = pt_render(scene, "physical", NULL, 1, 7, 2);
     static const char *const ch[3] = {"R", "G", "B"};
     const double chis[3] = {chi, 0.5 * chi, 2 * chi};
     double worst = 0;
@@ -89,9 +89,8 @@ static void test_lossless_uniform(void)
 {
     sphere_scene(1.33, 0.0, 16);
     dr_scene *scene = pt_scene(json);
-    dr_physical_options o = {0};
-    o.max_depth = 1 << 20; /* grazing rays reflect thousands of times */
-    dr_render_result *r = pt_render(scene, DR_BACKEND_PHYSICAL, &o, 16, 3, 2);
+    /* grazing rays reflect thousands of times */
+    dr_render_result *r = pt_render(scene, "physical", "max_depth=65536", 16, 3, 2);
     static const char *const ch[3] = {"R", "G", "B"};
     double worst = 0;
     for (int c = 0; c < 3; c++) {
@@ -125,9 +124,9 @@ static void test_absorbing_uniform(int polarized, double n)
      * every pixel has seen many of them (~120 here). */
     sphere_scene(n, chi, 4096);
     dr_scene *scene = pt_scene(json);
-    dr_physical_options o = {0};
-    o.polarization = polarized ? DR_POLARIZATION_SP : DR_POLARIZATION_UNPOLARIZED;
-    dr_render_result *r = pt_render(scene, DR_BACKEND_PHYSICAL, &o, 4096, 11 + polarized, 2);
+    dr_render_result *r = pt_render(scene, "physical",
+                                    polarized ? "polarization=sp" : "polarization=unpolarized",
+                                    4096, 11 + polarized, 2);
     static double want[3 * W * H], other[3 * W * H];
     const double chis[3] = {chi, 0.5 * chi, 2 * chi};
     enum { SUB = 32 };
@@ -237,7 +236,7 @@ static void test_ground(void)
              " \"render\": {\"spp\": 64, \"layers\": 1}}\n",
              W, H, lx, ly, e, e, e, zen[0], zen[1], zen[2], hor[0], hor[1], hor[2], rho, rho, rho);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *r = pt_render(scene, DR_BACKEND_PHYSICAL, NULL, 64, 5, 2);
+    dr_render_result *r = pt_render(scene, "physical", NULL, 64, 5, 2);
     static double want[3 * W * H];
     for (int p = 0; p < W * H; p++)
         for (int c = 0; c < 3; c++)

@@ -93,8 +93,7 @@ static double sum_channel(const dr_render_result *r, const char *name)
 
 int main(void)
 {
-    dr_physical_options conn = {0}, plain = {0};
-    plain.no_connections = 1;
+    const char *conn = NULL, *plain = "no_connections";
 
     /* 1. 5°: the two estimators agree where plain path tracing can find the
      * refracted light often enough for its variance estimate to hold: the
@@ -103,8 +102,8 @@ int main(void)
     W = H = 8;
     scene_text(5.0, 0.85, 0.6);
     dr_scene *focus = pt_scene(json);
-    dr_render_result *a = pt_render(focus, DR_BACKEND_PHYSICAL, &conn, 1024, 31, 2);
-    dr_render_result *b = pt_render(focus, DR_BACKEND_PHYSICAL, &plain, 65536, 32, 2);
+    dr_render_result *a = pt_render(focus, "physical", conn, 1024, 31, 2);
+    dr_render_result *b = pt_render(focus, "physical", plain, 65536, 32, 2);
     double ea = sum_channel(a, "opaque_indirect.G"), eb = sum_channel(b, "opaque_indirect.G");
     printf("5 deg, focus: refracted light, summed over the image: connections %.5g, plain %.5g\n", ea,
            eb);
@@ -118,14 +117,14 @@ int main(void)
      * through the droplet) must be rejected. */
     scene_text(0.0, 0.85, 0.6);
     dr_scene *focus_delta = pt_scene(json);
-    dr_render_result *d0 = pt_render(focus_delta, DR_BACKEND_PHYSICAL, &plain, 1024, 33, 2);
+    dr_render_result *d0 = pt_render(focus_delta, "physical", plain, 1024, 33, 2);
     size_t rej = rejections(d0, b, "control: delta light by plain tracing vs 5 deg plain");
     th_check(rej > 0 && rej != (size_t)-1, "control: the z-test cannot see a missing caustic (%zu)",
              rej);
     printf("delta light: plain tracing finds %.5g of refracted light (5 deg connections: %.5g)\n",
            sum_channel(d0, "opaque_indirect.G"), ea);
     dr_render_result_destroy(d0);
-    dr_render_result *d1 = pt_render(focus_delta, DR_BACKEND_PHYSICAL, &conn, 64, 34, 2);
+    dr_render_result *d1 = pt_render(focus_delta, "physical", conn, 64, 34, 2);
     double ed = sum_channel(d1, "opaque_indirect.G");
     printf("delta light: connections find %.5g\n", ed);
     /* The 5° disc blurs the focus: the delta's sum over this view is
@@ -142,8 +141,8 @@ int main(void)
     W = H = 24;
     scene_text(0.2665, 1.0, 1.0);
     dr_scene *sun = pt_scene(json);
-    dr_render_result *sc = pt_render(sun, DR_BACKEND_PHYSICAL, &conn, 256, 41, 2);
-    dr_render_result *sp = pt_render(sun, DR_BACKEND_PHYSICAL, &plain, 256, 42, 2);
+    dr_render_result *sc = pt_render(sun, "physical", conn, 256, 41, 2);
+    dr_render_result *sp = pt_render(sun, "physical", plain, 256, 42, 2);
     const float *ic = pt_channel(sc, "opaque_indirect.G"), *ip = pt_channel(sp, "opaque_indirect.G");
     const float *vc = pt_channel(sc, "variance.G");
     int lit = 0, missed = 0;

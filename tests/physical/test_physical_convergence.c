@@ -50,7 +50,7 @@ static void test_rate(void)
     static const char *const var[3] = {"variance.R", "variance.G", "variance.B"};
     double lx_sum = 0, ly_sum = 0, lxx = 0, lxy = 0;
     for (int i = 0; i < 4; i++) {
-        dr_render_result *r = pt_render(scene, DR_BACKEND_PHYSICAL, NULL, spps[i], 100 + i, 2);
+        dr_render_result *r = pt_render(scene, "physical", NULL, spps[i], 100 + i, 2);
         double se = 0, predicted = 0;
         for (int c = 0; c < 3; c++) {
             const float *b = pt_channel(r, ch[c]), *v = pt_channel(r, var[c]);
@@ -112,10 +112,8 @@ static int same_bits(const dr_render_result *a, const dr_render_result *b)
 static void test_threads(void)
 {
     dr_scene *scene = pt_scene(droplet_scene);
-    dr_physical_options sp = {0};
-    sp.polarization = DR_POLARIZATION_SP;
-    dr_render_result *a = pt_render(scene, DR_BACKEND_PHYSICAL, &sp, 8, 9, 1);
-    dr_render_result *b = pt_render(scene, DR_BACKEND_PHYSICAL, &sp, 8, 9, 2);
+    dr_render_result *a = pt_render(scene, "physical", "polarization=sp", 8, 9, 1);
+    dr_render_result *b = pt_render(scene, "physical", "polarization=sp", 8, 9, 2);
     th_check(same_bits(a, b), "fixed spp: 1 and 2 threads give different bits");
     th_measure_le("droplet scene: class layers vs beauty", pt_class_sum_error(a), 1e-6);
     /* The scene exercises what it should. */
@@ -133,19 +131,24 @@ static void test_threads(void)
     dr_render_result_destroy(a);
     dr_render_result_destroy(b);
 
-    dr_physical_options target = {0};
-    target.target_noise = 0.12;
-    dr_physical_stats s1, s2;
-    target.stats = &s1;
-    a = pt_render(scene, DR_BACKEND_PHYSICAL, &target, 8, 9, 1);
-    target.stats = &s2;
-    b = pt_render(scene, DR_BACKEND_PHYSICAL, &target, 8, 9, 2);
-    printf("target noise 0.12: %u spp in %d rounds, relative noise %.4g\n", s1.spp, s1.rounds,
-           s1.relative_noise);
+    dr_stats *s1 = NULL, *s2 = NULL;
+    dr_error err;
+    if (dr_stats_create(&s1, &err) != DR_OK || dr_stats_create(&s2, &err) != DR_OK) {
+        printf("FAIL: %s\n", err.message);
+        exit(EXIT_FAILURE);
+    }
+    a = pt_render_stats(scene, "physical", "target_noise=0.12", 8, 9, 1, s1);
+    b = pt_render_stats(scene, "physical", "target_noise=0.12", 8, 9, 2, s2);
+    double spp1 = dr_stats_number_or(s1, "render.spp", -1), spp2 = dr_stats_number_or(s2, "render.spp", -2);
+    double rounds = dr_stats_number_or(s1, "render.rounds", -1);
+    double noise = dr_stats_number_or(s1, "render.relative_noise", HUGE_VAL);
+    printf("target noise 0.12: %.0f spp in %.0f rounds, relative noise %.4g\n", spp1, rounds, noise);
     th_check(same_bits(a, b), "target noise: 1 and 2 threads give different bits");
-    th_check(s1.spp == s2.spp && s1.rounds > 1, "target noise: %u/%u spp, %d rounds", s1.spp,
-             s2.spp, s1.rounds);
-    th_measure_le("target noise: relative noise reached / target", s1.relative_noise / 0.12, 1.0);
+    th_check(spp1 == spp2 && rounds > 1, "target noise: %.0f/%.0f spp, %.0f rounds", spp1, spp2,
+             rounds);
+    th_measure_le("target noise: relative noise reached / target", noise / 0.12, 1.0);
+    dr_stats_destroy(s1);
+    dr_stats_destroy(s2);
     dr_render_result_destroy(a);
     dr_render_result_destroy(b);
     dr_scene_destroy(scene);
@@ -158,13 +161,13 @@ static void test_silhouette_policy(void)
     dr_scene *scene = pt_scene(droplet_scene);
     dr_render_desc desc = {0};
     desc.scene = scene;
-    desc.backend = DR_BACKEND_PHYSICAL;
+    desc.backend = "physical";
     desc.spp = 1;
     desc.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
     dr_render_result *r = NULL;
     dr_error err;
     dr_status st = dr_render(&desc, &r, &err);
-    th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "exact spheres") != NULL,
+    th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "hemisphere outline") != NULL,
              "an explicit hemisphere silhouette: status %d, '%s'", (int)st,
              st != DR_OK ? err.message : "");
     dr_render_result_destroy(r);

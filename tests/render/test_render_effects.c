@@ -256,6 +256,10 @@ static void test_smoke_1e5(void)
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.spp = 1;
+    dr_stats *stats = NULL;
+    if (!th_check(dr_stats_create(&stats, &err) == DR_OK, "%s", err.message))
+        return;
+    desc.stats = stats;
     dr_render_result *r;
     if (th_check(dr_render(&desc, &r, &err) == DR_OK, "render: %s", err.message)) {
         size_t bad = 0, covered = 0;
@@ -267,14 +271,14 @@ static void test_smoke_1e5(void)
         const float *a = rt_channel(r, "A");
         for (size_t p = 0; p < pixels(r); p++)
             covered += a[p] > 0;
-        dr_render_stats st;
-        dr_render_result_stats(r, &st);
-        printf("smoke: %zu droplets, %zu covered pixels of %zu, %zu non-finite values\n",
-               st.droplets, covered, pixels(r), bad);
-        th_check(st.droplets == 100000 && bad == 0 && covered > 20,
-                 "smoke test: droplets %zu, non-finite %zu, covered %zu", st.droplets, bad, covered);
+        double droplets = dr_stats_number_or(stats, "render.droplets", -1);
+        printf("smoke: %.0f droplets, %zu covered pixels of %zu, %zu non-finite values\n",
+               droplets, covered, pixels(r), bad);
+        th_check(droplets == 100000 && bad == 0 && covered > 20,
+                 "smoke test: droplets %.0f, non-finite %zu, covered %zu", droplets, bad, covered);
         dr_render_result_destroy(r);
     }
+    dr_stats_destroy(stats);
     dr_scene_destroy(scene);
 }
 

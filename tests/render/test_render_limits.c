@@ -248,18 +248,18 @@ static void check_finite_guard(void)
     render_plan plan;
     dr_render_result *r = NULL;
     result_planes planes;
-    if (!th_check(render_plan_make(&desc, &plan, &err) == DR_OK &&
+    if (!th_check(render_plan_make(&desc, backend_registry_at(0), &plan, &err) == DR_OK &&
                       render_result_create(&plan, 0, &r, &planes, &err) == DR_OK,
                   "%s", err.message)) {
         dr_scene_destroy(scene);
         return;
     }
     th_check(render_result_check_finite(r, "x.json", &err) == DR_OK, "finite result refused");
-    planes.term[DR_TERM_FRONT_SPECULAR][1][1 * 5 + 2] = INFINITY;
+    planes.layer[DR_TERM_FRONT_SPECULAR][1][1 * 5 + 2] = INFINITY;
     dr_error_clear(&err);
     dr_status st = render_result_check_finite(r, "x.json", &err);
     printf("%s\n", err.message);
-    th_check(st == DR_ERR_INVALID &&
+    th_check(st == DR_ERR_NONFINITE &&
                  strstr(err.message, "x.json: channel front_specular.G is inf at pixel (2, 1)"),
              "non-finite result: %s", err.message);
     dr_render_result_destroy(r);

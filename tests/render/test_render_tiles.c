@@ -12,14 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dropref/dr_physical.h"
+#include "dropref/dr_backend.h"
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 #include "harness.h"
-
-/* The backends that render rows on the CPU, so take tiles. A new one joins
- * by its name here (and in tests/mpi/meson.build). */
-static const dr_backend cpu_backends[] = {DR_BACKEND_MODEL, DR_BACKEND_PHYSICAL};
 
 enum { MAX_TILES = 256 };
 
@@ -98,23 +94,23 @@ static void cut_tiles(fake_source *f, uint32_t height, int keep)
             }
 }
 
-static dr_render_result *render_with(const dr_scene *scene, dr_backend backend, int threads,
-                                     const dr_physical_options *physical, fake_source *f,
-                                     dr_status *status, dr_error *err)
+static dr_render_result *render_with(const dr_scene *scene, const char *backend, int threads,
+                                     const char *options, fake_source *f, dr_status *status,
+                                     dr_error *err)
 {
     dr_tile_source src = {fake_next, fake_done, fake_poll, f};
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.backend = backend;
     desc.threads = threads;
-    desc.physical = physical;
+    desc.options = options;
     desc.tiles = f ? &src : NULL;
     dr_render_result *r = NULL;
     *status = dr_render(&desc, &r, err);
     return r;
 }
 
-static dr_render_result *render(const dr_scene *scene, dr_backend backend, int threads,
+static dr_render_result *render(const dr_scene *scene, const char *backend, int threads,
                                 fake_source *f, dr_status *status, dr_error *err)
 {
     return render_with(scene, backend, threads, NULL, f, status, err);
@@ -142,13 +138,13 @@ static int differing_channels(const dr_render_result *a, const dr_render_result 
     return bad;
 }
 
-static void check_scene(const char *path, dr_backend backend)
+static void check_scene(const char *path, const char *backend)
 {
     dr_scene *scene = NULL;
     dr_error err;
     if (!th_check(dr_scene_load(path, NULL, &scene, &err) == DR_OK, "%s", err.message))
         return;
-    const char *bname = dr_backend_name(backend);
+    const char *bname = backend;
     uint32_t width = dr_scene_get(scene)->camera.width, height = dr_scene_get(scene)->camera.height;
     dr_status st;
     dr_render_result *ref = render(scene, backend, 2, NULL, &st, &err);
@@ -216,7 +212,7 @@ static void check_scene(const char *path, dr_backend backend)
     dr_scene_destroy(scene);
 }
 
-static void expect_failure(const char *what, const dr_scene *scene, dr_backend backend,
+static void expect_failure(const char *what, const dr_scene *scene, const char *backend,
                            fake_source *f, dr_status want, const char *needle)
 {
     dr_error err;
@@ -240,29 +236,37 @@ static void check_failures(const char *path)
     fake_source f;
     cut_tiles(&f, height, -1);
     f.fail_next_at = 4;
-    expect_failure("source fails", scene, DR_BACKEND_MODEL, &f, DR_ERR_IO,
+    expect_failure("source fails", scene, "model", &f, DR_ERR_IO,
                    "the source failed at tile 4");
     cut_tiles(&f, height, -1);
     f.fail_done = 1;
-    expect_failure("done fails", scene, DR_BACKEND_MODEL, &f, DR_ERR_NOMEM, "done failed");
+    expect_failure("done fails", scene, "model", &f, DR_ERR_NOMEM, "done failed");
     cut_tiles(&f, height, -1);
     f.first[2] = height - 1;
     f.count[2] = 2;
     char want[128];
     snprintf(want, sizeof want, "outside the image's rows [0, %u)", height);
-    expect_failure("tile outside the image", scene, DR_BACKEND_MODEL, &f, DR_ERR_INVALID, want);
+    expect_failure("tile outside the image", scene, "model", &f, DR_ERR_INVALID, want);
     cut_tiles(&f, height, -1);
     f.count[0] = 0;
-    expect_failure("empty tile", scene, DR_BACKEND_MODEL, &f, DR_ERR_INVALID, "outside the image");
+    expect_failure("empty tile", scene, "model", &f, DR_ERR_INVALID, "outside the image");
     cut_tiles(&f, height, -1);
-    expect_failure("gl with tiles", scene, DR_BACKEND_GL, &f, DR_ERR_UNSUPPORTED,
-                   "the gl backend renders the whole image at once");
+    /* Every backend that does not render rows refuses a source. */
+    for (size_t b = 0; b < dr_backend_count(); b++) {
+        const dr_backend_info *info = dr_backend_at(b);
+        if (info->caps & DR_BACKEND_CAP_ROWS)
+            continue;
+        char what[64], needle[128];
+        snprintf(what, sizeof what, "%s with tiles", info->name);
+        snprintf(needle, sizeof needle, "the %s backend renders the whole image at once",
+                 info->name);
+        cut_tiles(&f, height, -1);
+        expect_failure(what, scene, info->name, &f, DR_ERR_UNSUPPORTED, needle);
+    }
     /* Rounds to a target noise need every row in one process. */
     cut_tiles(&f, height, -1);
-    dr_physical_options noisy = {0};
-    noisy.target_noise = 0.1;
     dr_status st;
-    dr_render_result *r = render_with(scene, DR_BACKEND_PHYSICAL, 2, &noisy, &f, &st, &err);
+    dr_render_result *r = render_with(scene, "physical", 2, "target_noise=0.1", &f, &st, &err);
     th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "target_noise"),
              "physical target noise with tiles: status %d, message '%s'", (int)st, err.message);
     printf("%-28s %s\n", "target noise with tiles", err.message);
@@ -274,10 +278,11 @@ int main(void)
 {
     static const char *const scenes[] = {"splash.json", "layers_perspective.json"};
     char path[1024];
-    for (size_t b = 0; b < sizeof cpu_backends / sizeof cpu_backends[0]; b++)
-        for (size_t s = 0; s < 2; s++) {
+    /* Every backend that renders rows on the CPU takes tiles. */
+    for (size_t b = 0; b < dr_backend_count(); b++)
+        for (size_t s = 0; s < 2 && (dr_backend_at(b)->caps & DR_BACKEND_CAP_ROWS); s++) {
             snprintf(path, sizeof path, "%s/golden/scenes/%s", DROPREF_SOURCE_ROOT, scenes[s]);
-            check_scene(path, cpu_backends[b]);
+            check_scene(path, dr_backend_at(b)->name);
         }
     snprintf(path, sizeof path, "%s/golden/scenes/splash.json", DROPREF_SOURCE_ROOT);
     check_failures(path);

@@ -151,8 +151,19 @@ static void test_malformed(void)
     refused_case("\"backends\": [3, \"model\"]",
                  "$.cases[0].backends[0]: must be a string (got an integer)");
     refused_case("\"backends\": [\"gl\", \"oracle\"]",
-                 "$.cases[0].backends[1]: must be one of \"gl\", \"gl-exact-normal\", "
-                 "\"gl-impostor\", \"model\", \"model-exact\", \"physical\" (got \"oracle\")");
+                 "$.cases[0].backends[1]: \"oracle\": unknown backend 'oracle' (one of model, gl, "
+                 "physical); or one of the named variants \"gl\", \"gl-exact-normal\", "
+                 "\"gl-impostor\", \"model\", \"model-exact\", \"physical\"");
+    refused_case("\"backends\": [\"gl:geometry=sphere\", \"model\"]",
+                 "$.cases[0].backends[0]: \"gl:geometry=sphere\": backend gl: option geometry: "
+                 "expected one of scene, tessellation, impostor, got 'sphere'");
+    refused_case("\"backends\": [\"gl:no_culling\", \"model\"]",
+                 "$.cases[0].backends[0]: \"gl:no_culling\": backend gl: unknown option "
+                 "'no_culling' (did you mean 'no_cull'? it takes geometry, no_cull, no_cascade, "
+                 "exact_normal, debug)");
+    refused_case("\"backends\": [\"gl\", \"model:silhouette=round\"]",
+                 "$.cases[0].backends[1]: \"model:silhouette=round\": silhouette must be exact or "
+                 "hemisphere (got 'round')");
     refused_case("\"spp\": 0", "$.cases[0].spp: must be in [1, 1048576] (got 0)");
     refused_case("\"spp\": 1048577", "$.cases[0].spp: must be in [1, 1048576] (got 1048577)");
     refused_case("\"spp\": 2.0", "$.cases[0].spp: must be an integer (got a number)");

@@ -1,9 +1,10 @@
 /* render_result.h — building a dr_render_result from a render plan.
  *
  * Every backend's image has the channels of docs/model.md §9, §11 in one
- * order (beauty R G B A; variance.R/G/B when spp > 1; <term>.R/G/B for each
- * row of DR_TERM_TABLE when the plan has term layers; depth.Z;
- * normal.X/Y/Z; id.id; layers.count) and the same metadata (effects, scene
+ * order (beauty R G B A; variance.R/G/B when spp > 1; <layer>.R/G/B for each
+ * of the backend's radiance layers, dr_backend_info.layers: the terms of
+ * DR_TERM_TABLE or the path classes; depth.Z; normal.X/Y/Z; id.id;
+ * layers.count) and the same metadata (effects, scene
  * hash, spp, seed, version, backend, silhouette, hemisphere pole, layers,
  * scene; frame for a frame of a time series, docs/scene.md "Frames"), both
  * decided here from the plan; a backend may add layers
@@ -15,11 +16,18 @@
 #include "dropref/dr_render.h"
 #include "render_plan.h"
 
+/* The term layers of docs/model.md §8–§9 (DR_TERM_TABLE), the radiance
+ * layers of the method's backends. */
+extern const char *const render_term_layers[DR_TERM_COUNT];
+
+/* The most radiance layers a backend may have. */
+enum { RENDER_MAX_LAYERS = 16 };
+
 /* Where each channel's floats are (width·height each, row 0 at the top). */
 typedef struct result_planes {
     float *beauty[4];   /* R G B A */
     float *variance[3]; /* NULL when spp = 1 */
-    float *term[DR_TERM_COUNT][3]; /* NULL without term layers */
+    float *layer[RENDER_MAX_LAYERS][3]; /* the backend's radiance layers, in its order */
     float *depth, *normal[3], *id, *layer_count;
 } result_planes;
 
@@ -45,10 +53,10 @@ float *render_result_channel_data(dr_render_result *result, size_t index);
 size_t render_result_plane_count(const render_plan *plan);
 
 /* DR_OK when every value of every channel is finite; otherwise
- * DR_ERR_INVALID naming the scene, the channel and the first pixel (row 0
+ * DR_ERR_NONFINITE naming the scene, the channel and the first pixel (row 0
  * at the top). The scene's domain (docs/scene.md) is chosen so that this
- * never fires; it is the last line, should a case slip past it: the model
- * never writes a non-finite value silently. */
+ * never fires; it is the last line, should a case slip past it: no backend
+ * writes a non-finite value silently (dr_render checks every result). */
 dr_status render_result_check_finite(const dr_render_result *r, const char *scene_name,
                                      dr_error *err);
 /* Sets an attribute, replacing the value of one already there (e.g. the
@@ -69,20 +77,15 @@ double render_result_relative_noise(const dr_render_result *result);
 dr_status render_result_add_layer(dr_render_result *result, const char *layer, int channels,
                                   const char *const *suffixes, float **planes, dr_error *err);
 
-/* What the render cost; image_bytes is filled in by the result itself. */
-void render_result_set_stats(dr_render_result *result, const dr_render_stats *stats);
+/* The bytes of the float channels the result holds. */
+size_t render_result_bytes(const dr_render_result *result);
 
 /* Stores pixel p from its sums over spp samples (docs/model.md §11): the
- * mean of every term, the beauty mean, the variance of that mean (spp > 1,
- * the sample variance over spp) and the covered fraction A. */
-/* Stores the beauty mean, its variance (spp > 1) and A of pixel p from the
- * sums over spp samples: the part of result_finish_pixel every backend
- * has. */
-void result_finish_beauty(const result_planes *pl, size_t p, uint32_t spp, dr_rgb beauty_sum,
-                          dr_rgb beauty_sq, uint32_t covered);
-
-void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp,
-                         const dr_rgb term_sum[DR_TERM_COUNT], dr_rgb beauty_sum,
-                         dr_rgb beauty_sq, uint32_t covered);
+ * mean of each of the `layers` radiance layers, the beauty mean, the
+ * variance of that mean (spp > 1, the sample variance over spp) and the
+ * covered fraction A. */
+void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp, int layers,
+                         const dr_rgb *layer_sum, dr_rgb beauty_sum, dr_rgb beauty_sq,
+                         uint32_t covered);
 
 #endif
