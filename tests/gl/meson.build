@@ -1,5 +1,8 @@
-# Tests of the GL path. Each needs an OpenGL context: without one (no EGL
-# display, no GL 4.x) it exits 77 and meson reports SKIP.
+# Tests of the GL path. Each probes GL once at its start (gl_test_util.h):
+# without a context that has what it needs (no EGL display, no GL 4.x) it
+# exits 77 and meson reports SKIP, or, with DROPREF_REQUIRE_GL=1 (.ci/run),
+# exits 1 and fails. Any failure after the probe is a failure. The golden
+# suite (dropref validate) has no skip: a case it cannot render fails.
 foreach name : ['optics', 'images', 'culling', 'environment', 'outline']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
     include_directories : [inc, test_inc],

@@ -12,7 +12,8 @@
  * differ only at pixels those droplets cover; cascade culling on and off
  * give the same image bit for bit — for both geometries (the tessellated
  * cap lies inside the sphere, the impostor's fragments on it). SKIP (77)
- * without a GL 4 context. */
+ * when the probe at the start finds no GL 4 context for the pipeline
+ * (gl_test_util.h); a render that fails after it fails the test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +24,7 @@
 #include "dropref/dr_render.h"
 #include "dropref/dr_scene.h"
 #include "dropref/dr_trace.h"
+#include "gl_test_util.h"
 #include "harness.h"
 
 enum { MAX_K = 8, DROPLETS = 160 };
@@ -168,11 +170,9 @@ static dr_render_result *gl_render(const dr_scene *scene, dr_gl_geometry geometr
     dr_error err = {0};
     dr_render_result *r = NULL;
     dr_status status = dr_render(&d, &r, &err);
-    if (status == DR_ERR_UNSUPPORTED) {
-        printf("SKIP test_gl_culling: %s\n", err.message);
-        exit(77);
-    }
-    th_check(status == DR_OK, "GL render: %s", err.message);
+    th_check(status == DR_OK, "dr_render (GL, %s%s%s): %s: %s", dr_gl_geometry_name(geometry),
+             no_cull ? ", no culling" : "", no_cascade ? ", no cascade" : "",
+             dr_status_name(status), err.message);
     return r;
 }
 
@@ -209,6 +209,7 @@ static int differing_pixels(const dr_render_result *a, const dr_render_result *b
 
 int main(void)
 {
+    gtu_probe_pipeline_or_skip("test_gl_culling");
     char *json = scene_text();
     dr_scene *scene = NULL;
     dr_error err = {0};

@@ -15,7 +15,9 @@
  *   - droplet interior, exact normal: the env_reflection and env_refraction
  *     layers, GL against the oracle.
  * It also checks that the background pixels see every cube face, the
- * lat-long seam and both polar rows. SKIP (77) without a GL 4 context. */
+ * lat-long seam and both polar rows. SKIP (77) when the probe at the start
+ * finds no GL 4 context for the pipeline (gl_test_util.h); a render that
+ * fails after it fails the test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +30,7 @@
 #pragma GCC diagnostic ignored "-Wunused-function"
 #include "gl_compare.h"
 #pragma GCC diagnostic pop
+#include "gl_test_util.h"
 #include "harness.h"
 
 enum { FACE_SIZE = 8, LL_WIDTH = 32, LL_HEIGHT = 16, IMAGE_SIZE = 64, MAX_FILES = 32 };
@@ -234,7 +237,7 @@ static dr_render_result *render_oracle(const dr_scene *scene)
     return r;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene, temp_dir *dir)
+static dr_render_result *render_gl(const dr_scene *scene)
 {
     dr_render_desc d = {0};
     dr_gl_options o = {0};
@@ -246,15 +249,8 @@ static dr_render_result *render_gl(const dr_scene *scene, temp_dir *dir)
     dr_render_result *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);
-    if (st == DR_ERR_UNSUPPORTED) {
-        printf("SKIP test_gl_environment: %s\n", err.message);
-        temp_dir_remove(dir);
-        exit(77);
-    }
-    if (st != DR_OK) {
-        th_check(0, "GL render: %s", err.message);
-        return NULL;
-    }
+    th_check(st == DR_OK, "dr_render (GL, %s): %s: %s", dr_scene_get(scene)->name,
+             dr_status_name(st), err.message);
     return r;
 }
 
@@ -449,7 +445,7 @@ static void run_environment(temp_dir *d, int cubemap)
         if (!th_check(dr_scene_load(path, NULL, &scene, &err) == DR_OK, "%s: %s", path, err.message))
             return;
         dr_render_result *oracle = render_oracle(scene);
-        dr_render_result *gl = oracle ? render_gl(scene, d) : NULL;
+        dr_render_result *gl = oracle ? render_gl(scene) : NULL;
         if (gl) {
             maxima m;
             memset(&m, 0, sizeof m);
@@ -515,6 +511,7 @@ static void run_environment(temp_dir *d, int cubemap)
 
 int main(void)
 {
+    gtu_probe_pipeline_or_skip("test_gl_environment");
     temp_dir dir;
     if (!th_check(temp_dir_create(&dir), "cannot create a temporary directory"))
         return th_finish("test_gl_environment");

@@ -13,7 +13,8 @@
  * sphere's: a pixel covered by one image only must be one that float
  * rounding decides (the ray grazes the rim, or the hit lies within the
  * float depth test's rounding of an opaque surface the droplet crosses).
- * SKIP (77) without a GL 4 context. */
+ * SKIP (77) when the probe at the start finds no GL 4 context for the
+ * pipeline (gl_test_util.h); a render that fails after it fails the test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,7 @@
 
 #include "dropref/dr_trace.h"
 #include "gl_compare.h"
+#include "gl_test_util.h"
 #include "harness.h"
 
 /* Float-level interior error with the exact normal: relative to each
@@ -118,14 +120,8 @@ static dr_render_result *render_gl(const dr_scene *scene, variant v, dr_gl_stats
     dr_render_result *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);
-    if (st == DR_ERR_UNSUPPORTED) {
-        printf("SKIP test_gl_images: %s\n", err.message);
-        exit(77);
-    }
-    if (st != DR_OK) {
-        th_check(0, "GL render: %s", err.message);
-        return NULL;
-    }
+    th_check(st == DR_OK, "dr_render (GL, %s, %s): %s: %s", dr_scene_get(scene)->name,
+             variant_names[v], dr_status_name(st), err.message);
     return r;
 }
 
@@ -412,6 +408,7 @@ static void compare_case(const scene_case *c)
 
 int main(void)
 {
+    gtu_probe_pipeline_or_skip("test_gl_images");
     char *grid = grid_droplets(), *many = many_droplets();
     const char *ortho_cam = "{\"type\": \"orthographic\", \"position\": [0, 0, 10], \"look_at\": [0, 0, 0],"
                             " \"up\": [0, 1, 0], \"ortho_height\": 2.6, \"near\": 1, \"far\": 20,"

@@ -20,13 +20,16 @@
  *    the near plane, one orthographic and half off screen) fully covered.
  *
  * Images are 160×120 (one sphere each) so the suite stays fast on
- * llvmpipe. SKIP (77) without a GL 4 context. */
+ * llvmpipe. SKIP (77) when the probe at the start finds no GL 4 context
+ * for the pipeline (gl_test_util.h); a render that fails after it fails the
+ * test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gl_compare.h"
+#include "gl_test_util.h"
 #include "harness.h"
 
 enum { WIDTH = 160, HEIGHT = 120 };
@@ -87,11 +90,9 @@ static dr_render_result *render(const dr_scene *scene, dr_backend backend, dr_gl
     dr_render_result *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);
-    if (st == DR_ERR_UNSUPPORTED && backend == DR_BACKEND_GL) {
-        printf("SKIP test_gl_outline: %s\n", err.message);
-        exit(77);
-    }
-    th_check(st == DR_OK, "%s render: %s", backend == DR_BACKEND_GL ? "GL" : "oracle", err.message);
+    th_check(st == DR_OK, "dr_render (%s, %s): %s: %s",
+             backend == DR_BACKEND_GL ? dr_gl_geometry_name(geometry) : "oracle",
+             dr_scene_get(scene)->name, dr_status_name(st), err.message);
     return st == DR_OK ? r : NULL;
 }
 
@@ -209,6 +210,7 @@ static void run_case(const sphere_case *c)
 
 int main(void)
 {
+    gtu_probe_pipeline_or_skip("test_gl_outline");
     /* On the view axis, far to near; R = 1 at distance d = R / q. The field
      * of view is 40° (the outline's angular radius asin q fits up to
      * q ≈ 0.3), widened for the near ones so that the whole outline stays

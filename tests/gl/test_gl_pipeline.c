@@ -9,8 +9,11 @@
  *   - at spp > 1, beauty = Σ term layers (background included) per pixel, up
  *     to the float rounding of the stored channels;
  *   - `dropref render --backend gl --silhouette exact` is a usage error.
- * argv[1] = the dropref executable. SKIP (77) of the GL parts without a GL 4
- * context. */
+ * argv[1] = the dropref executable. GL is probed once at the start
+ * (gl_test_util.h); without a GL 4 context for the pipeline the command-line
+ * checks (no GL needed) still run and the GL parts are skipped (exit 77
+ * when nothing failed); a render that fails after the probe fails the
+ * test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -72,7 +75,10 @@ static dr_render_result *render_geometry(const dr_scene *scene, dr_gl_geometry g
     o.stats = st;
     dr_render_result *r = NULL;
     dr_error err = {0};
-    if (!th_check(dr_render(&d, &r, &err) == DR_OK, "GL render: %s", err.message))
+    dr_status status = dr_render(&d, &r, &err);
+    if (!th_check(status == DR_OK, "dr_render (GL, %s, %s, spp %u): %s: %s",
+                  dr_scene_get(scene)->name, dr_gl_geometry_name(geometry), (unsigned)spp,
+                  dr_status_name(status), err.message))
         return NULL;
     return r;
 }
@@ -299,6 +305,9 @@ int main(int argc, char **argv)
         printf("usage: test_gl_pipeline DROPREF\n");
         return EXIT_FAILURE;
     }
+    gl_limits limits;
+    char no_gl[1280];
+    int have_gl = gtu_probe_pipeline(&limits, no_gl, sizeof no_gl);
     /* No GL needed: the command line is refused before any rendering. */
     int code = run_cli(argv[1], "--demo --width 8 --height 8 --droplets 1 -o gl_pipeline.exr --backend gl "
                                 "--silhouette exact");
@@ -313,15 +322,12 @@ int main(int argc, char **argv)
     th_check(code == 2, "render --backend gl --geometry spheres: exit %d, want 2 (usage)", code);
     remove("gl_pipeline_stderr.txt");
 
-    gl_context_desc cd = {0};
-    gl_context *ctx = NULL;
-    dr_error err = {0};
-    if (gl_context_create(&cd, &ctx, &err) != DR_OK) {
-        printf("SKIP the GL parts of test_gl_pipeline: %s\n", err.message);
-        return th_failures ? th_finish("test_gl_pipeline") : GTU_SKIP;
+    if (!have_gl) {
+        if (th_failures)
+            return th_finish("test_gl_pipeline");
+        gtu_no_gl("the GL parts of test_gl_pipeline", "the GL pipeline cannot run", no_gl);
     }
-    GLint max_texture_size = gl_context_limits(ctx)->max_texture_size;
-    gl_context_destroy(ctx);
+    GLint max_texture_size = limits.max_texture_size;
 
     check_early_stop("one droplet, env_refraction off", "[[0, 0, 0, 0.6]]", 0, 1, 2, 1.0f);
     check_early_stop("one droplet, env_refraction on", "[[0, 0, 0, 0.6]]", 1, 1, 2, 1.0f);
