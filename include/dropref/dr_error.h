@@ -19,7 +19,9 @@ typedef enum dr_status {
     DR_ERR_IO,        /* reading or writing a file failed */
     DR_ERR_NOMEM,     /* an allocation failed or would exceed a limit */
     DR_ERR_BACKEND,   /* a library underneath (Embree, OpenEXR, GL) failed */
-    DR_ERR_UNSUPPORTED
+    DR_ERR_UNSUPPORTED, /* a valid request this build, backend or machine cannot do */
+    DR_ERR_NONFINITE  /* a computed result came out NaN or infinite (valid inputs
+                         are bounded so that it does not: a defect to report) */
 } dr_status;
 
 enum { DR_ERROR_MESSAGE_SIZE = 1024 };

@@ -166,8 +166,10 @@ typedef struct dr_render_stats {
 /* Renders the scene with desc->backend. Fails with DR_ERR_INVALID (a bad
  * desc, naming the field), DR_ERR_UNSUPPORTED (what the backend cannot do
  * or the machine lacks, e.g. no GL 4 context), DR_ERR_NOMEM, DR_ERR_BACKEND
- * (Embree or GL failed, naming the pass) or DR_ERR_IO (an environment
- * image). *out is NULL on failure. */
+ * (Embree or GL failed, naming the pass), DR_ERR_IO (an environment
+ * image) or DR_ERR_NONFINITE (the model computed a NaN or Inf, naming the
+ * channel and pixel; the scene's bounds are meant to rule that out). *out
+ * is NULL on failure. */
 dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error *err);
 void dr_render_result_destroy(dr_render_result *result);
 

@@ -15,6 +15,7 @@ const char *dr_status_name(dr_status status)
     case DR_ERR_NOMEM: return "out of memory";
     case DR_ERR_BACKEND: return "backend error";
     case DR_ERR_UNSUPPORTED: return "unsupported";
+    case DR_ERR_NONFINITE: return "non-finite result";
     }
     return "unknown status"; /* defensive: a value outside the enum */
 }

@@ -29,7 +29,7 @@ dr_status cli_json_put_real(json_t *object, const char *key, double value,
     if (status != DR_OK)
         return status;
     if (!isfinite(value))
-        return dr_error_set(err, DR_ERR_INVALID,
+        return dr_error_set(err, DR_ERR_NONFINITE,
                             "internal error: field '%s' is not finite (%g)",
                             key, value);
     return cli_json_put_new(object, key, json_real(value), status, err);
@@ -69,7 +69,7 @@ dr_status cli_json_put_vec3(json_t *object, const char *key, dr_vec3 value,
     const double component[3] = {value.x, value.y, value.z};
     for (int i = 0; i < 3; i++)
         if (!isfinite(component[i]))
-            return dr_error_set(err, DR_ERR_INVALID,
+            return dr_error_set(err, DR_ERR_NONFINITE,
                                 "internal error: field '%s'[%d] is not finite "
                                 "(%g)",
                                 key, i, component[i]);

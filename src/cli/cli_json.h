@@ -7,8 +7,9 @@
  * The cli_json_put_* functions thread a status: each does nothing and
  * returns `status` unchanged when it is already a failure, so a command
  * writes a run of puts and checks once at the end. They fail on a value
- * jansson cannot represent (a non-finite real: the API promised a finite
- * one, so that is an internal error worth reporting) and on lack of memory.
+ * jansson cannot represent (a non-finite real, DR_ERR_NONFINITE: the API
+ * promised a finite one, so that is an internal error worth reporting) and
+ * on lack of memory.
  */
 #ifndef DROPREF_CLI_JSON_H
 #define DROPREF_CLI_JSON_H

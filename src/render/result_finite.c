@@ -13,7 +13,7 @@ dr_status render_result_check_finite(const dr_render_result *r, const char *scen
         const float *v = dr_render_result_channel(r, name);
         for (size_t p = 0; p < pixels; p++)
             if (!isfinite(v[p]))
-                return dr_error_set(err, DR_ERR_INVALID,
+                return dr_error_set(err, DR_ERR_NONFINITE,
                                     "%s: channel %s is %g at pixel (%zu, %zu): a value of the "
                                     "scene overflowed the model (docs/scene.md bounds the inputs "
                                     "so that it does not; please report the scene)",

@@ -133,8 +133,9 @@ int fuzz_scene_renders_finite(const dr_scene *scene, int *rendered, dr_error *er
     dr_status st = dr_render(&desc, &r, &why);
     if (st != DR_OK) {
         /* A reason the render names is an answer; the oracle's own refusal
-         * to write a non-finite value is the property failing. */
-        if (strstr(why.message, "overflowed the model")) {
+         * to write a non-finite value (DR_ERR_NONFINITE) is the property
+         * failing. */
+        if (st == DR_ERR_NONFINITE) {
             *err = why;
             return 0;
         }

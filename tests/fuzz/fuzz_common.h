@@ -29,7 +29,7 @@ void fuzz_load_scene_text(const char *json, fuzz_outcome *out);
 /* The property every accepted scene must have: rendered by the model at 1
  * sample per pixel, every channel of every pixel is finite, or the render
  * fails for a reason it names (an environment image it refuses, ...) —
- * never by overflowing. Scenes too large to render quickly (more than 4096
+ * never by overflowing (DR_ERR_NONFINITE). Scenes too large to render quickly (more than 4096
  * pixels or 10^4 droplets) are not rendered; *rendered says whether it
  * was. Returns 1 when the property holds, else 0 with the reason in err. */
 int fuzz_scene_renders_finite(const dr_scene *scene, int *rendered, dr_error *err);

@@ -6,8 +6,8 @@
  *     FILE EXPECT [MESSAGE]
  *     truncate FILE EXPECT
  *
- * EXPECT is ok, invalid, parse, io, nomem, unsupported, backend (that
- * dr_status), fail (any failure) or any; MESSAGE, the rest of the line, is a
+ * EXPECT is ok, invalid, parse, io, nomem, unsupported, backend, nonfinite
+ * (that dr_status), fail (any failure) or any; MESSAGE, the rest of the line, is a
  * text the error message must contain (where the place or the words
  * matter). "truncate" runs every proper prefix of FILE (0 .. size - 1
  * bytes), each of which must give EXPECT. For every input, a failure must
@@ -42,7 +42,8 @@ static const struct {
 } expectations[] = {
     {"ok", DR_OK},           {"invalid", DR_ERR_INVALID}, {"parse", DR_ERR_PARSE},
     {"io", DR_ERR_IO},       {"nomem", DR_ERR_NOMEM},     {"unsupported", DR_ERR_UNSUPPORTED},
-    {"backend", DR_ERR_BACKEND}, {"fail", -1},           {"any", -2},
+    {"backend", DR_ERR_BACKEND}, {"nonfinite", DR_ERR_NONFINITE}, {"fail", -1},
+    {"any", -2},
 };
 
 static int parse_expect(const char *word, int *status)

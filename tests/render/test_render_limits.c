@@ -259,9 +259,12 @@ static void check_finite_guard(void)
     dr_error_clear(&err);
     dr_status st = render_result_check_finite(r, "x.json", &err);
     printf("%s\n", err.message);
-    th_check(st == DR_ERR_INVALID &&
+    th_check(strcmp(dr_status_name(DR_ERR_NONFINITE), "non-finite result") == 0,
+             "dr_status_name(DR_ERR_NONFINITE) is \"%s\"", dr_status_name(DR_ERR_NONFINITE));
+    th_check(st == DR_ERR_NONFINITE &&
                  strstr(err.message, "x.json: channel front_specular.G is inf at pixel (2, 1)"),
-             "non-finite result: %s", err.message);
+             "non-finite result: %s %s, want %s naming the channel and pixel", dr_status_name(st),
+             err.message, dr_status_name(DR_ERR_NONFINITE));
     dr_render_result_destroy(r);
     dr_scene_destroy(scene);
 }

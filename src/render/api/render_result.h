@@ -45,7 +45,7 @@ float *render_result_channel_data(dr_render_result *result, size_t index);
 size_t render_result_plane_count(const render_plan *plan);
 
 /* DR_OK when every value of every channel is finite; otherwise
- * DR_ERR_INVALID naming the scene, the channel and the first pixel (row 0
+ * DR_ERR_NONFINITE naming the scene, the channel and the first pixel (row 0
  * at the top). The scene's domain (docs/scene.md) is chosen so that this
  * never fires; it is the last line, should a case slip past it: the model
  * never writes a non-finite value silently. */
