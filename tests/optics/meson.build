@@ -2,7 +2,8 @@
 # src/optics (brute force, __float128, dense sampling). The __float128
 # references need the type and libquadmath (tests/quad_ref.h); without them
 # each test is still registered and reports SKIP, so none disappears.
-foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry', 'connection']
+foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry_figures', 'entry_hard',
+    'entry_random', 'connection']
   if have_float128
     exe = executable('test_optics_' + name, 'test_' + name + '.c',
       include_directories : [inc, test_inc],
