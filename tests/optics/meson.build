@@ -14,3 +14,9 @@ foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry_
       suite : 'optics')
   endif
 endforeach
+
+# dr_lod_compute's refusal of inputs outside its domain (needs no reference).
+test('optics_lod_invalid', executable('test_optics_lod_invalid', 'test_lod_invalid.c',
+    include_directories : [inc, test_inc],
+    dependencies : [optics_dep, libm]),
+  suite : 'optics', timeout : 60)

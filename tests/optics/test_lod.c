@@ -9,7 +9,8 @@
  * its deviation from the ellipse is measured by dense sampling of every arc
  * against its chord. The outer-ring sector of a quad tessellation is found by
  * brute force: all vertices of the square's boundary, their angles, sorted,
- * the largest gap. Nothing is shared with src/optics.
+ * the largest gap. Nothing is shared with src/optics. (Its refusal of
+ * inputs outside the domain: test_lod_invalid.c.)
  */
 #include <float.h>
 #include <math.h>
@@ -157,72 +158,6 @@ static int scan_level(const double *g, double alpha)
 static double log_uniform(th_rng *r, double lo, double hi)
 {
     return lo * pow(hi / lo, th_uniform(r));
-}
-
-/* ---- invalid inputs ---- */
-
-static void expect_invalid(dr_lod_desc d, const char *field, const char *what)
-{
-    dr_error err;
-    memset(&err, 0, sizeof err);
-    dr_lod out;
-    dr_status st = dr_lod_compute(&d, &out, &err);
-    th_check(st == DR_ERR_INVALID && err.status == DR_ERR_INVALID,
-             "%s: status %d (want DR_ERR_INVALID)", what, (int)st);
-    th_check(strstr(err.message, field) != NULL, "%s: message \"%s\" does not name '%s'", what,
-             err.message, field);
-    /* and a NULL error pointer is accepted */
-    th_check(dr_lod_compute(&d, &out, NULL) == DR_ERR_INVALID, "%s with err = NULL", what);
-}
-
-static void invalid_inputs(void)
-{
-    dr_lod_desc ok = {1.0, 10.0, 640, 480, 1.5, 2.0, 0.5, 0, 64};
-    const double bad[] = {0.0, -0.0, -1.0, NAN, HUGE_VAL, -HUGE_VAL};
-    char what[96];
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        dr_lod_desc d;
-        d = ok; d.radius = bad[i];
-        snprintf(what, sizeof what, "radius = %g", bad[i]);
-        expect_invalid(d, "radius", what);
-        d = ok; d.distance = bad[i];
-        snprintf(what, sizeof what, "distance = %g (perspective)", bad[i]);
-        expect_invalid(d, "distance", what);
-        d = ok; d.dp = bad[i];
-        snprintf(what, sizeof what, "dp = %g", bad[i]);
-        expect_invalid(d, "dp", what);
-        d = ok; d.sx = bad[i];
-        snprintf(what, sizeof what, "sx = %g", bad[i]);
-        expect_invalid(d, "sx", what);
-        d = ok; d.sy = bad[i];
-        snprintf(what, sizeof what, "sy = %g", bad[i]);
-        expect_invalid(d, "sy", what);
-        d = ok; d.ortho = 1; d.sx = bad[i];
-        snprintf(what, sizeof what, "sx = %g (ortho)", bad[i]);
-        expect_invalid(d, "sx", what);
-    }
-    const int badi[] = {0, -1, -640};
-    for (size_t i = 0; i < sizeof badi / sizeof badi[0]; i++) {
-        dr_lod_desc d;
-        d = ok; d.width = badi[i];
-        snprintf(what, sizeof what, "width = %d", badi[i]);
-        expect_invalid(d, "width", what);
-        d = ok; d.height = badi[i];
-        snprintf(what, sizeof what, "height = %d", badi[i]);
-        expect_invalid(d, "height", what);
-    }
-    /* the valid one passes, and ortho ignores the distance (header: "ignored
-     * when ortho") */
-    dr_lod out;
-    th_check(dr_lod_compute(&ok, &out, NULL) == DR_OK, "valid desc rejected");
-    dr_lod_desc o = ok;
-    o.ortho = 1;
-    o.distance = 0;
-    dr_error err;
-    memset(&err, 0, sizeof err);
-    th_check(dr_lod_compute(&o, &out, &err) == DR_OK,
-             "ortho with distance 0 rejected (distance is documented as ignored): %s",
-             err.message);
 }
 
 int main(void)
@@ -519,7 +454,6 @@ int main(void)
            max_paper_dev);
     th_check(paper_exceed > 0, "expected the paper level to miss the bound somewhere");
 
-    invalid_inputs();
     free(g);
     free(scratch);
     free(poly);
