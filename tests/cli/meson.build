@@ -1,10 +1,14 @@
 # tests of the cli layer: the dropref executable is run as a child process.
-test_cli_optics = executable('test_cli_optics', 'test_cli_optics.c',
-  include_directories : test_inc,
-  dependencies : [optics_dep, dependency('jansson')])
-test('cli_optics', test_cli_optics,
-  args : [dropref_exe, meson.project_version()],
-  suite : 'cli', timeout : 180)
+# `dropref optics`: the LOD subcommands and the ray formulas against the C
+# API field by field, and the usage errors, help and version.
+foreach part : ['lod', 'rays', 'usage']
+  exe = executable('test_cli_optics_' + part, 'test_cli_optics_' + part + '.c',
+    include_directories : test_inc,
+    dependencies : [optics_dep, dependency('jansson')])
+  test('cli_optics_' + part, exe,
+    args : part == 'usage' ? [dropref_exe, meson.project_version()] : [dropref_exe],
+    suite : 'cli', timeout : 180)
+endforeach
 
 test_cli_render = executable('test_cli_render', 'test_cli_render.c',
   include_directories : [inc, test_inc],
