@@ -3,7 +3,8 @@
 # exits 77 and meson reports SKIP, or, with DROPREF_REQUIRE_GL=1 (.ci/run),
 # exits 1 and fails. Any failure after the probe is a failure. The golden
 # suite (dropref validate) has no skip: a case it cannot render fails.
-foreach name : ['optics', 'images', 'culling', 'environment', 'outline']
+foreach name : ['optics_surface', 'optics_entry', 'optics_lod', 'images', 'culling', 'environment',
+                'outline']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
     include_directories : [inc, test_inc],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
