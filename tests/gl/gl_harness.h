@@ -1,6 +1,6 @@
 /* gl_harness.h — running one GLSL function on a batch of float records in a
  * compute shader, and the error statistics of the results against the C
- * oracle (test_gl_optics_*.c, test_gl_pipeline_functions.c). A record is
+ * oracle (test_gl_optics_*.c, test_gl_pipeline_functions_*.c). A record is
  * IN_STRIDE floats in, OUT_STRIDE floats out; the harness shader reads
  * inputs[], writes outputs[] and picks the function by u_function. */
 #ifndef DROPREF_GL_HARNESS_H

@@ -13,15 +13,18 @@ foreach name : ['optics_surface', 'optics_entry', 'optics_lod', 'images', 'culli
     workdir : meson.current_build_dir())
 endforeach
 
-# The pipeline's named formulas in GLSL (camera ray, sphere front hit,
-# droplet LOD level, sky radiance, environment lookup, opaque shading,
-# droplet layer) against their C functions, in a compute shader.
-test_gl_pipeline_functions = executable('test_gl_pipeline_functions',
-  'test_gl_pipeline_functions.c',
-  include_directories : [inc, test_inc, include_directories('../../src/trace')],
-  c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
-  dependencies : [dropref_dep, libm])
-test('gl_pipeline_functions', test_gl_pipeline_functions, suite : 'gl', timeout : 120)
+# The pipeline's named formulas in GLSL against their C functions, in a
+# compute shader: the geometry (camera ray, sphere front hit, droplet LOD
+# level, screen bound) and the shading (sky radiance and environment
+# lookup, opaque shading, droplet layer) apart.
+foreach part : ['geometry', 'shading']
+  exe = executable('test_gl_pipeline_functions_' + part,
+    'test_gl_pipeline_functions_' + part + '.c',
+    include_directories : [inc, test_inc, include_directories('../../src/trace')],
+    c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
+    dependencies : [dropref_dep, libm])
+  test('gl_pipeline_functions_' + part, exe, suite : 'gl', timeout : 120)
+endforeach
 
 # Peeling's early stop, the image size limit, the term sums at spp > 1 and
 # the CLI's refusal of options the GL path lacks (argv[1]: dropref).
