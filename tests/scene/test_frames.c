@@ -11,15 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The vof tests' writers; this test uses two of them. */
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#endif
-#include "../vof/vof_writers.h"
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+/* Two of the vof tests' writers. */
+#include "../vof/vof_test_mesh.h"
+#include "../vof/vof_write_foam.h"
+#include "../vof/vof_write_vtk_legacy.h"
 #include "dropref/dr_frames.h"
 #include "dropref/dr_scene.h"
 #include "harness.h"

@@ -1,8 +1,9 @@
 /* test_vof_truth.c — droplets found from fields whose spheres are known.
  *
- * The test builds, by its own code (vof_writers.h), what blockMesh +
- * setFields sphereToCell would: a grid of the unit cube, its lower half in x
- * refined 2:1 (hanging nodes at x = 0.5), and α from spheres, either
+ * The test builds, by its own code (vof_test_mesh.h, vof_write_*.h), what
+ * blockMesh + setFields sphereToCell would: a grid of the unit cube, its
+ * lower half in x refined 2:1 (hanging nodes at x = 0.5), and α from
+ * spheres, either
  *   binary: α = 1 where the cell centre lies inside a sphere (sphereToCell),
  *   partial: α = the fraction of S³ sub-samples per lattice unit inside,
  * plus a bulk pool (y < 0.1) that must be counted and left out. It writes
@@ -28,7 +29,10 @@
 
 #include "dropref/dr_vof.h"
 #include "harness.h"
-#include "vof_writers.h"
+#include "vof_test_mesh.h"
+#include "vof_write_foam.h"
+#include "vof_write_vtk_legacy.h"
+#include "vof_write_vtk_xml.h"
 
 enum { N = 12, S = 6, MAX_CELLS = 500 };
 static const double PI = 3.14159265358979323846;
