@@ -81,8 +81,8 @@ static pl_permutation choose_permutation(const render_plan *plan, const gl_optio
     return perm;
 }
 
-static dr_status add_gl_metadata(dr_render_result *r, const render_plan *plan,
-                                 const gl_options *gl, const gl_context *ctx, dr_error *err)
+static dr_status add_gl_metadata(dr_render_result *r, const gl_options *gl,
+                                 const gl_context *ctx, dr_error *err)
 {
     char buf[160];
     int impostor = gl->geometry == GL_GEOMETRY_IMPOSTOR;
@@ -206,7 +206,7 @@ dr_status pl_render(const render_plan *plan, const gl_options *gl,
     size_t host_planes = 6 + (plan->sampler.spp > 1 ? 6 + 6 * (size_t)DR_TERM_COUNT : 0) + 1 +
                          pl_pass_output_planes(frame.layers, frame.shaded_layers);
     if ((st = render_result_create(plan, host_planes, &r, &planes, err)) != DR_OK ||
-        (st = add_gl_metadata(r, plan, gl, ctx, err)) != DR_OK)
+        (st = add_gl_metadata(r, gl, ctx, err)) != DR_OK)
         goto done;
     if (pl_accumulator_init(&acc, &planes, plan->sampler.spp, pixels) != DR_OK ||
         pl_pass_output_alloc(&po, frame.width, frame.height, frame.layers, frame.shaded_layers) !=

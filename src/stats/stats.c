@@ -62,12 +62,18 @@ int dr_stats_kind_of(const dr_stats *s, size_t index)
     return s && index < s->count ? (int)s->entries[index].kind : -1;
 }
 
-static const stat_entry *find(const dr_stats *s, const char *key)
+static size_t find_index(const dr_stats *s, const char *key)
 {
     for (size_t i = 0; s && key && i < s->count; i++)
         if (strcmp(s->entries[i].key, key) == 0)
-            return &s->entries[i];
-    return NULL;
+            return i;
+    return (size_t)-1;
+}
+
+static const stat_entry *find(const dr_stats *s, const char *key)
+{
+    size_t i = find_index(s, key);
+    return i == (size_t)-1 ? NULL : &s->entries[i];
 }
 
 int dr_stats_number(const dr_stats *s, const char *key, double *out)
@@ -136,7 +142,8 @@ static dr_status slot(dr_stats *s, const char *key, dr_stat_kind kind, stat_entr
         return dr_error_set(err, DR_ERR_INVALID,
                             "stats: key '%s' is not of the form group.name (letters, digits, '_')",
                             key ? key : "(null)");
-    stat_entry *e = (stat_entry *)find(s, key);
+    size_t index = find_index(s, key);
+    stat_entry *e = index == (size_t)-1 ? NULL : &s->entries[index];
     if (e && e->kind != kind)
         return dr_error_set(err, DR_ERR_INVALID, "stats: key '%s' already holds another kind", key);
     if (e) {

@@ -20,7 +20,9 @@
  *    the near plane, one orthographic and half off screen) fully covered.
  *
  * Images are 160×120 (one sphere each) so the suite stays fast on
- * llvmpipe. SKIP (77) without a GL 4 context. */
+ * llvmpipe. SKIP (77) when the probe at the start finds no GL 4 context
+ * for the pipeline (gl_test_util.h); a render that fails after it fails the
+ * test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +30,7 @@
 
 #include "gl_compare.h"
 #include "gl_render_util.h"
+#include "gl_test_util.h"
 #include "harness.h"
 
 enum { WIDTH = 160, HEIGHT = 120 };
@@ -86,11 +89,8 @@ static dr_render_result *render(const dr_scene *scene, int gl, gl_geometry geome
         d.silhouette = DR_RENDER_SILHOUETTE_EXACT;
         st = dr_render(&d, &r, &err);
     }
-    if (st == DR_ERR_UNSUPPORTED && gl) {
-        printf("SKIP test_gl_outline: %s\n", err.message);
-        exit(77);
-    }
-    th_check(st == DR_OK, "%s render: %s", gl ? "GL" : "oracle", err.message);
+    th_check(st == DR_OK, "render (%s, %s): %s: %s", gl ? gl_geometry_name(geometry) : "oracle",
+             dr_scene_get(scene)->name, dr_status_name(st), err.message);
     return st == DR_OK ? r : NULL;
 }
 
@@ -208,6 +208,7 @@ static void run_case(const sphere_case *c)
 
 int main(void)
 {
+    gtu_probe_pipeline_or_skip("test_gl_outline");
     /* On the view axis, far to near; R = 1 at distance d = R / q. The field
      * of view is 40° (the outline's angular radius asin q fits up to
      * q ≈ 0.3), widened for the near ones so that the whole outline stays

@@ -2,7 +2,8 @@
 # src/optics (brute force, __float128, dense sampling). The __float128
 # references need the type and libquadmath (tests/quad_ref.h); without them
 # each test is still registered and reports SKIP, so none disappears.
-foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry', 'connection']
+foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry_figures', 'entry_hard',
+    'entry_random', 'connection']
   if have_float128
     exe = executable('test_optics_' + name, 'test_' + name + '.c',
       include_directories : [inc, test_inc],
@@ -13,3 +14,9 @@ foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry'
       suite : 'optics')
   endif
 endforeach
+
+# dr_lod_compute's refusal of inputs outside its domain (needs no reference).
+test('optics_lod_invalid', executable('test_optics_lod_invalid', 'test_lod_invalid.c',
+    include_directories : [inc, test_inc],
+    dependencies : [optics_dep, libm]),
+  suite : 'optics', timeout : 60)
