@@ -2,6 +2,8 @@
 #   base     — status codes and error messages (libc only)
 #   optics   — the analytic formulas of docs/model.md (libm only)
 #   vof      — VoF fields from CFD output and the droplet rules (zlib, libm)
+#   json     — strict JSON reading with located errors, for scenes and suites
+#              (jansson)
 #   scene    — JSON scenes, droplet sources, meshes (jansson, assimp)
 #   io       — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
 #   trace    — Embree scene: droplets as double-precision user geometry
@@ -20,6 +22,7 @@
 subdir('base')
 subdir('optics')
 subdir('vof')
+subdir('json')
 subdir('scene')
 subdir('io')
 subdir('trace')

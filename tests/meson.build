@@ -31,6 +31,7 @@ endif
 subdir('base')
 subdir('optics')
 subdir('cli')
+subdir('json')
 subdir('scene')
 subdir('io')
 subdir('trace')

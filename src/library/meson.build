@@ -33,8 +33,8 @@ version_script = custom_target('dropref_version_script',
   command : [python3, symbols_script, '--out', '@OUTPUT@', '@INPUT@'],
   depend_files : symbols_script)
 
-dropref_layers = [base_lib, optics_lib, vof_lib, scene_lib, io_lib, trace_lib, render_lib, model_lib,
-                  compare_lib, gl_lib, backends_lib, validate_lib]
+dropref_layers = [base_lib, optics_lib, vof_lib, json_lib, scene_lib, io_lib, trace_lib, render_lib,
+                  model_lib, compare_lib, gl_lib, backends_lib, validate_lib]
 dropref_lib = both_libraries('dropref',
   link_whole : dropref_layers,
   link_args : ['-Wl,--version-script=' + version_script.full_path()],

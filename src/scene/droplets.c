@@ -20,15 +20,15 @@ static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
         return s;
     for (size_t i = 0; i < n; i++) {
         const json_t *e = json_array_get(v, i);
-        sc_path pi = sc_path_index(path, i);
+        sc_path pi = jr_index(path, i);
         if (!json_is_array(e) || json_array_size(e) != 4) {
             free(d);
             return sc_fail(ctx, DR_ERR_INVALID, &pi, "must be an array [x, y, z, r]");
         }
         double t[4];
         for (size_t k = 0; k < 4; k++) {
-            sc_path pk = sc_path_index(&pi, k);
-            if ((s = sc_number(ctx, json_array_get(e, k), &pk, &t[k]))) {
+            sc_path pk = jr_index(&pi, k);
+            if ((s = jr_number(&ctx->json, json_array_get(e, k), &pk, &t[k]))) {
                 free(d);
                 return s;
             }
@@ -41,7 +41,7 @@ static dr_status parse_inline(sc_ctx *ctx, const json_t *v, const sc_path *path,
         dr_error why;
         if (dr_droplet_check(&d[i], &part, &why) != DR_OK) {
             free(d);
-            sc_path pk = sc_path_index(&pi, (size_t)part);
+            sc_path pk = jr_index(&pi, (size_t)part);
             return sc_fail(ctx, why.status, &pk, "%s", why.message);
         }
     }
@@ -55,13 +55,13 @@ static dr_status parse_file(sc_ctx *ctx, const json_t *v, const sc_path *path,
 {
     static const char *const keys[] = {"file", "format", NULL};
     static const char *const formats[] = {"csv", "f32", NULL};
-    dr_status s = sc_check_keys(ctx, v, path, keys);
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
     const char *rel = NULL;
     int format = -1;
-    if (s || (s = sc_string_member(ctx, v, path, "file", 1, &rel)) ||
-        (s = sc_enum_member(ctx, v, path, "format", 0, formats, &format)))
+    if (s || (s = jr_string_member(&ctx->json, v, path, "file", 1, &rel)) ||
+        (s = jr_enum_member(&ctx->json, v, path, "format", 0, formats, &format)))
         return s;
-    sc_path pf = sc_path_key(path, "file");
+    sc_path pf = jr_key(path, "file");
     if (format < 0) {
         const char *dot = strrchr(rel, '.');
         if (dot && strcmp(dot, ".csv") == 0)

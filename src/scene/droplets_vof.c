@@ -39,11 +39,11 @@ static dr_status vof_time(sc_ctx *ctx, const json_t *time, const sc_path *path, 
         return sc_fail(ctx, DR_ERR_INVALID, path,
                        "must be a number, a string or a time series {\"start\", \"step\"}");
     double start = 0.0, step = 0.0;
-    sc_path pst = sc_path_key(path, "step");
-    if ((s = sc_check_keys(ctx, time, path, keys)) ||
-        (s = sc_number_member(ctx, time, path, "start", 1, &start, NULL)) ||
-        (s = sc_number_member(ctx, time, path, "step", 1, &step, NULL)) ||
-        (s = sc_check_gt(ctx, &pst, step, 0.0)) || (s = sc_frame_need(ctx, path)))
+    sc_path pst = jr_key(path, "step");
+    if ((s = jr_check_keys(&ctx->json, time, path, keys)) ||
+        (s = jr_number_member(&ctx->json, time, path, "start", 1, &start, NULL)) ||
+        (s = jr_number_member(&ctx->json, time, path, "step", 1, &step, NULL)) ||
+        (s = jr_check_gt(&ctx->json, &pst, step, 0.0)) || (s = sc_frame_need(ctx, path)))
         return s;
     double t = start + (double)ctx->frame * step;
     if (!isfinite(t))
@@ -66,23 +66,23 @@ dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
     double threshold = DR_VOF_DEFAULT_THRESHOLD;
     long long max_cells = (long long)DR_VOF_DEFAULT_MAX_COMPONENT_CELLS;
     dr_status s;
-    if ((s = sc_check_keys(ctx, v, path, keys)) ||
-        (s = sc_string_member(ctx, v, path, "vof", 1, &rel)) ||
-        (s = sc_string_member(ctx, v, path, "field", 0, &field)) ||
-        (s = sc_number_member(ctx, v, path, "threshold", 0, &threshold, &has_threshold)) ||
-        (s = sc_enum_member(ctx, v, path, "rule", 0, rules, &rule)) ||
-        (s = sc_int_member(ctx, v, path, "max_cells", 0, 1, 2000000000, &max_cells, NULL)) ||
-        (s = sc_member(ctx, v, path, "time", 0, &time)))
+    if ((s = jr_check_keys(&ctx->json, v, path, keys)) ||
+        (s = jr_string_member(&ctx->json, v, path, "vof", 1, &rel)) ||
+        (s = jr_string_member(&ctx->json, v, path, "field", 0, &field)) ||
+        (s = jr_number_member(&ctx->json, v, path, "threshold", 0, &threshold, &has_threshold)) ||
+        (s = jr_enum_member(&ctx->json, v, path, "rule", 0, rules, &rule)) ||
+        (s = jr_int_member(&ctx->json, v, path, "max_cells", 0, 1, 2000000000, &max_cells, NULL)) ||
+        (s = jr_member(&ctx->json, v, path, "time", 0, &time)))
         return s;
     if (rule < 0)
         rule = 0;
     if (has_threshold) {
-        sc_path pt = sc_path_key(path, "threshold");
-        if ((s = sc_check_range_open(ctx, &pt, threshold, 0.0, 1.0)))
+        sc_path pt = jr_key(path, "threshold");
+        if ((s = jr_check_range_open(&ctx->json, &pt, threshold, 0.0, 1.0)))
             return s;
     }
     if (rule == 1 && json_object_get(v, "max_cells")) {
-        sc_path pm = sc_path_key(path, "max_cells");
+        sc_path pm = jr_key(path, "max_cells");
         return sc_fail(ctx, DR_ERR_INVALID, &pm, "applies to \"rule\": \"components\" only");
     }
     /* "time": a number, a string naming the time directory (a frame
@@ -90,11 +90,11 @@ dr_status sc_droplets_vof(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
     char time_text[64] = "";
     int framed = 0;
     if (time) {
-        sc_path ptm = sc_path_key(path, "time");
+        sc_path ptm = jr_key(path, "time");
         if ((s = vof_time(ctx, time, &ptm, time_text, sizeof time_text, &framed)))
             return s;
     }
-    sc_path pv = sc_path_key(path, "vof");
+    sc_path pv = jr_key(path, "vof");
     char *name = NULL;
     int pattern = 0;
     if ((s = sc_frame_text(ctx, &pv, rel, &name, &pattern)))

@@ -28,23 +28,23 @@ static dr_status parse_sun(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
 {
     static const char *const keys[] = {"direction", "angular_radius_degrees", "radiance",
                                        NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     sky->has_sun = 1;
     sky->sun_angular_radius_degrees = 0.265; /* the real sun */
     if ((s = sc_vec3_member(ctx, v, path, "direction", 1, &sky->sun_direction, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "angular_radius_degrees", 0,
+        (s = jr_number_member(&ctx->json, v, path, "angular_radius_degrees", 0,
                               &sky->sun_angular_radius_degrees, NULL)) ||
         (s = sc_rgb_member(ctx, v, path, "radiance", 1, &sky->sun_radiance, NULL)))
         return s;
-    sc_path pd = sc_path_key(path, "direction"),
-            pa = sc_path_key(path, "angular_radius_degrees"),
-            pr = sc_path_key(path, "radiance");
+    sc_path pd = jr_key(path, "direction"),
+            pa = jr_key(path, "angular_radius_degrees"),
+            pr = jr_key(path, "radiance");
     if ((s = sc_normalize(ctx, &pd, &sky->sun_direction)) ||
-        (s = sc_check_range_open(ctx, &pa, sky->sun_angular_radius_degrees, 0.0, 90.0)) ||
+        (s = jr_check_range_open(&ctx->json, &pa, sky->sun_angular_radius_degrees, 0.0, 90.0)) ||
         (s = sc_check_rgb_radiance(ctx, &pr, sky->sun_radiance)))
         return s;
     return DR_OK;
@@ -57,15 +57,15 @@ static dr_status parse_sky(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
         (s = sc_rgb_member(ctx, v, path, "horizon", 1, &sky->horizon, NULL)) ||
         (s = sc_rgb_member(ctx, v, path, "ground", 1, &sky->ground, NULL)))
         return s;
-    sc_path pz = sc_path_key(path, "zenith"), ph = sc_path_key(path, "horizon"),
-            pg = sc_path_key(path, "ground");
+    sc_path pz = jr_key(path, "zenith"), ph = jr_key(path, "horizon"),
+            pg = jr_key(path, "ground");
     if ((s = sc_check_rgb_radiance(ctx, &pz, sky->zenith)) ||
         (s = sc_check_rgb_radiance(ctx, &ph, sky->horizon)) ||
         (s = sc_check_rgb_radiance(ctx, &pg, sky->ground)))
         return s;
     const json_t *sun = json_object_get(v, "sun");
     if (sun) {
-        sc_path ps = sc_path_key(path, "sun");
+        sc_path ps = jr_key(path, "sun");
         return parse_sun(ctx, sun, &ps, sky);
     }
     return DR_OK;
@@ -75,18 +75,19 @@ static dr_status parse_faces(sc_ctx *ctx, const json_t *v, const sc_path *path,
                              dr_environment *env)
 {
     const json_t *faces;
-    dr_status s = sc_member(ctx, v, path, "faces", 1, &faces);
+    dr_status s = jr_member(&ctx->json, v, path, "faces", 1, &faces);
     if (s)
         return s;
-    sc_path pf = sc_path_key(path, "faces");
+    sc_path pf = jr_key(path, "faces");
     static const char *const keys[] = {"px", "nx", "py", "ny", "pz", "nz", NULL};
-    if ((s = sc_expect_object(ctx, faces, &pf)) || (s = sc_check_keys(ctx, faces, &pf, keys)))
+    if ((s = jr_expect_object(&ctx->json, faces, &pf)) ||
+        (s = jr_check_keys(&ctx->json, faces, &pf, keys)))
         return s;
     for (int i = 0; i < DR_CUBE_FACE_COUNT; i++) {
         const char *rel = NULL;
-        if ((s = sc_string_member(ctx, faces, &pf, face_keys[i], 1, &rel)))
+        if ((s = jr_string_member(&ctx->json, faces, &pf, face_keys[i], 1, &rel)))
             return s;
-        sc_path pi = sc_path_key(&pf, face_keys[i]);
+        sc_path pi = jr_key(&pf, face_keys[i]);
         char *full = NULL;
         if ((s = sc_resolve_file(ctx, &pi, rel, &full)))
             return s;
@@ -106,12 +107,12 @@ dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path
     static const char *const *const keys_of[] = {keys_constant, keys_cubemap, keys_latlong,
                                                  keys_sky};
     memset(out, 0, sizeof *out);
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     int type = 0;
     if (!s)
-        s = sc_enum_member(ctx, v, path, "type", 1, types, &type);
+        s = jr_enum_member(&ctx->json, v, path, "type", 1, types, &type);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys_of[type]);
+        s = jr_check_keys(&ctx->json, v, path, keys_of[type]);
     if (s)
         return s;
     out->type = (dr_environment_type)type;
@@ -119,7 +120,7 @@ dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path
     case DR_ENVIRONMENT_CONSTANT: {
         if ((s = sc_rgb_member(ctx, v, path, "color", 1, &out->color, NULL)))
             return s;
-        sc_path pc = sc_path_key(path, "color");
+        sc_path pc = jr_key(path, "color");
         return sc_check_rgb_radiance(ctx, &pc, out->color);
     }
     case DR_ENVIRONMENT_CUBEMAP:
@@ -127,9 +128,9 @@ dr_status sc_parse_environment(sc_ctx *ctx, const json_t *v, const sc_path *path
         break;
     case DR_ENVIRONMENT_LATLONG: {
         const char *rel = NULL;
-        if ((s = sc_string_member(ctx, v, path, "path", 1, &rel)))
+        if ((s = jr_string_member(&ctx->json, v, path, "path", 1, &rel)))
             return s;
-        sc_path pp = sc_path_key(path, "path");
+        sc_path pp = jr_key(path, "path");
         char *full = NULL;
         s = sc_resolve_file(ctx, &pp, rel, &full);
         out->path = full;

@@ -1,12 +1,12 @@
 # The scene layer: JSON scene files (jansson), droplet sources, built-in and
 # imported meshes (assimp), the camera's exact GL matrices.
-jansson_dep = dependency('jansson')
 assimp_dep = dependency('assimp')
 scene_lib = static_library('dropref_scene',
   'camera.c',
   'droplet_lod.c',
   'sphere_bound.c',
-  'json_read.c',
+  'scene_load.c',
+  'scene_values.c',
   'parse_settings.c',
   'environment.c',
   'objects.c',
@@ -23,7 +23,7 @@ scene_lib = static_library('dropref_scene',
   'scene.c',
   'demo.c',
   include_directories : inc,
-  dependencies : [jansson_dep, assimp_dep, optics_dep, libm, vof_dep],
+  dependencies : [json_dep, assimp_dep, optics_dep, libm, vof_dep],
   link_with : base_lib)
 scene_dep = declare_dependency(link_with : [scene_lib, base_lib],
-  include_directories : inc, dependencies : [jansson_dep, assimp_dep, optics_dep, libm, vof_dep])
+  include_directories : inc, dependencies : [json_dep, assimp_dep, optics_dep, libm, vof_dep])

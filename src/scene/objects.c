@@ -20,16 +20,16 @@ static dr_status parse_ground(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               dr_object *o)
 {
     static const char *const keys[] = {"type", "height", "extent", "albedo", NULL};
-    dr_status s = sc_check_keys(ctx, v, path, keys);
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
     double height = 0.0, extent = 100.0;
     if (!s)
-        s = sc_number_member(ctx, v, path, "height", 0, &height, NULL);
+        s = jr_number_member(&ctx->json, v, path, "height", 0, &height, NULL);
     if (!s)
-        s = sc_number_member(ctx, v, path, "extent", 0, &extent, NULL);
+        s = jr_number_member(&ctx->json, v, path, "extent", 0, &extent, NULL);
     if (s)
         return s;
-    sc_path pe = sc_path_key(path, "extent");
-    if ((s = sc_check_gt(ctx, &pe, extent, 0.0)))
+    sc_path pe = jr_key(path, "extent");
+    if ((s = jr_check_gt(&ctx->json, &pe, extent, 0.0)))
         return s;
     o->kind = DR_OBJECT_GROUND;
     return sc_mesh_ground(ctx, path, height, 0.0, 0.0, extent, &o->mesh);
@@ -39,7 +39,7 @@ static dr_status parse_box(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
 {
     static const char *const keys[] = {"type", "min", "max", "center", "size", "albedo",
                                        NULL};
-    dr_status s = sc_check_keys(ctx, v, path, keys);
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     int by_corners = json_object_get(v, "min") || json_object_get(v, "max");
@@ -52,11 +52,11 @@ static dr_status parse_box(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
         if ((s = sc_vec3_member(ctx, v, path, "min", 1, &lo, NULL)) ||
             (s = sc_vec3_member(ctx, v, path, "max", 1, &hi, NULL)))
             return s;
-        sc_path pmax = sc_path_key(path, "max");
+        sc_path pmax = jr_key(path, "max");
         const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
         for (size_t i = 0; i < 3; i++) {
-            sc_path pi = sc_path_index(&pmax, i);
-            if ((s = sc_check_gt(ctx, &pi, h[i], l[i])))
+            sc_path pi = jr_index(&pmax, i);
+            if ((s = jr_check_gt(&ctx->json, &pi, h[i], l[i])))
                 return s;
         }
     } else {
@@ -64,11 +64,11 @@ static dr_status parse_box(sc_ctx *ctx, const json_t *v, const sc_path *path, dr
         if ((s = sc_vec3_member(ctx, v, path, "center", 1, &c, NULL)) ||
             (s = sc_vec3_member(ctx, v, path, "size", 1, &size, NULL)))
             return s;
-        sc_path psize = sc_path_key(path, "size");
+        sc_path psize = jr_key(path, "size");
         const double t[3] = {size.x, size.y, size.z};
         for (size_t i = 0; i < 3; i++) {
-            sc_path pi = sc_path_index(&psize, i);
-            if ((s = sc_check_gt(ctx, &pi, t[i], 0.0)))
+            sc_path pi = jr_index(&psize, i);
+            if ((s = jr_check_gt(&ctx->json, &pi, t[i], 0.0)))
                 return s;
         }
         lo.x = c.x - 0.5 * size.x;
@@ -88,7 +88,7 @@ static dr_status parse_segments(sc_ctx *ctx, const json_t *v, const sc_path *pat
     const json_t *seg = json_object_get(v, "segments");
     if (!seg)
         return DR_OK;
-    sc_path p = sc_path_key(path, "segments");
+    sc_path p = jr_key(path, "segments");
     const long long lo = 3, hi = 1 << 16;
     if (json_is_integer(seg)) {
         long long n = (long long)json_integer_value(seg);
@@ -105,7 +105,7 @@ static dr_status parse_segments(sc_ctx *ctx, const json_t *v, const sc_path *pat
     uint32_t out[2];
     for (size_t i = 0; i < 2; i++) {
         const json_t *e = json_array_get(seg, i);
-        sc_path pi = sc_path_index(&p, i);
+        sc_path pi = jr_index(&p, i);
         if (!json_is_integer(e))
             return sc_fail(ctx, DR_ERR_INVALID, &pi, "must be an integer");
         long long n = (long long)json_integer_value(e);
@@ -123,22 +123,22 @@ static dr_status parse_tyre(sc_ctx *ctx, const json_t *v, const sc_path *path, d
 {
     static const char *const keys[] = {"type", "center", "axis", "major_radius",
                                        "minor_radius", "segments", "albedo", NULL};
-    dr_status s = sc_check_keys(ctx, v, path, keys);
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
     dr_vec3 center = {0, 0, 0}, axis = {0, 0, 0};
     double major = 0.0, minor = 0.0;
     uint32_t nmajor = 96, nminor = 32;
     if (s || (s = sc_vec3_member(ctx, v, path, "center", 1, &center, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "axis", 1, &axis, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "major_radius", 1, &major, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "minor_radius", 1, &minor, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "major_radius", 1, &major, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "minor_radius", 1, &minor, NULL)) ||
         (s = parse_segments(ctx, v, path, &nmajor, &nminor)))
         return s;
-    sc_path pa = sc_path_key(path, "axis"), pM = sc_path_key(path, "major_radius"),
-            pm = sc_path_key(path, "minor_radius");
+    sc_path pa = jr_key(path, "axis"), pM = jr_key(path, "major_radius"),
+            pm = jr_key(path, "minor_radius");
     /* minor < major keeps the torus free of self-intersection (a ring, not a
      * spindle), so its mesh is a closed two-manifold. */
-    if ((s = sc_normalize(ctx, &pa, &axis)) || (s = sc_check_gt(ctx, &pM, major, 0.0)) ||
-        (s = sc_check_range_open(ctx, &pm, minor, 0.0, major)))
+    if ((s = sc_normalize(ctx, &pa, &axis)) || (s = jr_check_gt(&ctx->json, &pM, major, 0.0)) ||
+        (s = jr_check_range_open(&ctx->json, &pm, minor, 0.0, major)))
         return s;
     o->kind = DR_OBJECT_TYRE;
     return sc_mesh_torus(ctx, path, center, axis, major, minor, nmajor, nminor, &o->mesh);
@@ -150,11 +150,11 @@ static dr_status parse_scale(sc_ctx *ctx, const json_t *v, const sc_path *path,
     const json_t *sv = json_object_get(v, "scale");
     if (!sv)
         return DR_OK;
-    sc_path p = sc_path_key(path, "scale");
+    sc_path p = jr_key(path, "scale");
     dr_status s;
     if (json_is_number(sv)) {
         double k = 0.0;
-        if ((s = sc_number(ctx, sv, &p, &k)) || (s = sc_check_gt(ctx, &p, k, 0.0)))
+        if ((s = jr_number(&ctx->json, sv, &p, &k)) || (s = jr_check_gt(&ctx->json, &p, k, 0.0)))
             return s;
         scale->x = scale->y = scale->z = k;
         return DR_OK;
@@ -163,8 +163,8 @@ static dr_status parse_scale(sc_ctx *ctx, const json_t *v, const sc_path *path,
         return s;
     const double t[3] = {scale->x, scale->y, scale->z};
     for (size_t i = 0; i < 3; i++) {
-        sc_path pi = sc_path_index(&p, i);
-        if ((s = sc_check_gt(ctx, &pi, t[i], 0.0)))
+        sc_path pi = jr_index(&p, i);
+        if ((s = jr_check_gt(&ctx->json, &pi, t[i], 0.0)))
             return s;
     }
     return DR_OK;
@@ -173,14 +173,14 @@ static dr_status parse_scale(sc_ctx *ctx, const json_t *v, const sc_path *path,
 static dr_status parse_mesh(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_object *o)
 {
     static const char *const keys[] = {"type", "path", "albedo", "translate", "scale", NULL};
-    dr_status s = sc_check_keys(ctx, v, path, keys);
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
     const char *rel = NULL;
     dr_vec3 translate = {0, 0, 0}, scale = {1, 1, 1};
-    if (s || (s = sc_string_member(ctx, v, path, "path", 1, &rel)) ||
+    if (s || (s = jr_string_member(&ctx->json, v, path, "path", 1, &rel)) ||
         (s = sc_vec3_member(ctx, v, path, "translate", 0, &translate, NULL)) ||
         (s = parse_scale(ctx, v, path, &scale)))
         return s;
-    sc_path pp = sc_path_key(path, "path");
+    sc_path pp = jr_key(path, "path");
     char *full = NULL;
     if ((s = sc_resolve_file(ctx, &pp, rel, &full)))
         return s;
@@ -207,13 +207,13 @@ static dr_status parse_object(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               dr_object *o)
 {
     static const char *const types[] = {"ground", "box", "tyre", "mesh", NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     int type = 0;
     dr_rgb albedo = {0, 0, 0};
-    if (s || (s = sc_enum_member(ctx, v, path, "type", 1, types, &type)) ||
+    if (s || (s = jr_enum_member(&ctx->json, v, path, "type", 1, types, &type)) ||
         (s = sc_rgb_member(ctx, v, path, "albedo", 1, &albedo, NULL)))
         return s;
-    sc_path pal = sc_path_key(path, "albedo");
+    sc_path pal = jr_key(path, "albedo");
     if ((s = sc_check_rgb_unit(ctx, &pal, albedo)))
         return s;
     switch (type) {
@@ -242,7 +242,7 @@ dr_status sc_parse_objects(sc_ctx *ctx, const json_t *v, const sc_path *path,
     if (!objects)
         return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory");
     for (size_t i = 0; i < n; i++) {
-        sc_path pi = sc_path_index(path, i);
+        sc_path pi = jr_index(path, i);
         dr_status s = parse_object(ctx, json_array_get(v, i), &pi, &objects[i]);
         if (s) {
             sc_objects_free(objects, n);

@@ -13,9 +13,9 @@ dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
                                        "ortho_height", "near", "far", "width", "height",
                                        NULL};
     static const char *const types[] = {"perspective", "orthographic", NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     dr_camera c;
@@ -25,14 +25,14 @@ dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
     c.far_plane = 1000.0;
     int type = 0;
     long long w = 0, h = 0;
-    if ((s = sc_enum_member(ctx, v, path, "type", 1, types, &type)) ||
+    if ((s = jr_enum_member(&ctx->json, v, path, "type", 1, types, &type)) ||
         (s = sc_vec3_member(ctx, v, path, "position", 1, &c.position, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "look_at", 1, &c.look_at, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "up", 0, &c.up, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "near", 0, &c.near_plane, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "far", 0, &c.far_plane, NULL)) ||
-        (s = sc_int_member(ctx, v, path, "width", 1, 1, 65536, &w, NULL)) ||
-        (s = sc_int_member(ctx, v, path, "height", 1, 1, 65536, &h, NULL)))
+        (s = jr_number_member(&ctx->json, v, path, "near", 0, &c.near_plane, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "far", 0, &c.far_plane, NULL)) ||
+        (s = jr_int_member(&ctx->json, v, path, "width", 1, 1, 65536, &w, NULL)) ||
+        (s = jr_int_member(&ctx->json, v, path, "height", 1, 1, 65536, &h, NULL)))
         return s;
     c.type = type == 0 ? DR_CAMERA_PERSPECTIVE : DR_CAMERA_ORTHOGRAPHIC;
     c.width = (uint32_t)w;
@@ -43,33 +43,33 @@ dr_status sc_parse_camera(sc_ctx *ctx, const json_t *v, const sc_path *path,
     const char *own = type == 0 ? "fov_y_degrees" : "ortho_height";
     const char *other = type == 0 ? "ortho_height" : "fov_y_degrees";
     if (json_object_get(v, other)) {
-        sc_path p = sc_path_key(path, other);
+        sc_path p = jr_key(path, other);
         return sc_fail(ctx, DR_ERR_INVALID, &p, "not allowed for a %s camera", types[type]);
     }
     double value = 0.0;
-    if ((s = sc_number_member(ctx, v, path, own, 1, &value, NULL)))
+    if ((s = jr_number_member(&ctx->json, v, path, own, 1, &value, NULL)))
         return s;
-    sc_path pown = sc_path_key(path, own);
+    sc_path pown = jr_key(path, own);
     if (type == 0) {
-        if ((s = sc_check_range_open(ctx, &pown, value, 0.0, 180.0)))
+        if ((s = jr_check_range_open(&ctx->json, &pown, value, 0.0, 180.0)))
             return s;
         c.fov_y_degrees = value;
     } else {
-        if ((s = sc_check_gt(ctx, &pown, value, 0.0)))
+        if ((s = jr_check_gt(&ctx->json, &pown, value, 0.0)))
             return s;
         c.ortho_height = value;
     }
-    sc_path pn = sc_path_key(path, "near"), pf = sc_path_key(path, "far"),
-            pp = sc_path_key(path, "position"), pt = sc_path_key(path, "look_at");
+    sc_path pn = jr_key(path, "near"), pf = jr_key(path, "far"),
+            pp = jr_key(path, "position"), pt = jr_key(path, "look_at");
     /* The eye and the planes stay within the tracer's coordinates; far is
      * also the depth layer's background value, a float. */
     if ((s = sc_check_coordinates(ctx, &pp, c.position)) ||
         (s = sc_check_coordinates(ctx, &pt, c.look_at)) ||
-        (s = sc_check_gt(ctx, &pn, c.near_plane, 0.0)) ||
-        (s = sc_check_gt(ctx, &pf, c.far_plane, c.near_plane)) ||
-        (s = sc_check_range(ctx, &pf, c.far_plane, 0.0, DR_COORDINATE_MAX)))
+        (s = jr_check_gt(&ctx->json, &pn, c.near_plane, 0.0)) ||
+        (s = jr_check_gt(&ctx->json, &pf, c.far_plane, c.near_plane)) ||
+        (s = jr_check_range(&ctx->json, &pf, c.far_plane, 0.0, DR_COORDINATE_MAX)))
         return s;
-    if (type != 0 && (s = sc_check_range(ctx, &pown, value, 0.0, DR_COORDINATE_MAX)))
+    if (type != 0 && (s = jr_check_range(&ctx->json, &pown, value, 0.0, DR_COORDINATE_MAX)))
         return s;
 
     uint64_t fragments = (uint64_t)c.width * (uint64_t)c.height * (uint64_t)layers;
@@ -95,33 +95,33 @@ dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
 {
     static const char *const keys[] = {"n", "absorption", "diffuse", "roughness",
                                        "specular_weight", NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     dr_liquid l;
     memset(&l, 0, sizeof l);
     l.roughness = 0.1;
     l.specular_weight = 1.0;
-    if ((s = sc_number_member(ctx, v, path, "n", 1, &l.n, NULL)) ||
+    if ((s = jr_number_member(&ctx->json, v, path, "n", 1, &l.n, NULL)) ||
         (s = sc_rgb_member(ctx, v, path, "absorption", 0, &l.absorption, NULL)) ||
         (s = sc_rgb_member(ctx, v, path, "diffuse", 0, &l.diffuse, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "roughness", 0, &l.roughness, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "specular_weight", 0, &l.specular_weight, NULL)))
+        (s = jr_number_member(&ctx->json, v, path, "roughness", 0, &l.roughness, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "specular_weight", 0, &l.specular_weight, NULL)))
         return s;
-    sc_path pn = sc_path_key(path, "n"), pa = sc_path_key(path, "absorption"),
-            pd = sc_path_key(path, "diffuse"), pr = sc_path_key(path, "roughness"),
-            ps = sc_path_key(path, "specular_weight");
+    sc_path pn = jr_key(path, "n"), pa = jr_key(path, "absorption"),
+            pd = jr_key(path, "diffuse"), pr = jr_key(path, "roughness"),
+            ps = jr_key(path, "specular_weight");
     /* The bounds keep every output finite (DR_RADIANCE_MAX says how): no
      * optical material comes near n = 100, a slope below 1e-3 is a mirror
      * whose lobe no sample can resolve (and m^2 underflows long before
      * 1e-200), and a weight above 100 is no longer a Cook-Torrance weight. */
-    if ((s = sc_check_range(ctx, &pn, l.n, 1.0, 100.0)) ||
+    if ((s = jr_check_range(&ctx->json, &pn, l.n, 1.0, 100.0)) ||
         (s = sc_check_rgb_ge0(ctx, &pa, l.absorption)) ||
         (s = sc_check_rgb_unit(ctx, &pd, l.diffuse)) ||
-        (s = sc_check_range(ctx, &pr, l.roughness, 1e-3, 100.0)) ||
-        (s = sc_check_range(ctx, &ps, l.specular_weight, 0.0, 100.0)))
+        (s = jr_check_range(&ctx->json, &pr, l.roughness, 1e-3, 100.0)) ||
+        (s = jr_check_range(&ctx->json, &ps, l.specular_weight, 0.0, 100.0)))
         return s;
     *out = l;
     return DR_OK;
@@ -130,9 +130,9 @@ dr_status sc_parse_liquid(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_
 dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_light *out)
 {
     static const char *const keys[] = {"direction", "intensity", "angular_radius_degrees", NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     dr_light l;
@@ -140,15 +140,15 @@ dr_status sc_parse_light(sc_ctx *ctx, const json_t *v, const sc_path *path, dr_l
     l.angular_radius_degrees = DR_SUN_ANGULAR_RADIUS_DEGREES;
     if ((s = sc_vec3_member(ctx, v, path, "direction", 1, &l.direction, NULL)) ||
         (s = sc_rgb_member(ctx, v, path, "intensity", 1, &l.intensity, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "angular_radius_degrees", 0,
+        (s = jr_number_member(&ctx->json, v, path, "angular_radius_degrees", 0,
                               &l.angular_radius_degrees, NULL)))
         return s;
-    sc_path pd = sc_path_key(path, "direction"), pi = sc_path_key(path, "intensity"),
-            pa = sc_path_key(path, "angular_radius_degrees");
+    sc_path pd = jr_key(path, "direction"), pi = jr_key(path, "intensity"),
+            pa = jr_key(path, "angular_radius_degrees");
     if ((s = sc_normalize(ctx, &pd, &l.direction)) ||
         (s = sc_check_rgb_radiance(ctx, &pi, l.intensity)) ||
-        (s = sc_check_ge(ctx, &pa, l.angular_radius_degrees, 0.0)) ||
-        (s = sc_check_range_open(ctx, &pa, l.angular_radius_degrees, -1.0, 90.0)))
+        (s = jr_check_ge(&ctx->json, &pa, l.angular_radius_degrees, 0.0)) ||
+        (s = jr_check_range_open(&ctx->json, &pa, l.angular_radius_degrees, -1.0, 90.0)))
         return s;
     *out = l;
     return DR_OK;
@@ -192,14 +192,14 @@ dr_status sc_parse_effects(sc_ctx *ctx, const json_t *v, const sc_path *path, ui
         *out = mask;
         return DR_OK;
     }
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     for (uint32_t i = 0; keys[i]; i++) {
         int on = 1;
-        if ((s = sc_bool_member(ctx, v, path, keys[i], &on)))
+        if ((s = jr_bool_member(&ctx->json, v, path, keys[i], &on)))
             return s;
         if (!on)
             mask &= ~(1u << i);
@@ -228,27 +228,27 @@ dr_status sc_parse_render(sc_ctx *ctx, const json_t *v, const sc_path *path,
         *out = r;
         return DR_OK;
     }
-    dr_status s = sc_expect_object(ctx, v, path);
+    dr_status s = jr_expect_object(&ctx->json, v, path);
     if (!s)
-        s = sc_check_keys(ctx, v, path, keys);
+        s = jr_check_keys(&ctx->json, v, path, keys);
     if (s)
         return s;
     long long spp = r.spp, layers = r.layers;
     int sil = 0, pole = 0, geometry = 0;
-    if ((s = sc_int_member(ctx, v, path, "spp", 0, 1, 1 << 20, &spp, NULL)) ||
-        (s = sc_u64_member(ctx, v, path, "seed", &r.seed)) ||
-        (s = sc_int_member(ctx, v, path, "layers", 0, 1, 256, &layers, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "lod_dp", 0, &r.lod_dp, NULL)) ||
-        (s = sc_enum_member(ctx, v, path, "silhouette", 0, silhouettes, &sil)) ||
-        (s = sc_enum_member(ctx, v, path, "hemisphere_pole", 0, poles, &pole)) ||
-        (s = sc_enum_member(ctx, v, path, "gl_geometry", 0, geometries, &geometry)))
+    if ((s = jr_int_member(&ctx->json, v, path, "spp", 0, 1, 1 << 20, &spp, NULL)) ||
+        (s = jr_u64_member(&ctx->json, v, path, "seed", &r.seed)) ||
+        (s = jr_int_member(&ctx->json, v, path, "layers", 0, 1, 256, &layers, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "lod_dp", 0, &r.lod_dp, NULL)) ||
+        (s = jr_enum_member(&ctx->json, v, path, "silhouette", 0, silhouettes, &sil)) ||
+        (s = jr_enum_member(&ctx->json, v, path, "hemisphere_pole", 0, poles, &pole)) ||
+        (s = jr_enum_member(&ctx->json, v, path, "gl_geometry", 0, geometries, &geometry)))
         return s;
     /* Below 1/1000 pixel the error bound is finer than any rasterizer's
      * sub-pixel grid and only drives every droplet to the tessellation cap
      * (slowly: 1e-300 kept Mesa busy for minutes); above 1000 pixels every
      * droplet is a triangle fan of the lowest level. */
-    sc_path pl = sc_path_key(path, "lod_dp");
-    if ((s = sc_check_range(ctx, &pl, r.lod_dp, 1e-3, 1e3)))
+    sc_path pl = jr_key(path, "lod_dp");
+    if ((s = jr_check_range(&ctx->json, &pl, r.lod_dp, 1e-3, 1e3)))
         return s;
     r.spp = (uint32_t)spp;
     r.layers = (uint32_t)layers;

@@ -50,12 +50,12 @@ const dr_scene_data *dr_scene_get(const dr_scene *scene)
 static dr_status check_format(sc_ctx *ctx, const json_t *root, const sc_path *root_path)
 {
     const char *format = NULL;
-    dr_status s = sc_string_member(ctx, root, root_path, "format", 1, &format);
+    dr_status s = jr_string_member(&ctx->json, root, root_path, "format", 1, &format);
     if (s)
         return s;
     if (strcmp(format, DR_SCENE_FORMAT) == 0)
         return DR_OK;
-    sc_path p = sc_path_key(root_path, "format");
+    sc_path p = jr_key(root_path, "format");
     int other_version = strncmp(format, "dropref-scene/", 14) == 0;
     return sc_fail(ctx, other_version ? DR_ERR_UNSUPPORTED : DR_ERR_INVALID, &p,
                    "unsupported format \"%s\" (this reader knows \"%s\")", format,
@@ -106,26 +106,26 @@ static dr_status build_sections(sc_ctx *ctx, const json_t *root, dr_scene *sc)
 {
     static const char *const keys[] = {"format", "camera", "liquid", "light", "environment",
                                        "objects", "droplets", "effects", "render", NULL};
-    sc_path root_path = sc_path_root();
+    sc_path root_path = jr_root();
     dr_status s;
-    if ((s = sc_expect_object(ctx, root, &root_path)) ||
+    if ((s = jr_expect_object(&ctx->json, root, &root_path)) ||
         (s = check_format(ctx, root, &root_path)) ||
-        (s = sc_check_keys(ctx, root, &root_path, keys)))
+        (s = jr_check_keys(&ctx->json, root, &root_path, keys)))
         return s;
     dr_scene_data *d = &sc->data;
     const json_t *camera, *liquid, *light, *env, *droplets;
-    if ((s = sc_member(ctx, root, &root_path, "camera", 1, &camera)) ||
-        (s = sc_member(ctx, root, &root_path, "liquid", 1, &liquid)) ||
-        (s = sc_member(ctx, root, &root_path, "light", 1, &light)) ||
-        (s = sc_member(ctx, root, &root_path, "environment", 1, &env)) ||
-        (s = sc_member(ctx, root, &root_path, "droplets", 1, &droplets)))
+    if ((s = jr_member(&ctx->json, root, &root_path, "camera", 1, &camera)) ||
+        (s = jr_member(&ctx->json, root, &root_path, "liquid", 1, &liquid)) ||
+        (s = jr_member(&ctx->json, root, &root_path, "light", 1, &light)) ||
+        (s = jr_member(&ctx->json, root, &root_path, "environment", 1, &env)) ||
+        (s = jr_member(&ctx->json, root, &root_path, "droplets", 1, &droplets)))
         return s;
-    sc_path pr = sc_path_key(&root_path, "render"), pc = sc_path_key(&root_path, "camera"),
-            pl = sc_path_key(&root_path, "liquid"), plt = sc_path_key(&root_path, "light"),
-            pe = sc_path_key(&root_path, "environment"),
-            po = sc_path_key(&root_path, "objects"),
-            pd = sc_path_key(&root_path, "droplets"),
-            pf = sc_path_key(&root_path, "effects");
+    sc_path pr = jr_key(&root_path, "render"), pc = jr_key(&root_path, "camera"),
+            pl = jr_key(&root_path, "liquid"), plt = jr_key(&root_path, "light"),
+            pe = jr_key(&root_path, "environment"),
+            po = jr_key(&root_path, "objects"),
+            pd = jr_key(&root_path, "droplets"),
+            pf = jr_key(&root_path, "effects");
     /* render first: the camera's size check needs the layer count. */
     if ((s = sc_parse_render(ctx, json_object_get(root, "render"), &pr, &d->render)) ||
         (s = sc_parse_camera(ctx, camera, &pc, d->render.layers, &d->camera)) ||
@@ -155,9 +155,9 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
 {
     sc_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
-    ctx.file = name;
+    ctx.json.file = name;
     ctx.base_dir = base_dir;
-    ctx.err = err;
+    ctx.json.err = err;
     if (scene_file && sc_add_input(&ctx, NULL, scene_file) != DR_OK)
         return DR_ERR_NOMEM;
     ctx.max_droplets = desc && desc->max_droplets ? desc->max_droplets
@@ -175,12 +175,11 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
         ctx.frame = desc->frame;
     }
 
-    json_error_t jerr;
-    json_t *root = json_loadb(text, len, JSON_REJECT_DUPLICATES, &jerr);
-    if (!root) {
+    json_t *root;
+    dr_status parsed = jr_parse(&ctx.json, text, len, &root);
+    if (parsed != DR_OK) {
         free_inputs(ctx.inputs, ctx.input_count);
-        return dr_error_set(err, DR_ERR_PARSE, "%s:%d:%d: %s", name, jerr.line, jerr.column,
-                            jerr.text);
+        return parsed;
     }
     dr_scene *sc = calloc(1, sizeof *sc);
     dr_status s = DR_OK;

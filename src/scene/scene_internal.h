@@ -5,12 +5,12 @@
 #include <jansson.h>
 
 #include "dropref/dr_scene.h"
+#include "json_reader.h"
 
 /* Everything one load needs to report errors and enforce limits. */
 typedef struct sc_ctx {
-    const char *file;     /* the scene's name in messages */
+    jr_reader json;       /* the scene's name in messages, and the error */
     const char *base_dir; /* relative paths are resolved against it */
-    dr_error *err;
     size_t max_droplets;
     size_t max_memory_bytes;
     uint64_t max_pixel_layers;
@@ -22,71 +22,26 @@ typedef struct sc_ctx {
     size_t input_count, input_capacity;
 } sc_ctx;
 
+/* The scene's JSON path, "$.objects[2].albedo" (json_reader.h: jr_key,
+ * jr_index). The JSON values themselves are read with json_reader.h's
+ * getters on &ctx->json. */
+typedef jr_path sc_path;
 
-/* A JSON path such as "$.objects[2].albedo", built as the parser descends. */
-enum { SC_PATH_SIZE = 256 };
-typedef struct sc_path {
-    char text[SC_PATH_SIZE];
-} sc_path;
-
-sc_path sc_path_key(const sc_path *parent, const char *key);
-sc_path sc_path_index(const sc_path *parent, size_t index);
-sc_path sc_path_root(void);
-
-/* "FILE: PATH: message". Returns status. */
+/* "FILE: PATH: message" (path NULL: "FILE: message"); scene_load.c. Returns
+ * status. */
 #if defined(__GNUC__)
 __attribute__((format(printf, 4, 5)))
 #endif
 dr_status sc_fail(sc_ctx *ctx, dr_status status, const sc_path *path, const char *fmt, ...);
 
-/* Shortest decimal text of v that reads back to v (for "got ..." in messages). */
-void sc_format_double(double v, char buf[32]);
+/* --- the scene's own kinds of values (scene_values.c) ----------------------- */
 
-/* --- typed access to JSON values; every error names the path --------------- */
-
-/* Every key of obj must be in the NULL-terminated list allowed. */
-dr_status sc_check_keys(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                        const char *const *allowed);
-dr_status sc_expect_object(sc_ctx *ctx, const json_t *value, const sc_path *path);
-
-/* Looks key up in obj. Missing and required: error. Missing and optional:
- * *out = NULL, DR_OK. */
-dr_status sc_member(sc_ctx *ctx, const json_t *obj, const sc_path *path, const char *key,
-                    int required, const json_t **out);
-
-dr_status sc_number(sc_ctx *ctx, const json_t *value, const sc_path *path, double *out);
-/* An optional or required number member; if missing and optional, *out keeps
- * its value (the caller's default). *present tells which (may be NULL). */
-dr_status sc_number_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                           const char *key, int required, double *out, int *present);
+/* [x, y, z] and [r, g, b] members (json_reader.h's rules for a member: *out
+ * keeps its value when an optional one is missing). */
 dr_status sc_vec3_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
                          const char *key, int required, dr_vec3 *out, int *present);
 dr_status sc_rgb_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
                         const char *key, int required, dr_rgb *out, int *present);
-/* An integer in [lo, hi] (JSON integer; 3.0 is not accepted). */
-dr_status sc_int_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                        const char *key, int required, long long lo, long long hi,
-                        long long *out, int *present);
-dr_status sc_bool_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                         const char *key, int *out);
-dr_status sc_string_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                           const char *key, int required, const char **out);
-/* A 64-bit unsigned seed: a JSON integer >= 0 or a string "0x..."/decimal. */
-dr_status sc_u64_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                        const char *key, uint64_t *out);
-/* One of the NULL-terminated names; *out = its index. */
-dr_status sc_enum_member(sc_ctx *ctx, const json_t *obj, const sc_path *path,
-                         const char *key, int required, const char *const *names,
-                         int *out);
-
-/* Domain checks on a number already read from path; messages like
- * "must be > 0 (got -1)". */
-dr_status sc_check_gt(sc_ctx *ctx, const sc_path *path, double v, double bound);
-dr_status sc_check_ge(sc_ctx *ctx, const sc_path *path, double v, double bound);
-dr_status sc_check_range_open(sc_ctx *ctx, const sc_path *path, double v, double lo,
-                              double hi);
-/* v in the closed interval [lo, hi]: "must be in [1, 100] (got 0.9)". */
-dr_status sc_check_range(sc_ctx *ctx, const sc_path *path, double v, double lo, double hi);
 dr_status sc_check_rgb_ge0(sc_ctx *ctx, const sc_path *path, dr_rgb c);
 /* Each channel in [0, DR_RADIANCE_MAX] (a radiance or irradiance). */
 dr_status sc_check_rgb_radiance(sc_ctx *ctx, const sc_path *path, dr_rgb c);
@@ -98,13 +53,13 @@ dr_status sc_check_rgb_unit(sc_ctx *ctx, const sc_path *path, dr_rgb c);
 /* Normalises v in place; zero length is an error. */
 dr_status sc_normalize(sc_ctx *ctx, const sc_path *path, dr_vec3 *v);
 
-/* --- memory budget --------------------------------------------------------- */
+/* --- memory budget (scene_load.c) ----------------------------------------- */
 
 /* Reserves bytes against ctx->max_memory_bytes or fails naming path and what. */
 dr_status sc_reserve(sc_ctx *ctx, const sc_path *path, size_t count, size_t elem_size,
                      const char *what);
 
-/* --- paths ----------------------------------------------------------------- */
+/* --- input files (scene_load.c) ------------------------------------------- */
 
 /* Remembers a file the scene reads (dr_scene_data.inputs); DR_ERR_NOMEM
  * naming path when the copy cannot be made. */

@@ -94,27 +94,27 @@ static dr_status parse_radius(sc_ctx *ctx, const json_t *v, const sc_path *path,
                               splash_params *p)
 {
     static const char *const keys[] = {"median", "sigma", "min", "max", NULL};
-    dr_status s = sc_expect_object(ctx, v, path);
-    if (s || (s = sc_check_keys(ctx, v, path, keys)))
+    dr_status s = jr_expect_object(&ctx->json, v, path);
+    if (s || (s = jr_check_keys(&ctx->json, v, path, keys)))
         return s;
     p->radius_sigma = 0.5;
     int has_min = 0, has_max = 0;
-    if ((s = sc_number_member(ctx, v, path, "median", 1, &p->radius_median, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "sigma", 0, &p->radius_sigma, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "min", 0, &p->radius_min, &has_min)) ||
-        (s = sc_number_member(ctx, v, path, "max", 0, &p->radius_max, &has_max)))
+    if ((s = jr_number_member(&ctx->json, v, path, "median", 1, &p->radius_median, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "sigma", 0, &p->radius_sigma, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "min", 0, &p->radius_min, &has_min)) ||
+        (s = jr_number_member(&ctx->json, v, path, "max", 0, &p->radius_max, &has_max)))
         return s;
-    sc_path pm = sc_path_key(path, "median"), ps = sc_path_key(path, "sigma"),
-            pmin = sc_path_key(path, "min"), pmax = sc_path_key(path, "max");
-    if ((s = sc_check_gt(ctx, &pm, p->radius_median, 0.0)) ||
-        (s = sc_check_ge(ctx, &ps, p->radius_sigma, 0.0)))
+    sc_path pm = jr_key(path, "median"), ps = jr_key(path, "sigma"),
+            pmin = jr_key(path, "min"), pmax = jr_key(path, "max");
+    if ((s = jr_check_gt(&ctx->json, &pm, p->radius_median, 0.0)) ||
+        (s = jr_check_ge(&ctx->json, &ps, p->radius_sigma, 0.0)))
         return s;
     if (!has_min)
         p->radius_min = p->radius_median / 10.0;
     if (!has_max)
         p->radius_max = p->radius_median * 10.0;
-    if ((s = sc_check_gt(ctx, &pmin, p->radius_min, 0.0)) ||
-        (s = sc_check_ge(ctx, &pmax, p->radius_max, p->radius_min)))
+    if ((s = jr_check_gt(&ctx->json, &pmin, p->radius_min, 0.0)) ||
+        (s = jr_check_ge(&ctx->json, &pmax, p->radius_max, p->radius_min)))
         return s;
     return DR_OK;
 }
@@ -128,8 +128,8 @@ static dr_status parse_params(sc_ctx *ctx, const json_t *v, const sc_path *path,
                                        "frame_time", NULL};
     static const char *const generators[] = {"splash", NULL};
     int gen = 0;
-    dr_status s = sc_check_keys(ctx, v, path, keys);
-    if (s || (s = sc_enum_member(ctx, v, path, "generator", 1, generators, &gen)))
+    dr_status s = jr_check_keys(&ctx->json, v, path, keys);
+    if (s || (s = jr_enum_member(&ctx->json, v, path, "generator", 1, generators, &gen)))
         return s;
     memset(p, 0, sizeof *p);
     p->spread_degrees = 30.0;
@@ -137,57 +137,58 @@ static dr_status parse_params(sc_ctx *ctx, const json_t *v, const sc_path *path,
     p->gravity.y = -9.81;
     long long count = 0;
     const json_t *radius = NULL;
-    if ((s = sc_u64_member(ctx, v, path, "seed", &p->seed)) ||
-        (s = sc_int_member(ctx, v, path, "count", 1, 1, INT64_MAX, &count, NULL)) ||
+    if ((s = jr_u64_member(&ctx->json, v, path, "seed", &p->seed)) ||
+        (s = jr_int_member(&ctx->json, v, path, "count", 1, 1, INT64_MAX, &count, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "source", 1, &p->source, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "source_extent", 0, &p->source_extent, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "direction", 1, &p->direction, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "spread_degrees", 0, &p->spread_degrees, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "speed", 1, &p->speed, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "speed_jitter", 0, &p->speed_jitter, NULL)) ||
-        (s = sc_member(ctx, v, path, "radius", 1, &radius)) ||
-        (s = sc_number_member(ctx, v, path, "time_min", 0, &p->time_min, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "time_max", 1, &p->time_max, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "spread_degrees", 0, &p->spread_degrees,
+                              NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "speed", 1, &p->speed, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "speed_jitter", 0, &p->speed_jitter, NULL)) ||
+        (s = jr_member(&ctx->json, v, path, "radius", 1, &radius)) ||
+        (s = jr_number_member(&ctx->json, v, path, "time_min", 0, &p->time_min, NULL)) ||
+        (s = jr_number_member(&ctx->json, v, path, "time_max", 1, &p->time_max, NULL)) ||
         (s = sc_vec3_member(ctx, v, path, "gravity", 0, &p->gravity, NULL)) ||
-        (s = sc_number_member(ctx, v, path, "floor", 0, &p->floor_y, &p->has_floor)))
+        (s = jr_number_member(&ctx->json, v, path, "floor", 0, &p->floor_y, &p->has_floor)))
         return s;
-    sc_path pr = sc_path_key(path, "radius");
+    sc_path pr = jr_key(path, "radius");
     if ((s = parse_radius(ctx, radius, &pr, p)))
         return s;
-    sc_path pe = sc_path_key(path, "source_extent"), pd = sc_path_key(path, "direction"),
-            psp = sc_path_key(path, "spread_degrees"), pv = sc_path_key(path, "speed"),
-            pj = sc_path_key(path, "speed_jitter"), pt0 = sc_path_key(path, "time_min"),
-            pt1 = sc_path_key(path, "time_max");
+    sc_path pe = jr_key(path, "source_extent"), pd = jr_key(path, "direction"),
+            psp = jr_key(path, "spread_degrees"), pv = jr_key(path, "speed"),
+            pj = jr_key(path, "speed_jitter"), pt0 = jr_key(path, "time_min"),
+            pt1 = jr_key(path, "time_max");
     const double ext[3] = {p->source_extent.x, p->source_extent.y, p->source_extent.z};
     for (size_t i = 0; i < 3; i++) {
-        sc_path pi = sc_path_index(&pe, i);
-        if ((s = sc_check_ge(ctx, &pi, ext[i], 0.0)))
+        sc_path pi = jr_index(&pe, i);
+        if ((s = jr_check_ge(&ctx->json, &pi, ext[i], 0.0)))
             return s;
     }
     if ((s = sc_normalize(ctx, &pd, &p->direction)) ||
-        (s = sc_check_range_open(ctx, &psp, p->spread_degrees, 0.0, 180.0)) ||
-        (s = sc_check_gt(ctx, &pv, p->speed, 0.0)) ||
-        (s = sc_check_ge(ctx, &pj, p->speed_jitter, 0.0)) ||
+        (s = jr_check_range_open(&ctx->json, &psp, p->spread_degrees, 0.0, 180.0)) ||
+        (s = jr_check_gt(&ctx->json, &pv, p->speed, 0.0)) ||
+        (s = jr_check_ge(&ctx->json, &pj, p->speed_jitter, 0.0)) ||
         (s = p->speed_jitter < 1.0 ? DR_OK
                                    : sc_fail(ctx, DR_ERR_INVALID, &pj, "must be in [0, 1) (got %g)",
                                              p->speed_jitter)) ||
-        (s = sc_check_ge(ctx, &pt0, p->time_min, 0.0)) ||
-        (s = sc_check_ge(ctx, &pt1, p->time_max, p->time_min)))
+        (s = jr_check_ge(&ctx->json, &pt0, p->time_min, 0.0)) ||
+        (s = jr_check_ge(&ctx->json, &pt1, p->time_max, p->time_min)))
         return s;
     /* "frame_time": the clock of an animation (docs/scene.md "Frames"):
      * frame f sees every droplet f·frame_time later on its path. */
     double frame_time = 0.0;
     int has_frame_time = 0;
-    sc_path pft = sc_path_key(path, "frame_time");
-    if ((s = sc_number_member(ctx, v, path, "frame_time", 0, &frame_time, &has_frame_time)))
+    sc_path pft = jr_key(path, "frame_time");
+    if ((s = jr_number_member(&ctx->json, v, path, "frame_time", 0, &frame_time, &has_frame_time)))
         return s;
     if (has_frame_time) {
-        if ((s = sc_check_gt(ctx, &pft, frame_time, 0.0)) || (s = sc_frame_need(ctx, &pft)))
+        if ((s = jr_check_gt(&ctx->json, &pft, frame_time, 0.0)) || (s = sc_frame_need(ctx, &pft)))
             return s;
         p->time_offset = (double)ctx->frame * frame_time;
     }
     if ((unsigned long long)count > SIZE_MAX) {
-        sc_path pc = sc_path_key(path, "count");
+        sc_path pc = jr_key(path, "count");
         return sc_fail(ctx, DR_ERR_NOMEM, &pc, "%lld droplets cannot be addressed", count);
     }
     p->count = (size_t)count;
@@ -201,7 +202,7 @@ dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
     dr_status s = parse_params(ctx, v, path, &p);
     if (s)
         return s;
-    sc_path pc = sc_path_key(path, "count");
+    sc_path pc = jr_key(path, "count");
     dr_droplet *d;
     if ((s = sc_alloc_droplets(ctx, &pc, p.count, &d)))
         return s;

@@ -20,7 +20,7 @@ validate_lib = static_library('dropref_validate',
   'suite_page.c',
   page_assets_embedded,
   include_directories : [inc, include_directories('.')],
-  dependencies : [dropref_dep, jansson_dep])
+  dependencies : [dropref_dep, json_dep])
 validate_dep = declare_dependency(link_with : validate_lib,
   include_directories : inc,
   dependencies : [dropref_dep, jansson_dep])
