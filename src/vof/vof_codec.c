@@ -1,5 +1,6 @@
 /* vof_codec.c — gzip (OpenFOAM's compressed files), zlib blocks (VTK's
- * vtkZLibDataCompressor) through zlib, and base64 (VTK's binary format). */
+ * vtkZLibDataCompressor) through zlib, base64 (VTK's binary format), and
+ * the numbers of binary data in either byte order. */
 #include <stdlib.h>
 #include <string.h>
 #include <zlib.h>
@@ -68,6 +69,14 @@ dr_status vof_gunzip(vof_budget *b, const unsigned char *data, size_t size,
     if (s) {
         free(buf);
         return s;
+    }
+    /* Down to what the data holds, so the budget counts what stays (should
+     * shrinking fail, the whole buffer stays counted: too much, never too
+     * little). */
+    unsigned char *fit = realloc(buf, used + 1);
+    if (fit) {
+        vof_release(b, cap - used, 1);
+        buf = fit;
     }
     buf[used] = '\0';
     *out = buf;
@@ -165,4 +174,34 @@ int vof_b64_read(vof_b64 *s, unsigned char *out, size_t n)
             out[k++] = s->carry[s->carry_at++];
     }
     return 1;
+}
+
+uint64_t vof_load_uint(const unsigned char *p, int size, int big_endian)
+{
+    uint64_t u = 0;
+    for (int k = 0; k < size; k++)
+        u |= (uint64_t)p[big_endian ? size - 1 - k : k] << (8 * k);
+    return u;
+}
+
+double vof_load_number(const unsigned char *p, int size, int is_float, int is_signed,
+                       int big_endian)
+{
+    uint64_t u = vof_load_uint(p, size, big_endian);
+    if (is_float) {
+        if (size == 4) {
+            uint32_t v = (uint32_t)u;
+            float f;
+            memcpy(&f, &v, sizeof f);
+            return (double)f;
+        }
+        double d;
+        memcpy(&d, &u, sizeof d);
+        return d;
+    }
+    if (!is_signed)
+        return (double)u;
+    /* Sign-extend from size bytes: shift the sign bit to bit 63 and back. */
+    int shift = 64 - 8 * size;
+    return (double)((int64_t)(u << shift) >> shift);
 }

@@ -56,25 +56,6 @@ char *vof_strdup(const char *s)
     return c;
 }
 
-size_t vof_line_of(const unsigned char *start, const unsigned char *at)
-{
-    size_t line = 1;
-    for (const unsigned char *p = start; p < at; p++)
-        line += *p == '\n';
-    return line;
-}
-
-dr_status vof_fail_at(dr_error *err, const char *name, const unsigned char *d, size_t size,
-                      size_t at, const char *fmt, va_list ap)
-{
-    char msg[700];
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    if (at > size)
-        at = size;
-    return dr_error_set(err, DR_ERR_PARSE, "%s:%zu (byte offset %zu): %s", name,
-                        vof_line_of(d, d + at), at, msg);
-}
-
 dr_vof_field *vof_field_new(const char *source, const char *field_name, const char *time,
                             dr_error *err)
 {

@@ -2,7 +2,6 @@
 #ifndef DROPREF_VOF_INTERNAL_H
 #define DROPREF_VOF_INTERNAL_H
 
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -68,10 +67,39 @@ size_t vof_pairs_next(const dr_vof_field *f, size_t *cursor, uint32_t *buf, size
 void vof_face_geometry(const double *pts, const uint32_t *ids, size_t n, double centre[3],
                        double area[3]);
 
-/* --- decoding ------------------------------------------------------------- */
+/* --- a file's bytes (vof_bytes.c) ------------------------------------------- */
+
+/* A file in memory: size bytes and a NUL after them (the text scanners stop
+ * at it), counted in the budget until vof_bytes_free. */
+typedef struct vof_bytes {
+    unsigned char *data;
+    size_t size;
+} vof_bytes;
+
+/* How a loader treats gzip data (bytes starting 1f 8b). */
+typedef enum vof_gzip { VOF_AS_IS, VOF_GUNZIP } vof_gzip;
+
+/* The file at path, budgeted under its own name; gunzipped with VOF_GUNZIP
+ * when it is gzip data. */
+dr_status vof_bytes_read(vof_budget *b, const char *path, vof_gzip gzip, vof_bytes *out);
+/* The same from size bytes in memory (copied, or inflated), named `name`. */
+dr_status vof_bytes_copy(vof_budget *b, const char *name, const void *data, size_t size,
+                         vof_gzip gzip, vof_bytes *out);
+/* Frees the bytes and gives them back to the budget; *bytes is emptied. */
+void vof_bytes_free(vof_budget *b, vof_bytes *bytes);
+
+/* --- decoding (vof_codec.c) ------------------------------------------------- */
+
+/* An unsigned integer of size (1 to 8) bytes in either byte order. */
+uint64_t vof_load_uint(const unsigned char *p, int size, int big_endian);
+/* A number stored in size bytes: an IEEE float (size 4) or double (8) when
+ * is_float, else a signed or unsigned integer, as a double. */
+double vof_load_number(const unsigned char *p, int size, int is_float, int is_signed,
+                       int big_endian);
 
 /* Inflates a gzip stream (data starting with 1f 8b) into a malloc'ed buffer
- * with a NUL after it; the size read is checked against the budget. */
+ * with a NUL after it; the size read is checked against the budget, which
+ * then counts *out_size + 1 bytes (as vof_bytes_free gives back). */
 dr_status vof_gunzip(vof_budget *b, const unsigned char *data, size_t size,
                      unsigned char **out, size_t *out_size);
 
@@ -91,9 +119,6 @@ typedef struct vof_b64 {
 int vof_b64_read(vof_b64 *s, unsigned char *out, size_t n);
 
 /* --- the readers ------------------------------------------------------------ */
-
-/* A whole file into a malloc'ed buffer with a NUL after it (budgeted). */
-dr_status vof_slurp(const char *path, vof_budget *b, unsigned char **out, size_t *size);
 
 dr_status vof_read_openfoam_case(const char *dir, const dr_vof_read_desc *desc, vof_budget *b,
                                  dr_vof_field **out);
@@ -131,16 +156,7 @@ dr_status vof_build_vtk_cells(const char *name, const vof_vtk_cells *c, vof_budg
 int vof_pick_array(const char *name, const char *const *names, size_t n, const char *wanted,
                    dr_error *err);
 
-/* Shared small things. */
+/* A malloc'ed copy of s ("" for NULL). */
 char *vof_strdup(const char *s);
-size_t vof_line_of(const unsigned char *start, const unsigned char *at);
-
-/* DR_ERR_PARSE "NAME:LINE (byte offset AT): message" for byte `at` (clamped
- * to size) of the text d read from name. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 6, 0)))
-#endif
-dr_status vof_fail_at(dr_error *err, const char *name, const unsigned char *d, size_t size,
-                      size_t at, const char *fmt, va_list ap);
 
 #endif

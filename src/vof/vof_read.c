@@ -68,14 +68,12 @@ dr_status dr_vof_read_vtk_memory(const void *bytes, size_t size, const char *nam
     const char *nm = name ? name : "<memory>";
     vof_budget b = {d.max_memory_bytes, 0, nm, err};
     /* A private copy with a NUL after it: the text scanners rely on it. */
-    unsigned char *copy = vof_alloc(&b, size + 1, 1, "bytes of file");
-    if (!copy)
-        return DR_ERR_NOMEM;
-    if (size)
-        memcpy(copy, bytes, size);
-    copy[size] = '\0';
-    dr_status s = read_vtk(nm, copy, size, &d, &b, out);
-    free(copy);
+    vof_bytes copy;
+    dr_status s = vof_bytes_copy(&b, nm, bytes, size, VOF_AS_IS, &copy);
+    if (s)
+        return s;
+    s = read_vtk(nm, copy.data, copy.size, &d, &b, out);
+    vof_bytes_free(&b, &copy);
     return s;
 }
 
@@ -136,23 +134,21 @@ dr_status dr_vof_read(const char *path, const dr_vof_read_desc *desc, dr_vof_fie
                             "%s: a time applies to OpenFOAM case directories only", path);
     char target[4096];
     const char *name = path;
-    unsigned char *bytes = NULL;
-    size_t size = 0;
-    dr_status s = vof_slurp(path, &b, &bytes, &size);
+    vof_bytes bytes;
+    dr_status s = vof_bytes_read(&b, path, VOF_AS_IS, &bytes);
     if (s)
         return s;
-    if (is_xml(bytes, size) && strstr((const char *)bytes, "vtkMultiBlockDataSet")) {
-        s = follow_vtm(path, bytes, size, &b, target, sizeof target);
-        vof_release(&b, size + 1, 1);
-        free(bytes);
-        bytes = NULL;
+    if (is_xml(bytes.data, bytes.size) &&
+        strstr((const char *)bytes.data, "vtkMultiBlockDataSet")) {
+        s = follow_vtm(path, bytes.data, bytes.size, &b, target, sizeof target);
+        vof_bytes_free(&b, &bytes);
         if (s)
             return s;
         name = target;
-        if ((s = vof_slurp(target, &b, &bytes, &size)))
+        if ((s = vof_bytes_read(&b, target, VOF_AS_IS, &bytes)))
             return s;
     }
-    s = read_vtk(name, bytes, size, &d, &b, out);
-    free(bytes);
+    s = read_vtk(name, bytes.data, bytes.size, &d, &b, out);
+    vof_bytes_free(&b, &bytes);
     return s;
 }

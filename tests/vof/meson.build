@@ -23,3 +23,10 @@ test_vof_fixtures = executable('test_vof_fixtures', 'test_vof_fixtures.c',
 test('vof_fixtures', test_vof_fixtures,
   args : [meson.current_source_dir() / 'data'],
   suite : 'vof', timeout : 60)
+
+# What the three readers share: the tokenizer's places and error function,
+# the byte loader (gzip, budget), binary numbers (src/vof/vof_text.h).
+test_vof_text = executable('test_vof_text', 'test_vof_text.c',
+  include_directories : [inc, test_inc, vof_inc],
+  dependencies : [vof_dep, zlib_test_dep, libm])
+test('vof_text', test_vof_text, suite : 'vof', timeout : 60)
