@@ -18,6 +18,7 @@
 #include <time.h>
 
 #include "dropref/dr_optics.h"
+#include "bench_connection.h"
 
 enum { BATCH = 4096, REPEATS = 9, ACCURACY_CASES = 100000 };
 
@@ -235,8 +236,28 @@ static void bench_accuracy(void)
            ACCURACY_CASES);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    int connection = 0, quick = 0;
+    for (int a = 1; a < argc; a++) {
+        if (strcmp(argv[a], "--connection") == 0)
+            connection = 1;
+        else if (strcmp(argv[a], "--quick") == 0)
+            quick = 1;
+        else {
+            fprintf(stderr, "bench_optics: unknown argument '%s' (expected --connection, --quick)\n",
+                    argv[a]);
+            return 2;
+        }
+    }
+    if (connection) {
+        bench_connection(quick);
+        return 0;
+    }
+    if (quick) {
+        fprintf(stderr, "bench_optics: --quick applies to --connection only\n");
+        return 2;
+    }
     static inputs in;
     fill_inputs(&in);
     printf("## dropref optics kernels\n\n");

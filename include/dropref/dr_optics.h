@@ -213,12 +213,15 @@ typedef struct dr_sphere_path {
     dr_vec3 entry_point;  /* = its outer normal (unit sphere) */
     dr_vec3 exit_point;   /* = its outer normal */
     dr_vec3 exit_dir;     /* unit direction of the light leaving the sphere */
-    double distance;      /* from the exit point to the point (unit sphere) */
+    double distance;      /* from the exit point to the point (unit sphere;
+                             dr_connect_direction: HUGE_VAL) */
     double length;        /* inside, (k + 1) · 2 cos β (unit sphere) */
     double ws, wp;        /* Fresnel products Ts² Rs^k and Tp² Rp^k */
     double w;             /* the per-interface unpolarised product T² R^k */
-    double jacobian;      /* **Path density** dω_point / dω_light */
-    double residual;      /* the miss h(φ) at the returned φ */
+    double jacobian;      /* **Path density** dω_point / dω_light
+                             (dr_connect_direction: the far-field density) */
+    double residual;      /* the miss h(φ) at the returned φ
+                             (dr_connect_direction: α(φ) − Θ − 2πm) */
 } dr_sphere_path;
 
 typedef struct dr_connection_result {
@@ -247,11 +250,45 @@ void dr_exit_angle_range(double n, int order, double *lo, double *hi);
 /* **External connection** (model.md §13): every path of `order` internal
  * reflections that carries light of unit propagation direction `light`
  * through the unit sphere (index n ≥ 1, centre at the origin) to the point
- * `point` (|point| > 1, sphere units); order −1: the light reflected off
- * the outside. A point on the axis through the centre along `light` (a
- * focus, where the density is infinite) gets none. */
+ * `point` (|point| > 1, sphere units; none otherwise); order −1: the light
+ * reflected off the outside. A point on the axis through the centre along
+ * `light` (a focus, where the density is infinite) gets none. The roots
+ * are bracketed from closed forms (model.md §13 "Analytic brackets"): every
+ * path is found, at any distance, near caustics and rainbows too. Each
+ * path's `jacobian` is the path density dω_point / dω_light: the
+ * irradiance it brings to `point` (on a surface facing the exit direction)
+ * is E · w · Beer(length) · jacobian, E the light's irradiance. */
 dr_connection_result dr_connect_external(double n, dr_vec3 light, dr_vec3 point,
                                          int order);
+
+/* **Directional connection** (model.md §13): every path of `order` internal
+ * reflections of light of unit propagation direction `light` through the
+ * unit sphere (index n ≥ 1) that leaves it along the direction `exit_dir`
+ * (any length > 0; the point at infinity of an orthographic camera); order
+ * −1: reflected off the outside. The paths are as dr_connect_external's
+ * (exit_dir is each path's exit direction, to rounding), except that
+ * `distance` is HUGE_VAL, `residual` is the deviation's miss α(φ) − Θ − 2πm
+ * (radians), and `jacobian` is the **far-field density** F = dA/dΩ =
+ * |sin φ| cos φ / (sin Θ |dα/dφ|), Θ the angle between `light` and
+ * `exit_dir`: a parallel beam of irradiance E scatters into the exit
+ * direction with intensity E r² · w · Beer(r · length) · F (r the radius),
+ * and dr_connect_external's jacobian × d² tends to F as the point recedes
+ * to distance d along exit_dir. exit_dir along ±light (a glory or the
+ * forward direction: the whole ring, F infinite) gets none. */
+dr_connection_result dr_connect_direction(double n, dr_vec3 light, dr_vec3 exit_dir,
+                                          int order);
+
+/* **Pinhole solid angle per image area** (model.md §13 "Camera-space
+ * measure"): dω/dA = cos³ θ = (1 + a² + b²)^(−3/2) at the point (a, b) of a
+ * pinhole camera's image plane at unit distance (a = x_ndc / P[0][0],
+ * b = y_ndc / P[1][1], the view direction (a, b, −1)). */
+double dr_pinhole_solid_angle_per_area(double a, double b);
+
+/* **Pinhole pixel solid angle** (model.md §13 "Camera-space measure"): the
+ * exact solid angle of the rectangle [a0, a1] × [b0, b1] of that image
+ * plane (a pixel: width 2 / (P[0][0] · width), height 2 / (P[1][1] ·
+ * height)); to second order in its size cos³ θ times its area. */
+double dr_pinhole_pixel_solid_angle(double a0, double b0, double a1, double b1);
 
 /* ------------------------------------------------------------------------ */
 /* Shading — model.md §7                                     */

@@ -55,7 +55,7 @@
     X(ENTRY_EXACT, -1)                                                                         \
     X(GL_ID_EXACT_LIMIT, 16777216)                                                             \
     X(GL_FOOTPRINT_LIMIT, 65536)                                                               \
-    X(CONNECTION_MAX_PATHS, 8)                                                                 \
+    X(CONNECTION_MAX_PATHS, 12)                                                                \
     X(PHYSICAL_MAX_ORDERS, 8)
 /* MAX_LAYERS          depth-peeling layers K a scene may ask for (model)
  * GL_MAX_LAYERS       layers the GL path peels at most

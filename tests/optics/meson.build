@@ -13,3 +13,12 @@ foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry'
       suite : 'optics')
   endif
 endforeach
+
+# The connection's property test and closed-form checks: long double
+# references (80-bit on x86-64; they report SKIP where long double is double).
+foreach name : ['connection_roots']
+  exe = executable('test_optics_' + name, 'test_' + name + '.c',
+    include_directories : [inc, test_inc],
+    dependencies : [optics_dep, libm])
+  test('optics_' + name, exe, suite : 'optics', timeout : 120)
+endforeach
