@@ -11,8 +11,12 @@
  *     tan(Ω / 2) = r1 · (r2 × r3) / (|r1||r2||r3| + (r1·r2)|r3| + (r1·r3)|r2| + (r2·r3)|r1|),
  *
  * whose numerator is exactly ±Δa Δb for corners (a, b, 1) of an axis-aligned
- * rectangle: no cancellation however small the pixel (the atan form
- * Σ ± atan(a b / sqrt(1 + a² + b²)) loses the pixel's relative size).
+ * rectangle: no cancellation however small the pixel (the corner form
+ * Σ ± atan(a b / sqrt(1 + a² + b²)) loses the pixel's relative size). Its
+ * denominator cancels instead as a triangle approaches a hemisphere, so
+ * rectangles of more than about 0.1 sr (never a pixel) take the corner form,
+ * whose four terms (each at most π/2) are then within a factor 2π/0.1 of
+ * the result.
  */
 #include <math.h>
 
@@ -36,8 +40,13 @@ static double triangle(double area2, double a1, double b1, double a2, double b2,
     return 2.0 * atan2(area2, den);
 }
 
+/* The signed solid angle of [0, a] × [0, b]. */
+static double corner(double a, double b) { return atan(a * b / sqrt(1.0 + a * a + b * b)); }
+
 double dr_pinhole_pixel_solid_angle(double a0, double b0, double a1, double b1)
 {
     double area = fabs((a1 - a0) * (b1 - b0));
+    if (area * dr_pinhole_solid_angle_per_area(0.5 * (a0 + a1), 0.5 * (b0 + b1)) > 0.1)
+        return fabs(corner(a1, b1) - corner(a0, b1) - corner(a1, b0) + corner(a0, b0));
     return triangle(area, a0, b0, a1, b0, a1, b1) + triangle(area, a0, b0, a1, b1, a0, b1);
 }

@@ -16,7 +16,7 @@ endforeach
 
 # The connection's property test and closed-form checks: long double
 # references (80-bit on x86-64; they report SKIP where long double is double).
-foreach name : ['connection_roots']
+foreach name : ['connection_roots', 'connection_far', 'pixel_measure']
   exe = executable('test_optics_' + name, 'test_' + name + '.c',
     include_directories : [inc, test_inc],
     dependencies : [optics_dep, libm])

@@ -6,7 +6,8 @@
  *     vector Snell's law, and bisects the sign changes of the miss (the
  *     signed distance from the point to the exit line); every reference
  *     path must be found and no other returned;
- *  2. the path density: a 3-D count — a jittered grid of parallel rays over
+ *  2. the path density: a 3-D count (orders −1 … 7, n up to 4, points up to
+ *     30 radii) — a jittered grid of parallel rays over
  *     the sphere's disk is traced (vector Snell, double) and the rays whose
  *     exit line passes within ε of the point are counted: count · (area per
  *     ray) / (π ε²) is Σ dω_x/dω_L over the paths, with a statistical error
@@ -292,6 +293,17 @@ static void test_density(void)
         {1.5, 0, {0.8, 0.3, 1.6}, 0.02},
         {1.33, 1, {1.6, 0.9, -3.0}, 0.02},
         {1.33, -1, {1.5, 0.4, -2.0}, 0.02}, /* the light reflected off the outside */  /* toward the rainbow, in front */
+        /* Higher orders and indices, at points placed on a traced ray
+         * (E + s o of the entry angle φ0, turned 0.7 rad about L):
+         * (n, k, φ0, s) = (2.5, 2, 0.6, 3), (4, 1, 0.9, 2), (1.5, 3, 0.4, 4),
+         * (1.33, 5, 1.0, 2), (1.33, 7, 1.2, 3), and 1.33, 1, 0.5 at s = 30 (a
+         * farther point: ε grows with it). */
+        {2.5, 2, {0.912011, 0.768176, 3.678336}, 0.02},
+        {4.0, 1, {1.381830, 1.163899, -2.054829}, 0.02},
+        {1.5, 3, {-3.707040, -3.122397, -0.936473}, 0.02},
+        {1.33, 5, {-0.519991, -0.437983, -2.588241}, 0.02},
+        {1.33, 7, {2.038870, 1.717316, 2.251217}, 0.03},
+        {1.33, 1, {-11.128653, -9.373535, -27.238665}, 0.3},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         const dcase *dc = &cases[c];
