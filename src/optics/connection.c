@@ -21,7 +21,6 @@
  *     dω_x / dω_L = |sin φ| cos φ / (x2 |dh/dφ|)
  *                 = |sin φ| cos φ / (x2 sqrt(d² − sin² φ) |G'(φ)|).
  */
-#include <float.h>
 #include <math.h>
 
 #include "connection_internal.h"

@@ -303,8 +303,12 @@ static void test_energy(void)
                    (double)(want / PI_L), residual);
             worst_total = fmax(worst_total, fabs(residual));
         }
-    th_measure_le("energy: worst per-order |far field - rays| / (pi r^2)", worst_order, 1e-9);
-    th_measure_le("energy: worst |sum + tail - intercepted| / (pi r^2)", worst_total, 1e-9);
+    /* The densities round to ~1e-13 relative (the rainbow ends carry
+     * vanishing weight); the quadratures are converged far below. */
+    /* The densities round to ~1e-13 relative (the rainbow ends carry
+     * vanishing weight); the quadratures are converged far below. */
+    th_measure_le("energy: worst per-order |far field - rays| / (pi r^2)", worst_order, 1e-11);
+    th_measure_le("energy: worst |sum + tail - intercepted| / (pi r^2)", worst_total, 1e-11);
 }
 
 /* 3. Stratified rays over the disk's area (u = b² uniform), binned by exit
