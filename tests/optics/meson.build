@@ -20,3 +20,12 @@ test('optics_lod_invalid', executable('test_optics_lod_invalid', 'test_lod_inval
     include_directories : [inc, test_inc],
     dependencies : [optics_dep, libm]),
   suite : 'optics', timeout : 60)
+
+# The connection's property test and closed-form checks: long double
+# references (80-bit on x86-64; they report SKIP where long double is double).
+foreach name : ['connection_roots', 'connection_far', 'pixel_measure']
+  exe = executable('test_optics_' + name, 'test_' + name + '.c',
+    include_directories : [inc, test_inc],
+    dependencies : [optics_dep, libm])
+  test('optics_' + name, exe, suite : 'optics', timeout : 120)
+endforeach
