@@ -216,7 +216,7 @@ static const char *const variant_names[VARIANTS] = {"tessellation", "impostor", 
 
 typedef struct run {
     gl_stats st;
-    dr_render_result *image; /* kept when asked for */
+    dr_image *image; /* kept when asked for */
     size_t covered;          /* pixels with a droplet fragment (what is shaded) */
     int ok;
 } run;
@@ -246,12 +246,12 @@ static run render(const dr_scene *scene, int variant, naive_mesh *mesh, int no_c
         fprintf(stderr, "bench_gl: %s: %s\n", variant_names[variant], err.message);
         return r;
     }
-    const float *alpha = dr_render_result_channel(r.image, "A");
-    size_t pixels = (size_t)dr_render_result_width(r.image) * (size_t)dr_render_result_height(r.image);
+    const float *alpha = dr_image_channel(r.image, "A");
+    size_t pixels = (size_t)dr_image_width(r.image) * (size_t)dr_image_height(r.image);
     for (size_t p = 0; alpha && p < pixels; p++)
         r.covered += alpha[p] > 0.0f;
     if (!keep_image) {
-        dr_render_result_destroy(r.image);
+        dr_image_destroy(r.image);
         r.image = NULL;
     }
     r.ok = 1;
@@ -272,12 +272,12 @@ typedef struct accuracy {
     int measured;
 } accuracy;
 
-static accuracy outline_error(const dr_scene_data *s, const gc_outlines *o, const dr_render_result *oracle,
-                              const dr_render_result *gl)
+static accuracy outline_error(const dr_scene_data *s, const gc_outlines *o, const dr_image *oracle,
+                              const dr_image *gl)
 {
     accuracy a = {0.0, 0, 1};
-    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
-    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    const float *ao = dr_image_channel(oracle, "A"), *ag = dr_image_channel(gl, "A");
+    const float *io = dr_image_channel(oracle, "id.id"), *ig = dr_image_channel(gl, "id.id");
     int w = (int)s->camera.width, h = (int)s->camera.height;
     for (int j = 0; j < h; j++)
         for (int i = 0; i < w; i++) {
@@ -304,7 +304,7 @@ static int measure_accuracy(size_t n, accuracy out[VARIANTS])
     d.scene = scene;
     d.spp = 1;
     d.silhouette = DR_RENDER_SILHOUETTE_EXACT;
-    dr_render_result *oracle = NULL;
+    dr_image *oracle = NULL;
     dr_error err = {0};
     if (dr_render(&d, &oracle, &err) != DR_OK) {
         fprintf(stderr, "bench_gl: oracle: %s\n", err.message);
@@ -321,11 +321,11 @@ static int measure_accuracy(size_t n, accuracy out[VARIANTS])
             break;
         }
         out[v] = outline_error(s, &o, oracle, r.image);
-        dr_render_result_destroy(r.image);
+        dr_image_destroy(r.image);
     }
     free(mesh.unit);
     gc_outlines_free(&o);
-    dr_render_result_destroy(oracle);
+    dr_image_destroy(oracle);
     dr_scene_destroy(scene);
     return ok;
 }

@@ -139,7 +139,7 @@ static void run_mpi(MPI_Comm comm, const dr_render_desc *desc, uint32_t tile_row
     td.comm = comm;
     td.tile_rows = tile_rows;
     mpi_tiles_stats st;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err;
     double t0 = now_seconds();
     if (mpi_tiles_render(&td, desc, &r, &st, &err) != DR_OK) {
@@ -147,7 +147,7 @@ static void run_mpi(MPI_Comm comm, const dr_render_desc *desc, uint32_t tile_row
         MPI_Abort(MPI_COMM_WORLD, 1);
     }
     double wall = now_seconds() - t0;
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     int rank;
     MPI_Comm_rank(comm, &rank);
     int32_t better = rank == 0 && wall < *best_wall;
@@ -225,7 +225,7 @@ static void run_local(const dr_render_desc *desc, const dr_tile_source *tiles, d
     d.tiles = tiles;
     dr_stats_clear(stats);
     d.stats = stats;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err;
     double t0 = now_seconds();
     if (dr_render(&d, &r, &err) != DR_OK) {
@@ -237,7 +237,7 @@ static void run_local(const dr_render_desc *desc, const dr_tile_source *tiles, d
         *best_wall = wall;
         *best_pixels = dr_stats_number_or(stats, "render.pixel_seconds", wall);
     }
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
 }
 
 /* The queue's rule on P ranks: tile k goes to the rank free first; a tile
@@ -298,12 +298,12 @@ int main(int argc, char **argv)
     {
         dr_render_desc warm = desc;
         warm.spp = 1;
-        dr_render_result *r = NULL;
+        dr_image *r = NULL;
         if (dr_render(&warm, &r, &err) != DR_OK) {
             fprintf(stderr, "rank %d: %s\n", rank, err.message);
             MPI_Abort(MPI_COMM_WORLD, 1);
         }
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
 
     /* The three runs interleaved, `reps` rounds, the best of each kept: on

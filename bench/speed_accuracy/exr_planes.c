@@ -18,23 +18,23 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: %s IN.exr OUT.f32 CHANNEL...\n", argv[0]);
         return 2;
     }
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     dr_error err;
     dr_error_clear(&err);
-    if (dr_exr_read(argv[1], &img, &err) != DR_OK) {
+    if (dr_image_read_exr(argv[1], &img, &err) != DR_OK) {
         fprintf(stderr, "exr_planes: %s\n", err.message);
         return 1;
     }
-    int w = dr_exr_image_width(img), h = dr_exr_image_height(img);
+    int w = dr_image_width(img), h = dr_image_height(img);
     FILE *out = fopen(argv[2], "wb");
     if (!out) {
         fprintf(stderr, "exr_planes: cannot write %s\n", argv[2]);
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
         return 1;
     }
     int ok = 1;
     for (int c = 3; c < argc && ok; c++) {
-        const float *plane = dr_exr_image_channel(img, argv[c]);
+        const float *plane = dr_image_channel(img, argv[c]);
         if (!plane) {
             fprintf(stderr, "exr_planes: %s has no channel %s\n", argv[1], argv[c]);
             ok = 0;
@@ -43,7 +43,7 @@ int main(int argc, char **argv)
         }
     }
     ok = fclose(out) == 0 && ok;
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
     if (!ok)
         return 1;
     printf("{\"width\": %d, \"height\": %d, \"channels\": %d}\n", w, h, argc - 3);

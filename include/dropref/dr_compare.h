@@ -79,33 +79,14 @@ const char *dr_compare_known_layer_name(size_t index);
 /* 1 when `name` is one of the known layers. */
 int dr_compare_layer_is_known(const char *name);
 
-/* One float plane: width*height values, row 0 at the top. */
-typedef struct dr_compare_plane {
-    const char *name; /* full channel name: "R", "front_diffuse.G", "id.id" */
-    const float *data;
-} dr_compare_plane;
-
-/* An image seen by channel name. Either `lookup` (with `owner`) answers a
- * channel name with its plane or NULL, or, when lookup is NULL, `planes`
- * lists the channels. label names the image in messages (its file name). */
-typedef struct dr_compare_image {
-    const char *label;
-    int width, height;
-    const dr_compare_plane *planes;
-    size_t plane_count;
-    const float *(*lookup)(const void *owner, const char *name);
-    const void *owner;
-} dr_compare_image;
-
-/* A view of an EXR read by dr_exr_read (the image must outlive the view). */
-dr_compare_image dr_compare_image_exr(const dr_exr_image *image,
-                                      const char *label);
-
 /* Zero fields: thresholds 0 (any difference counts as over), epsilon 1e-3,
  * alpha 0.01. */
 typedef struct dr_compare_desc {
-    dr_compare_image test;      /* A */
-    dr_compare_image reference; /* B */
+    const dr_image *test;      /* A: a render (dr_render) or a file (dr_image_read_exr) */
+    const dr_image *reference; /* B, of the same size */
+    /* What names each image in messages (its file name); NULL: "test image",
+     * "reference image". */
+    const char *test_label, *reference_label;
     double fail_abs, fail_relative;
     double warn_abs, warn_relative;
     double epsilon; /* floor of the relative error's denominator */

@@ -99,7 +99,51 @@ typedef enum dr_exr_pixel_type {
     DR_EXR_PIXEL_FLOAT = 2
 } dr_exr_pixel_type;
 
-typedef struct dr_exr_image dr_exr_image;
+/* ------------------------------------------------------------- the image */
+
+/* The one image type: named float planes (width·height floats each, row 0
+ * at the top) and attributes (strings, or numbers read from a file). A
+ * render returns one (dr_render), an EXR file is read into one
+ * (dr_image_read_exr) and a comparison takes two (dr_compare.h): render →
+ * write → read → compare without adapters. Channel names follow the EXR
+ * multi-layer convention: "R", "front_diffuse.G", "depth.Z", "id.id". */
+typedef struct dr_image dr_image;
+
+/* An empty image of width × height ≥ 1 pixels. */
+dr_status dr_image_create(int width, int height, dr_image **out, dr_error *err);
+void dr_image_destroy(dr_image *image);
+
+int dr_image_width(const dr_image *image);
+int dr_image_height(const dr_image *image);
+size_t dr_image_channel_count(const dr_image *image);
+/* In the order added (a file's: sorted by name); NULL out of range. */
+const char *dr_image_channel_name(const dr_image *image, size_t index);
+/* width·height floats, row 0 = top; NULL if there is no such channel. */
+const float *dr_image_channel(const dr_image *image, const char *name);
+/* How a file stored channel `index` (a render's: FLOAT). */
+dr_exr_pixel_type dr_image_channel_type(const dr_image *image, size_t index);
+/* 1 if every channel was stored as half, else 0. */
+int dr_image_is_half(const dr_image *image);
+/* The bytes of its float channels. */
+size_t dr_image_bytes(const dr_image *image);
+/* Adds a zeroed channel; *data (may be NULL) gets its floats. Fails with
+ * DR_ERR_INVALID for an empty or taken name, DR_ERR_NOMEM. */
+dr_status dr_image_add_channel(dr_image *image, const char *name, float **data,
+                               dr_error *err);
+
+/* The value of a string attribute; NULL if absent or not a string. */
+const char *dr_image_attribute(const dr_image *image, const char *name);
+/* A numeric (double, float or int) attribute of a file as a double: 1 and
+ * *value set when present, 0 when absent or a string. */
+int dr_image_attribute_number(const dr_image *image, const char *name, double *value);
+/* Every attribute (strings and numbers), in order, for listing metadata;
+ * NULL when index is out of range. */
+size_t dr_image_attribute_count(const dr_image *image);
+const char *dr_image_attribute_name(const dr_image *image, size_t index);
+/* Sets a string attribute (copied), replacing one of that name in place,
+ * else after the others. */
+dr_status dr_image_set_attribute(dr_image *image, const char *name, const char *value,
+                                 dr_error *err);
 
 /* A header may declare any size, and the file need not hold it (a chunk
  * table may point every chunk at one small chunk): every reader checks the
@@ -109,41 +153,26 @@ typedef struct dr_exr_image dr_exr_image;
 #define DR_IMAGE_DEFAULT_MAX_BYTES ((size_t)4 << 30)
 
 /* Reads a single-part scanline EXR with any compression OpenEXR supports.
- * Every channel is converted to float (half exactly, uint by value). Tiled,
- * deep, multi-part and subsampled files are refused (DR_ERR_UNSUPPORTED);
- * dr_image_read_linear() reads those as RGB. Destroy with
- * dr_exr_image_destroy(). */
-dr_status dr_exr_read(const char *path, dr_exr_image **out, dr_error *err);
+ * Every channel is converted to float (half exactly, uint by value); the
+ * string and numeric attributes are kept. Tiled, deep, multi-part and
+ * subsampled files are refused (DR_ERR_UNSUPPORTED); dr_image_read_linear()
+ * reads those as RGB. */
+dr_status dr_image_read_exr(const char *path, dr_image **out, dr_error *err);
 /* The same, with the decoded float planes held to max_bytes (0: the
  * default bound). */
-dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image **out,
-                              dr_error *err);
-void dr_exr_image_destroy(dr_exr_image *image);
+dr_status dr_image_read_exr_bounded(const char *path, size_t max_bytes, dr_image **out,
+                                    dr_error *err);
 
-int dr_exr_image_width(const dr_exr_image *image);
-int dr_exr_image_height(const dr_exr_image *image);
-size_t dr_exr_image_channel_count(const dr_exr_image *image);
-/* Channels are in file order (sorted by name); NULL when index is out of
- * range. */
-const char *dr_exr_image_channel_name(const dr_exr_image *image, size_t index);
-dr_exr_pixel_type dr_exr_image_channel_type(const dr_exr_image *image,
-                                            size_t index);
-/* width*height floats, row 0 = top; NULL if the file has no such channel. */
-const float *dr_exr_image_channel(const dr_exr_image *image, const char *name);
-/* 1 if every channel is stored as half, else 0. */
-int dr_exr_image_is_half(const dr_exr_image *image);
+/* Writes every channel and attribute (the required EXR header attributes of
+ * an image read from a file excepted: the writer makes its own) to a
+ * single-part scanline EXR, ZIP-compressed, through a temporary file
+ * renamed on success. half: store 16-bit half floats. */
+dr_status dr_image_write_exr(const dr_image *image, const char *path, int half, dr_error *err);
 
-/* The value of a string attribute; NULL if absent or not a string. */
-const char *dr_exr_image_attribute(const dr_exr_image *image, const char *name);
-/* A numeric (double, float or int) attribute as a double: 1 and *value set
- * when present, 0 when absent or not numeric. */
-int dr_exr_image_attribute_number(const dr_exr_image *image, const char *name,
-                                  double *value);
-/* Every header attribute the reader kept (strings and numbers), in file order,
- * for listing metadata; NULL when index is out of range. */
-size_t dr_exr_image_attribute_count(const dr_exr_image *image);
-const char *dr_exr_image_attribute_name(const dr_exr_image *image,
-                                        size_t index);
+/* A tone-mapped sRGB PNG of the beauty channels R, G, B (2^exposure scale,
+ * dr_png_write_preview). */
+dr_status dr_image_write_preview(const dr_image *image, const char *path, double exposure,
+                                 dr_error *err);
 
 /* ------------------------------------------------------- OpenImageIO bridge */
 
@@ -179,7 +208,7 @@ typedef struct dr_float_image {
  *                                         taken as sRGB, float/half as linear;
  *   anything else                      -> DR_ERR_UNSUPPORTED naming it.
  * A single-part scanline ".exr" with R, G, B (or Y) channels is read with
- * dr_exr_read instead, without loading OpenImageIO: the same values (EXR is
+ * dr_image_read_exr instead, without loading OpenImageIO: the same values (EXR is
  * linear), R, G, B taken by name. Reads are bounded by
  * DR_IMAGE_DEFAULT_MAX_BYTES (dr_image_read_linear_bounded takes a bound).
  * On success *out owns rgb; free it with dr_float_image_free(). On failure
@@ -188,7 +217,7 @@ dr_status dr_image_read_linear(const char *path, dr_float_image *out,
                                dr_error *err);
 /* The same, with the decoded image (all its channels as float, and the RGB
  * result) held to max_bytes (0: the default bound). A file that starts
- * with the OpenEXR magic number and that dr_exr_read finds damaged is
+ * with the OpenEXR magic number and that dr_image_read_exr finds damaged is
  * reported with that reader's message; only a layout it does not read
  * (tiled, deep, multi-part, no R/G/B/Y channels) goes to OpenImageIO. */
 dr_status dr_image_read_linear_bounded(const char *path, size_t max_bytes,

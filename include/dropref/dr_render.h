@@ -13,10 +13,14 @@
  *
  * Every backend goes through one set-up: the spp and seed, the silhouette
  * and hemisphere pole, the K layers, the channels and the metadata are
- * decided once, the same way for all. The result holds one float channel
- * per EXR channel (docs/model.md §9, §11): beauty R, G, B, A; variance.R/G/B
- * (spp > 1); <term>.R/G/B for each term of §8 and background (the rows of
- * DR_TERM_TABLE, dr_tables.h); depth.Z; normal.X/Y/Z; id.id; layers.count.
+ * decided once, the same way for all. The result is a dr_image
+ * (dr_image.h) with one float channel per EXR channel (docs/model.md §9,
+ * §11): beauty R, G, B, A; variance.R/G/B (spp > 1); <layer>.R/G/B for each
+ * radiance layer of the backend (dr_backend_info.layers: the terms of §8 and
+ * background, or the path classes of §13); depth.Z; normal.X/Y/Z; id.id;
+ * layers.count; and the metadata as string attributes (scene hash, spp,
+ * seed, version, backend, effects, silhouette, layers, ...), which
+ * dr_image_write_exr writes to the file.
  */
 #ifndef DROPREF_DR_RENDER_H
 #define DROPREF_DR_RENDER_H
@@ -26,6 +30,7 @@
 
 #include "dropref/dr_backend.h"
 #include "dropref/dr_error.h"
+#include "dropref/dr_image.h"
 #include "dropref/dr_progress.h"
 #include "dropref/dr_scene.h"
 #include "dropref/dr_stats.h"
@@ -173,35 +178,15 @@ typedef struct dr_render_resolved {
 dr_status dr_render_desc_resolve(const dr_render_desc *desc, dr_render_resolved *out,
                                  dr_error *err);
 
-typedef struct dr_render_result dr_render_result;
-
 /* Renders the scene with desc->backend. Fails with DR_ERR_INVALID (a bad
  * desc, naming the field or option), DR_ERR_UNSUPPORTED (what the backend
  * cannot do or the machine lacks, e.g. no GL 4 context), DR_ERR_NOMEM,
  * DR_ERR_BACKEND (Embree or GL failed, naming the pass), DR_ERR_IO (an
  * environment image) or DR_ERR_NONFINITE (a value of the image is not
  * finite: the scene's domain should make that impossible, so it is
- * reported, never written). *out is NULL on failure. */
-dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error *err);
-void dr_render_result_destroy(dr_render_result *result);
-
-int dr_render_result_width(const dr_render_result *result);
-int dr_render_result_height(const dr_render_result *result);
-size_t dr_render_result_channel_count(const dr_render_result *result);
-const char *dr_render_result_channel_name(const dr_render_result *result, size_t index);
-/* width·height floats, row 0 at the top; NULL when there is no such channel. */
-const float *dr_render_result_channel(const dr_render_result *result, const char *name);
-
-/* Writes every channel and the metadata (scene hash, spp, seed, version,
- * effects, silhouette, layers; the frame of a time series) to an OpenEXR
- * file, through a temporary file renamed on success. half: store 16-bit
- * half floats. */
-dr_status dr_render_write_exr(const dr_render_result *result, const char *path, int half,
-                              dr_error *err);
-
-/* A tone-mapped sRGB PNG of the beauty layer (2^exposure scale). */
-dr_status dr_render_write_preview(const dr_render_result *result, const char *path,
-                                  double exposure, dr_error *err);
+ * reported, never written). *out is NULL on failure; destroy it with
+ * dr_image_destroy. */
+dr_status dr_render(const dr_render_desc *desc, dr_image **out, dr_error *err);
 
 #ifdef __cplusplus
 }

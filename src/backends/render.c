@@ -76,23 +76,23 @@ dr_status dr_render_desc_resolve(const dr_render_desc *desc, dr_render_resolved 
 }
 
 /* The entries every render has (docs/stats.md "render"). */
-static dr_status common_stats(const render_plan *plan, const dr_render_result *r,
+static dr_status common_stats(const render_plan *plan, const dr_image *r,
                               double seconds, dr_stats *stats, dr_error *err)
 {
     dr_render_resolved res;
     describe(plan, &res);
     char hash[32];
     snprintf(hash, sizeof hash, "%016" PRIx64, res.hash);
-    const char *spp = render_result_attr(r, "dropref:spp");
+    const char *spp = dr_image_attribute(r, "dropref:spp");
     dr_status st = dr_stats_set_text(stats, "render.backend", res.backend->name, err);
     if (st == DR_OK)
         st = dr_stats_set_text(stats, "render.options", res.options, err);
     if (st == DR_OK)
         st = dr_stats_set_text(stats, "render.plan_hash", hash, err);
     if (st == DR_OK)
-        st = dr_stats_set_number(stats, "render.width", dr_render_result_width(r), err);
+        st = dr_stats_set_number(stats, "render.width", dr_image_width(r), err);
     if (st == DR_OK)
-        st = dr_stats_set_number(stats, "render.height", dr_render_result_height(r), err);
+        st = dr_stats_set_number(stats, "render.height", dr_image_height(r), err);
     /* The samples taken: the metadata's, which a target-noise render
      * updates to the count it reached. */
     if (st == DR_OK)
@@ -110,7 +110,7 @@ static dr_status common_stats(const render_plan *plan, const dr_render_result *r
     return st;
 }
 
-dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error *err)
+dr_status dr_render(const dr_render_desc *desc, dr_image **out, dr_error *err)
 {
     *out = NULL;
     render_plan plan;
@@ -118,7 +118,7 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     if (st != DR_OK)
         return st;
     double start = base_clock_seconds();
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     if ((st = plan.backend->render(&plan, &r, desc->stats, err)) != DR_OK)
         return st;
     double seconds = base_clock_seconds() - start;
@@ -126,7 +126,7 @@ dr_status dr_render(const dr_render_desc *desc, dr_render_result **out, dr_error
     if (st == DR_OK && desc->stats)
         st = common_stats(&plan, r, seconds, desc->stats, err);
     if (st != DR_OK) {
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
         return st;
     }
     *out = r;

@@ -340,18 +340,20 @@ int cli_compare_run(int argc, char **argv)
         }
     }
 
-    dr_exr_image *a = NULL, *b = NULL;
+    dr_image *a = NULL, *b = NULL;
     dr_compare_report *report = NULL;
     dr_limit *limits = NULL;
     dr_verdict *verdict = NULL;
     int code = CLI_EXIT_FAILURE;
-    if (dr_exr_read(path_a, &a, &err) != DR_OK || dr_exr_read(path_b, &b, &err) != DR_OK) {
+    if (dr_image_read_exr(path_a, &a, &err) != DR_OK || dr_image_read_exr(path_b, &b, &err) != DR_OK) {
         fprintf(stderr, "dropref compare: %s\n", err.message);
         goto done;
     }
     const char *names[16];
-    desc.test = dr_compare_image_exr(a, path_a);
-    desc.reference = dr_compare_image_exr(b, path_b);
+    desc.test = a;
+    desc.test_label = path_a;
+    desc.reference = b;
+    desc.reference_label = path_b;
     desc.required_layers = names;
     desc.required_layer_count = (size_t)required_layers(&cs, names);
     if (dr_compare_run(&desc, &report, &err) != DR_OK) {
@@ -398,7 +400,7 @@ done:
     dr_verdict_destroy(verdict);
     free(limits);
     dr_compare_report_destroy(report);
-    dr_exr_image_destroy(a);
-    dr_exr_image_destroy(b);
+    dr_image_destroy(a);
+    dr_image_destroy(b);
     return code;
 }

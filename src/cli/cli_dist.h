@@ -38,7 +38,7 @@ dr_status cli_dist_agree(cli_dist *d, dr_status mine, dr_error *err);
 /* The render: dr_render here, or its tiles over the ranks (tile_rows 0:
  * the default). *out is NULL on every rank but rank 0. */
 dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile_rows,
-                          dr_progress_fn progress, void *progress_user, dr_render_result **out,
+                          dr_progress_fn progress, void *progress_user, dr_image **out,
                           dr_error *err);
 
 /* Rank 0: the last render's figures over the ranks as mpi.* statistics

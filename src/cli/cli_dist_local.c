@@ -69,7 +69,7 @@ dr_status cli_dist_agree(cli_dist *d, dr_status mine, dr_error *err)
 }
 
 dr_status cli_dist_render(cli_dist *d, const dr_render_desc *desc, uint32_t tile_rows,
-                          dr_progress_fn progress, void *progress_user, dr_render_result **out,
+                          dr_progress_fn progress, void *progress_user, dr_image **out,
                           dr_error *err)
 {
     (void)d;

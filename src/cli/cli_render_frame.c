@@ -108,13 +108,13 @@ static dr_status name_outputs(const render_run *run, const dr_scene *scene, int6
 
 /* The image and its preview; a signal during the writes waits until the
  * files are whole or gone. */
-static dr_status write_image(const render_run *run, const dr_render_result *result,
+static dr_status write_image(const render_run *run, const dr_image *result,
                              const outputs *o, dr_error *err)
 {
     cli_output_begin();
-    dr_status st = dr_render_write_exr(result, o->exr, run->half, err);
+    dr_status st = dr_image_write_exr(result, o->exr, run->half, err);
     if (st == DR_OK && o->preview)
-        st = dr_render_write_preview(result, o->preview, run->exposure, err);
+        st = dr_image_write_preview(result, o->preview, run->exposure, err);
     cli_output_end();
     return st;
 }
@@ -143,7 +143,7 @@ static int render_frame(render_run *run, int64_t frame)
     dr_error_clear(&err);
     dr_scene *scene = NULL;
     dr_stats *stats = NULL;
-    dr_render_result *result = NULL;
+    dr_image *result = NULL;
     outputs out = {0};
     int usage = 0;
     double times[4] = {0}, t0 = cli_now_seconds();
@@ -199,7 +199,7 @@ static int render_frame(render_run *run, int64_t frame)
         fprintf(stderr, "dropref render: %s\n", err.message);
     outputs_free(&out);
     dr_stats_destroy(stats);
-    dr_render_result_destroy(result);
+    dr_image_destroy(result);
     dr_scene_destroy(scene);
     return code;
 }

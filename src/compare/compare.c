@@ -7,13 +7,8 @@
 
 #include "compare_internal.h"
 
-static const char *label_of(const dr_compare_image *image, const char *fallback)
-{
-    return image->label && *image->label ? image->label : fallback;
-}
-
 /* 1 when every channel of the layer is in the image. */
-static int has_layer(const dr_compare_image *image, const compare_layer_def *def)
+static int has_layer(const compare_image *image, const compare_layer_def *def)
 {
     for (int c = 0; c < def->channel_count; c++)
         if (!compare_channel(image, def->channels[c]))
@@ -29,7 +24,7 @@ static const compare_layer_def *find_def(const char *name)
     return NULL;
 }
 
-static dr_status check_required(const dr_compare_desc *d, const char *name, dr_error *err)
+static dr_status check_required(const compare_desc *d, const char *name, dr_error *err)
 {
     const compare_layer_def *def = find_def(name);
     if (!def) {
@@ -47,8 +42,7 @@ static dr_status check_required(const dr_compare_desc *d, const char *name, dr_e
         }
         return DR_ERR_INVALID;
     }
-    const dr_compare_image *images[2] = {&d->test, &d->reference};
-    const char *fallback[2] = {"test image", "reference image"};
+    const compare_image *images[2] = {&d->test, &d->reference};
     for (int i = 0; i < 2; i++)
         if (!has_layer(images[i], def))
             for (int c = 0; c < def->channel_count; c++)
@@ -56,16 +50,16 @@ static dr_status check_required(const dr_compare_desc *d, const char *name, dr_e
                     return dr_error_set(
                         err, DR_ERR_INVALID,
                         "comparing %s with %s: layer '%s' (channel '%s') is missing from %s",
-                        label_of(&d->test, "test image"),
-                        label_of(&d->reference, "reference image"), name,
-                        def->channels[c], label_of(images[i], fallback[i]));
+                        d->test.label,
+                        d->reference.label, name,
+                        def->channels[c], images[i]->label);
     return DR_OK;
 }
 
-static dr_status check_inputs(const dr_compare_desc *d, dr_error *err)
+static dr_status check_inputs(const compare_desc *d, dr_error *err)
 {
-    const char *lt = label_of(&d->test, "test image");
-    const char *lr = label_of(&d->reference, "reference image");
+    const char *lt = d->test.label;
+    const char *lr = d->reference.label;
     if (d->test.width <= 0 || d->test.height <= 0 || d->reference.width <= 0 ||
         d->reference.height <= 0)
         return dr_error_set(err, DR_ERR_INVALID, "comparing %s (%dx%d) with %s (%dx%d): empty image",
@@ -110,7 +104,7 @@ static void scan_nonfinite(const float *plane, size_t n, int width, const char *
         }
 }
 
-static void scan_all_nonfinite(const dr_compare_image *image, const char *label,
+static void scan_all_nonfinite(const compare_image *image, const char *label,
                                dr_compare_summary *s)
 {
     static const char *const extra[] = {"A", "id.id", "layers.count", "variance.R",
@@ -135,7 +129,7 @@ static int is_over(double diff, double rel, double abs_limit, double rel_limit)
     return diff > abs_limit && (rel_limit == 0.0 || rel > rel_limit);
 }
 
-static void measure_layer(const dr_compare_desc *d, const compare_layer_def *def,
+static void measure_layer(const compare_desc *d, const compare_layer_def *def,
                           const unsigned char *classes, dr_compare_stats *out)
 {
     const float *a[3], *b[3];
@@ -215,7 +209,7 @@ static void measure_layer(const dr_compare_desc *d, const compare_layer_def *def
     }
 }
 
-static void beauty_error(const dr_compare_desc *d, double *out)
+static void beauty_error(const compare_desc *d, double *out)
 {
     /* The planes are looked up once: a lookup is a scan by channel name. */
     const compare_layer_def *def = &compare_layer_defs[0];
@@ -243,13 +237,19 @@ dr_status dr_compare_run(const dr_compare_desc *desc_in, dr_compare_report **out
                          dr_error *err)
 {
     *out = NULL;
-    dr_compare_desc d = *desc_in;
-    if (d.epsilon == 0.0)
-        d.epsilon = 1e-3;
-    if (d.alpha == 0.0)
-        d.alpha = 0.01;
-    d.test.label = label_of(&d.test, "test image");
-    d.reference.label = label_of(&d.reference, "reference image");
+    if (!desc_in || !desc_in->test || !desc_in->reference)
+        return dr_error_set(err, DR_ERR_INVALID, "compare: no test or no reference image");
+    compare_desc d;
+    d.test = compare_view(desc_in->test, desc_in->test_label, "test image");
+    d.reference = compare_view(desc_in->reference, desc_in->reference_label, "reference image");
+    d.fail_abs = desc_in->fail_abs;
+    d.fail_relative = desc_in->fail_relative;
+    d.warn_abs = desc_in->warn_abs;
+    d.warn_relative = desc_in->warn_relative;
+    d.epsilon = desc_in->epsilon != 0.0 ? desc_in->epsilon : 1e-3;
+    d.alpha = desc_in->alpha != 0.0 ? desc_in->alpha : 0.01;
+    d.required_layers = desc_in->required_layers;
+    d.required_layer_count = desc_in->required_layer_count;
     dr_status st = check_inputs(&d, err);
     if (st != DR_OK)
         return st;

@@ -36,24 +36,42 @@ struct dr_compare_report {
     double *beauty_error; /* width*height */
 };
 
+/* An image as the comparison sees it: its label for messages and its size. */
+typedef struct compare_image {
+    const char *label;
+    int width, height;
+    const dr_image *image;
+} compare_image;
+
+/* The public desc with its defaults filled and its images viewed. */
+typedef struct compare_desc {
+    compare_image test, reference;
+    double fail_abs, fail_relative, warn_abs, warn_relative, epsilon, alpha;
+    const char *const *required_layers;
+    size_t required_layer_count;
+} compare_desc;
+
+/* The view of image, labelled `label` (NULL or empty: fallback). */
+compare_image compare_view(const dr_image *image, const char *label, const char *fallback);
+
 /* The plane of `name` or NULL. */
-const float *compare_channel(const dr_compare_image *image, const char *name);
+const float *compare_channel(const compare_image *image, const char *name);
 
 /* Fills classes[width*height] with compare_pixel_class values; returns 0
  * when neither id.id nor A exists in both images (no masks). */
-int compare_build_masks(const dr_compare_image *test,
-                        const dr_compare_image *reference,
+int compare_build_masks(const compare_image *test,
+                        const compare_image *reference,
                         unsigned char *classes);
 
 /* Silhouette deviation into the summary; returns DR_ERR_NOMEM on lack of
  * memory, DR_OK otherwise (has_silhouette = 0 without coverage). */
-dr_status compare_silhouette(const dr_compare_image *test,
-                             const dr_compare_image *reference,
+dr_status compare_silhouette(const compare_image *test,
+                             const compare_image *reference,
                              dr_compare_summary *summary, dr_error *err);
 
 /* The z-test into the summary (has_ztest = 0 without reference variance). */
-void compare_ztest(const dr_compare_image *test,
-                   const dr_compare_image *reference, double alpha,
+void compare_ztest(const compare_image *test,
+                   const compare_image *reference, double alpha,
                    dr_compare_summary *summary);
 
 /* Squared Euclidean distance transform (Felzenszwalb & Huttenlocher):

@@ -44,30 +44,18 @@ int dr_compare_layer_is_known(const char *name)
     return 0;
 }
 
-const float *compare_channel(const dr_compare_image *image, const char *name)
+const float *compare_channel(const compare_image *image, const char *name)
 {
-    if (image->lookup)
-        return image->lookup(image->owner, name);
-    for (size_t i = 0; i < image->plane_count; i++)
-        if (image->planes[i].name && strcmp(image->planes[i].name, name) == 0)
-            return image->planes[i].data;
-    return NULL;
+    return dr_image_channel(image->image, name);
 }
 
-static const float *exr_lookup(const void *owner, const char *name)
+compare_image compare_view(const dr_image *image, const char *label, const char *fallback)
 {
-    return dr_exr_image_channel((const dr_exr_image *)owner, name);
-}
-
-dr_compare_image dr_compare_image_exr(const dr_exr_image *image,
-                                      const char *label)
-{
-    dr_compare_image view = {0};
-    view.label = label;
-    view.width = dr_exr_image_width(image);
-    view.height = dr_exr_image_height(image);
-    view.lookup = exr_lookup;
-    view.owner = image;
+    compare_image view;
+    view.label = label && *label ? label : fallback;
+    view.width = dr_image_width(image);
+    view.height = dr_image_height(image);
+    view.image = image;
     return view;
 }
 

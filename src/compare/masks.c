@@ -41,8 +41,8 @@ static int on_edge(const float *id, const float *alpha, int w, int h, int x,
     return 0;
 }
 
-int compare_build_masks(const dr_compare_image *test,
-                        const dr_compare_image *reference,
+int compare_build_masks(const compare_image *test,
+                        const compare_image *reference,
                         unsigned char *classes)
 {
     const float *id_t = compare_channel(test, "id.id");

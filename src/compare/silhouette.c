@@ -7,7 +7,7 @@
 #include "compare_internal.h"
 
 /* Coverage A > 0.5, or a droplet id ≥ 0 when the image has no A. */
-static int coverage_mask(const dr_compare_image *image, unsigned char *mask)
+static int coverage_mask(const compare_image *image, unsigned char *mask)
 {
     const float *alpha = compare_channel(image, "A");
     const float *id = compare_channel(image, "id.id");
@@ -52,8 +52,8 @@ static void accumulate(const unsigned char *from, const double *to_distance,
         }
 }
 
-dr_status compare_silhouette(const dr_compare_image *test,
-                             const dr_compare_image *reference,
+dr_status compare_silhouette(const compare_image *test,
+                             const compare_image *reference,
                              dr_compare_summary *s, dr_error *err)
 {
     int w = reference->width, h = reference->height;

@@ -6,8 +6,8 @@
 
 #include "compare_internal.h"
 
-void compare_ztest(const dr_compare_image *test,
-                   const dr_compare_image *reference, double alpha,
+void compare_ztest(const compare_image *test,
+                   const compare_image *reference, double alpha,
                    dr_compare_summary *s)
 {
     static const char *const value_names[3] = {"R", "G", "B"};

@@ -61,14 +61,14 @@ gl_options gl_plan_options(const render_plan *plan)
     return o;
 }
 
-static dr_status gl_render(const render_plan *plan, dr_render_result **out, dr_stats *stats,
+static dr_status gl_render(const render_plan *plan, dr_image **out, dr_stats *stats,
                            dr_error *err)
 {
     gl_options o = gl_plan_options(plan);
     gl_stats g;
     dr_status st = pl_render(plan, &o, NULL, out, &g, err);
     if (st == DR_OK && stats && (st = gl_stats_export(&g, stats, err)) != DR_OK) {
-        dr_render_result_destroy(*out);
+        dr_image_destroy(*out);
         *out = NULL;
     }
     return st;

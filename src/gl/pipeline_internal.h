@@ -265,7 +265,7 @@ gl_options gl_plan_options(const render_plan *plan);
 
 /* Renders the plan; stats (may be NULL) gets the figures of gl_options.h. */
 dr_status pl_render(const render_plan *plan, const gl_options *gl,
-                    const pl_render_options *options, dr_render_result **out, gl_stats *stats,
+                    const pl_render_options *options, dr_image **out, gl_stats *stats,
                     dr_error *err);
 
 /* The gl.* statistics (docs/stats.md) of a render's figures. */

@@ -81,7 +81,7 @@ static pl_permutation choose_permutation(const render_plan *plan, const gl_optio
     return perm;
 }
 
-static dr_status add_gl_metadata(dr_render_result *r, const gl_options *gl,
+static dr_status add_gl_metadata(dr_image *r, const gl_options *gl,
                                  const gl_context *ctx, dr_error *err)
 {
     char buf[160];
@@ -89,11 +89,11 @@ static dr_status add_gl_metadata(dr_render_result *r, const gl_options *gl,
     snprintf(buf, sizeof buf, "geometry=%s,cull=%s,cascade=%s,normal=%s",
              gl_geometry_name(gl->geometry), gl->no_cull ? "off" : "on",
              gl->no_cascade ? "off" : "on", gl->exact_normal || impostor ? "exact" : "interpolated");
-    dr_status st = render_result_add_attr(r, "dropref:gl_renderer", gl_context_renderer(ctx), err);
+    dr_status st = dr_image_set_attribute(r, "dropref:gl_renderer", gl_context_renderer(ctx), err);
     if (st == DR_OK)
-        st = render_result_add_attr(r, "dropref:gl_version", gl_context_version(ctx), err);
+        st = dr_image_set_attribute(r, "dropref:gl_version", gl_context_version(ctx), err);
     if (st == DR_OK)
-        st = render_result_add_attr(r, "dropref:gl_options", buf, err);
+        st = dr_image_set_attribute(r, "dropref:gl_options", buf, err);
     return st;
 }
 
@@ -151,7 +151,7 @@ static dr_status run_samples(const render_plan *plan, unsigned char *kept_mask, 
 }
 
 dr_status pl_render(const render_plan *plan, const gl_options *gl,
-                    const pl_render_options *options, dr_render_result **out, gl_stats *out_stats,
+                    const pl_render_options *options, dr_image **out, gl_stats *out_stats,
                     dr_error *err)
 {
     const pl_geometry_hook *hook = options ? options->hook : NULL;
@@ -184,7 +184,7 @@ dr_status pl_render(const render_plan *plan, const gl_options *gl,
     pl_permutation perm = choose_permutation(plan, gl);
     GLint level_cap = gl_context_limits(ctx)->max_tess_gen_level;
 
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     pl_frame frame;
     memset(&frame, 0, sizeof frame);
     pl_pass_output po;
@@ -240,7 +240,7 @@ done:
     gl_context_destroy(ctx);
     stats.total_ms = 1e3 * base_clock_seconds() - start;
     if (st != DR_OK) {
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
         return st;
     }
     if (out_stats)

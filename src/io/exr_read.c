@@ -1,8 +1,8 @@
-/* exr_read.c — dr_exr_read(): single-part scanline EXR into float planes,
+/* exr_read.c — dr_image_read_exr(): single-part scanline EXR into float planes,
  * plus the string/numeric header attributes, through the OpenEXR Core C API. */
 #include "dropref/dr_image.h"
 #include "exr_common.h"
-#include "exr_image.h"
+#include "image_internal.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -23,7 +23,7 @@ static char *copy_string(const char *s, size_t n)
 
 /* Checks the file is something we can read and sets width/height. */
 static dr_status check_layout(exr_const_context_t ctxt, const char *path,
-                              const dr_exr_stream *stream, dr_exr_image *img,
+                              const dr_exr_stream *stream, dr_image *img,
                               dr_error *err)
 {
     int parts = 0;
@@ -61,7 +61,7 @@ static dr_status check_layout(exr_const_context_t ctxt, const char *path,
 
 static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
                                   const dr_exr_stream *stream, size_t max_bytes,
-                                  dr_exr_image *img, dr_error *err)
+                                  dr_image *img, dr_error *err)
 {
     const exr_attr_chlist_t *list = NULL;
     exr_result_t rv = exr_get_channels(ctxt, 0, &list);
@@ -82,10 +82,11 @@ static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
     img->channels = calloc((size_t)list->num_channels, sizeof *img->channels);
     if (!img->channels)
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    img->channel_capacity = (size_t)list->num_channels;
     size_t pixels = (size_t)img->width * (size_t)img->height;
     for (int i = 0; i < list->num_channels; i++) {
         const exr_attr_chlist_entry_t *e = &list->entries[i];
-        exr_read_channel *ch = &img->channels[img->channel_count++];
+        image_channel *ch = &img->channels[img->channel_count++];
         ch->name = copy_string(e->name.str, (size_t)e->name.length);
         ch->type = (dr_exr_pixel_type)e->pixel_type;
         if (e->x_sampling != 1 || e->y_sampling != 1)
@@ -94,6 +95,8 @@ static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
                                 ch->name ? ch->name : "?", e->x_sampling,
                                 e->y_sampling);
         ch->data = malloc(pixels * sizeof(float));
+        ch->own = 1;
+        img->bytes += ch->data ? pixels * sizeof(float) : 0;
         if (!ch->name || !ch->data)
             return dr_error_set(err, DR_ERR_NOMEM,
                                 "%s: out of memory for %zu pixels", path,
@@ -102,7 +105,7 @@ static dr_status collect_channels(exr_const_context_t ctxt, const char *path,
     return DR_OK;
 }
 
-static exr_read_channel *find_channel(dr_exr_image *img, const char *name)
+static image_channel *find_channel(dr_image *img, const char *name)
 {
     for (size_t i = 0; i < img->channel_count; i++)
         if (strcmp(img->channels[i].name, name) == 0)
@@ -113,7 +116,7 @@ static exr_read_channel *find_channel(dr_exr_image *img, const char *name)
 /* Decodes every chunk straight into the float planes (the decoder converts
  * half and uint to float). */
 static dr_status read_pixels(exr_const_context_t ctxt, const char *path,
-                             const dr_exr_stream *stream, dr_exr_image *img,
+                             const dr_exr_stream *stream, dr_image *img,
                              dr_error *err)
 {
     exr_attr_box2i_t window;
@@ -140,7 +143,7 @@ static dr_status read_pixels(exr_const_context_t ctxt, const char *path,
         size_t row = (size_t)((int64_t)chunk.start_y - window.min.y);
         for (int16_t c = 0; c < decoder.channel_count; c++) {
             exr_coding_channel_info_t *info = &decoder.channels[c];
-            exr_read_channel *dst = find_channel(img, info->channel_name);
+            image_channel *dst = find_channel(img, info->channel_name);
             if (!dst) {
                 rv = EXR_ERR_CORRUPT_CHUNK;
                 break;
@@ -169,7 +172,7 @@ static dr_status read_pixels(exr_const_context_t ctxt, const char *path,
  * structural ones (channels, windows...) are exposed through accessors. */
 static dr_status collect_attributes(exr_const_context_t ctxt, const char *path,
                                     const dr_exr_stream *stream,
-                                    dr_exr_image *img, dr_error *err)
+                                    dr_image *img, dr_error *err)
 {
     int32_t count = 0;
     exr_result_t rv = exr_get_attribute_count(ctxt, 0, &count);
@@ -179,6 +182,7 @@ static dr_status collect_attributes(exr_const_context_t ctxt, const char *path,
     img->attributes = calloc((size_t)count + 1, sizeof *img->attributes);
     if (!img->attributes)
         return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
+    img->attribute_capacity = (size_t)count + 1;
     for (int32_t i = 0; i < count; i++) {
         const exr_attribute_t *a = NULL;
         rv = exr_get_attribute_by_index(ctxt, 0, EXR_ATTR_LIST_FILE_ORDER, i,
@@ -186,7 +190,7 @@ static dr_status collect_attributes(exr_const_context_t ctxt, const char *path,
         if (rv != EXR_ERR_SUCCESS || !a)
             return dr_exr_fail(err, DR_ERR_PARSE, stream, rv, path,
                                "reading EXR attributes");
-        exr_read_attribute out = {NULL, NULL, 0.0};
+        image_attribute out = {NULL, NULL, 0.0};
         switch (a->type) {
         case EXR_ATTR_STRING:
             out.string = copy_string(a->string->str ? a->string->str : "",
@@ -210,21 +214,21 @@ static dr_status collect_attributes(exr_const_context_t ctxt, const char *path,
     return DR_OK;
 }
 
-dr_status dr_exr_read(const char *path, dr_exr_image **out, dr_error *err)
+dr_status dr_image_read_exr(const char *path, dr_image **out, dr_error *err)
 {
-    return dr_exr_read_bounded(path, 0, out, err);
+    return dr_image_read_exr_bounded(path, 0, out, err);
 }
 
-dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image **out,
+dr_status dr_image_read_exr_bounded(const char *path, size_t max_bytes, dr_image **out,
                               dr_error *err)
 {
     if (max_bytes == 0)
         max_bytes = DR_IMAGE_DEFAULT_MAX_BYTES;
     if (!out)
-        return dr_error_set(err, DR_ERR_INVALID, "dr_exr_read: out is NULL");
+        return dr_error_set(err, DR_ERR_INVALID, "dr_image_read_exr: out is NULL");
     *out = NULL;
     if (!path || !path[0])
-        return dr_error_set(err, DR_ERR_INVALID, "dr_exr_read: empty path");
+        return dr_error_set(err, DR_ERR_INVALID, "dr_image_read_exr: empty path");
     int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
         int e = errno;
@@ -239,7 +243,7 @@ dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image *
     if (rv != EXR_ERR_SUCCESS)
         status = dr_exr_fail(err, DR_ERR_PARSE, &stream, rv, path,
                              "not a readable OpenEXR file");
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     if (status == DR_OK) {
         img = calloc(1, sizeof *img);
         if (!img)
@@ -257,7 +261,7 @@ dr_status dr_exr_read_bounded(const char *path, size_t max_bytes, dr_exr_image *
         exr_finish(&ctxt);
     close(fd);
     if (status != DR_OK) {
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
         return status;
     }
     *out = img;

@@ -39,6 +39,7 @@ oiio_module_name = 'dropref_oiio.so'
 dl_dep = dependency('dl')
 png_dep = dependency('libpng')
 
+io_inc = include_directories('.')
 io_lib = static_library('dropref_io',
   'atomic_file.c',
   'output_path.c',
@@ -46,7 +47,9 @@ io_lib = static_library('dropref_io',
   'exr_write.c',
   'exr_zip.c',
   'exr_read.c',
-  'exr_image.c',
+  'image.c',
+  'image_memory.c',
+  'image_write.c',
   'oiio_loader.c',
   'png_write.c',
   include_directories : inc,

@@ -75,9 +75,9 @@ static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_ima
     size_t len = strlen(path);
     if (len < 4 || strcasecmp(path + len - 4, ".exr") != 0 || !has_exr_magic(path))
         return DR_ERR_UNSUPPORTED;
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     dr_error why;
-    dr_status st = dr_exr_read_bounded(path, max_bytes, &img, &why);
+    dr_status st = dr_image_read_exr_bounded(path, max_bytes, &img, &why);
     if (st == DR_ERR_UNSUPPORTED)
         return st; /* tiled, multi-part...: OpenImageIO decides */
     if (st != DR_OK) {
@@ -85,20 +85,20 @@ static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_ima
             *err = why;
         return st;
     }
-    const float *c[3] = {dr_exr_image_channel(img, "R"), dr_exr_image_channel(img, "G"),
-                         dr_exr_image_channel(img, "B")};
+    const float *c[3] = {dr_image_channel(img, "R"), dr_image_channel(img, "G"),
+                         dr_image_channel(img, "B")};
     if (!c[0] || !c[1] || !c[2]) {
-        const float *y = dr_exr_image_channel(img, "Y");
+        const float *y = dr_image_channel(img, "Y");
         c[0] = c[1] = c[2] = y;
     }
     st = DR_ERR_UNSUPPORTED; /* no R, G, B or Y: OpenImageIO takes the first three */
-    size_t pixels = (size_t)dr_exr_image_width(img) * (size_t)dr_exr_image_height(img);
-    size_t planes = dr_exr_image_channel_count(img) + 3; /* as read, and the RGB copy */
+    size_t pixels = (size_t)dr_image_width(img) * (size_t)dr_image_height(img);
+    size_t planes = dr_image_channel_count(img) + 3; /* as read, and the RGB copy */
     if (c[0] && planes > max_bytes / sizeof(float) / pixels) {
         st = dr_error_set(err, DR_ERR_NOMEM,
                           "%s: %dx%d pixels x %zu channels and their RGB copy need %.0f "
                           "bytes as float, more than the bound of %zu bytes",
-                          path, dr_exr_image_width(img), dr_exr_image_height(img),
+                          path, dr_image_width(img), dr_image_height(img),
                           planes - 3, (double)pixels * (double)planes * sizeof(float),
                           max_bytes);
     } else if (c[0]) {
@@ -107,8 +107,8 @@ static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_ima
             for (size_t p = 0; p < pixels; p++)
                 for (int k = 0; k < 3; k++)
                     rgb[3 * p + (size_t)k] = c[k][p];
-            out->width = dr_exr_image_width(img);
-            out->height = dr_exr_image_height(img);
+            out->width = dr_image_width(img);
+            out->height = dr_image_height(img);
             out->rgb = rgb;
             st = DR_OK;
         } else {
@@ -116,7 +116,7 @@ static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_ima
                               pixels);
         }
     }
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
     return st;
 }
 

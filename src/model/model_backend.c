@@ -56,7 +56,7 @@ static const cpu_backend model_cpu = {
     .sample = model_sample,
 };
 
-static dr_status model_render(const render_plan *plan, dr_render_result **out, dr_stats *stats,
+static dr_status model_render(const render_plan *plan, dr_image **out, dr_stats *stats,
                               dr_error *err)
 {
     return cpu_shell_render(plan, &model_cpu, out, stats, err);

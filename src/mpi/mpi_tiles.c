@@ -376,9 +376,9 @@ static dr_status gather_buffer(const mt_ctx *c, size_t channels, float **buf, dr
     return DR_OK;
 }
 
-static void gather(mt_ctx *c, dr_render_result *result, float *buf, size_t *bytes_in)
+static void gather(mt_ctx *c, dr_image *result, float *buf, size_t *bytes_in)
 {
-    size_t channels = dr_render_result_channel_count(result);
+    size_t channels = dr_image_channel_count(result);
     size_t row_bytes = (size_t)c->width * sizeof(float);
     *bytes_in = 0;
     for (int w = 1; w < c->size; w++) {
@@ -494,10 +494,10 @@ static dr_status worker_done(void *user, uint32_t first, uint32_t count, dr_erro
 
 /* Step 4 on another rank: its tiles' pixels, in the order they came,
  * packed before END, so that after rank 0's "send" nothing can fail. */
-static dr_status pack_tiles(const mt_ctx *c, const dr_render_result *result, float **buf,
+static dr_status pack_tiles(const mt_ctx *c, const dr_image *result, float **buf,
                             size_t *bytes, dr_error *err)
 {
-    size_t channels = dr_render_result_channel_count(result);
+    size_t channels = dr_image_channel_count(result);
     size_t rows = 0;
     for (uint32_t k = 0; k < c->mine_count; k++)
         rows += c->mine[k].count;
@@ -512,7 +512,7 @@ static dr_status pack_tiles(const mt_ctx *c, const dr_render_result *result, flo
         size_t n = (size_t)c->mine[k].count * c->width;
         for (size_t ch = 0; ch < channels; ch++) {
             const float *src =
-                dr_render_result_channel(result, dr_render_result_channel_name(result, ch));
+                dr_image_channel(result, dr_image_channel_name(result, ch));
             memcpy(at, src + (size_t)c->mine[k].first * c->width, n * sizeof *at);
             at += n;
         }
@@ -556,14 +556,14 @@ static dr_status make_queue(mt_ctx *c, dr_error *err)
 
 /* An attribute a backend measured over its own rows, measured again over
  * the whole image, so the file is the single-process file. */
-static dr_status remeasure(dr_render_result *result, dr_error *err)
+static dr_status remeasure(dr_image *result, dr_error *err)
 {
     static const char noise_attr[] = "dropref:relative_noise";
-    if (!render_result_attr(result, noise_attr))
+    if (!dr_image_attribute(result, noise_attr))
         return DR_OK;
     char value[32];
     snprintf(value, sizeof value, "%.6g", render_result_relative_noise(result));
-    return render_result_set_attr(result, noise_attr, value, err);
+    return dr_image_set_attribute(result, noise_attr, value, err);
 }
 
 static void fill_stats(const mt_ctx *c, double tiles_s, double gather_s, size_t bytes,
@@ -606,7 +606,7 @@ static void fill_stats(const mt_ctx *c, double tiles_s, double gather_s, size_t 
 }
 
 dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
-                           dr_render_result **out, mpi_tiles_stats *stats, dr_error *err)
+                           dr_image **out, mpi_tiles_stats *stats, dr_error *err)
 {
     *out = NULL;
     if (stats)
@@ -651,7 +651,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
     }
     dr_render_desc d = *desc;
     d.tiles = &src;
-    dr_render_result *result = NULL;
+    dr_image *result = NULL;
     c.started = c.last_progress = mt_now();
     st = dr_render(&d, &result, err);
     double render_s = mt_now() - c.started;
@@ -668,10 +668,10 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
         size_t bytes = 0;
         mt_end_report r;
         memset(&r, 0, sizeof r);
-        r.channels = result ? (uint32_t)dr_render_result_channel_count(result) : 0;
+        r.channels = result ? (uint32_t)dr_image_channel_count(result) : 0;
         if (st == DR_OK)
             st = pack_tiles(&c, result, &pixels, &bytes, err);
-        dr_render_result_destroy(result);
+        dr_image_destroy(result);
         result = NULL;
         r.status = (int32_t)st;
         r.tiles = c.done_tiles;
@@ -696,7 +696,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
             record_failure(&c, 0);
         dr_status drained = drain(&c, err);
         double tiles_s = mt_now() - (c.first_ask > 0.0 ? c.first_ask : c.started);
-        size_t channels = result ? dr_render_result_channel_count(result) : 0;
+        size_t channels = result ? dr_image_channel_count(result) : 0;
         if (st == DR_OK)
             st = drained != DR_OK ? drained : verdict(&c, st, channels, err);
         float *buf = NULL;
@@ -720,7 +720,7 @@ dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
     st = mpi_agree(c.comm, st, err);
     ctx_free(&c);
     if (st != DR_OK) {
-        dr_render_result_destroy(result);
+        dr_image_destroy(result);
         if (stats)
             mpi_tiles_stats_release(stats);
         return st;

@@ -76,7 +76,7 @@ typedef struct mpi_tiles_desc {
  * rank that fails (the render, or a value that differs) makes every rank
  * fail, and no image is returned. */
 dr_status mpi_tiles_render(const mpi_tiles_desc *td, const dr_render_desc *desc,
-                           dr_render_result **out, mpi_tiles_stats *stats, dr_error *err);
+                           dr_image **out, mpi_tiles_stats *stats, dr_error *err);
 
 /* Every rank's status agreed: each rank passes its own (and its message in
  * *err when it failed); all return the status of the lowest failing rank,

@@ -110,29 +110,29 @@ static void physical_sample(const void *ctx, const cpu_sample_point *pt, cpu_sam
     out->covered = smp.covered;
 }
 
-static dr_status physical_finish(const void *ctx, const cpu_outcome *o, dr_render_result *r,
+static dr_status physical_finish(const void *ctx, const cpu_outcome *o, dr_image *r,
                                  dr_stats *stats, dr_error *err)
 {
     const phys_ctx *c = ctx;
     double target = c->plan->options.v[OPT_TARGET_NOISE];
     char buf[128];
-    dr_status st = render_result_add_attr(r, "dropref:polarization",
+    dr_status st = dr_image_set_attribute(r, "dropref:polarization",
                                           c->polarized ? "sp" : "unpolarized", err);
     if (c->connections)
         snprintf(buf, sizeof buf, "exact, orders 0..%d", c->orders - 1);
     else
         snprintf(buf, sizeof buf, "off");
     if (st == DR_OK)
-        st = render_result_add_attr(r, "dropref:sun_connections", buf, err);
+        st = dr_image_set_attribute(r, "dropref:sun_connections", buf, err);
     snprintf(buf, sizeof buf, "%.17g", c->scene->light.angular_radius_degrees);
     if (st == DR_OK)
-        st = render_result_add_attr(r, "dropref:light_angular_radius_degrees", buf, err);
+        st = dr_image_set_attribute(r, "dropref:light_angular_radius_degrees", buf, err);
     snprintf(buf, sizeof buf, "%.6g", o->relative_noise);
     if (st == DR_OK)
-        st = render_result_add_attr(r, "dropref:relative_noise", buf, err);
+        st = dr_image_set_attribute(r, "dropref:relative_noise", buf, err);
     if (st == DR_OK && target > 0.0) {
         snprintf(buf, sizeof buf, "%.6g", target);
-        st = render_result_add_attr(r, "dropref:target_noise", buf, err);
+        st = dr_image_set_attribute(r, "dropref:target_noise", buf, err);
     }
     size_t pixels = (size_t)c->scene->camera.width * c->scene->camera.height;
     if (st == DR_OK && stats)
@@ -150,7 +150,7 @@ static const cpu_backend physical_cpu = {
     .finish = physical_finish,
 };
 
-static dr_status physical_render(const render_plan *plan, dr_render_result **out, dr_stats *stats,
+static dr_status physical_render(const render_plan *plan, dr_image **out, dr_stats *stats,
                                  dr_error *err)
 {
     return cpu_shell_render(plan, &physical_cpu, out, stats, err);

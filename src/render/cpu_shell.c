@@ -258,7 +258,7 @@ static dr_status make_env(const render_plan *plan, cpu_env_use use, render_env *
     return st;
 }
 
-dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_render_result **out,
+dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_image **out,
                            dr_stats *stats, dr_error *err)
 {
     *out = NULL;
@@ -271,7 +271,7 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ren
         return st;
     void *ctx = calloc(1, b->context_size ? b->context_size : 1);
     dr_tracer *tracer = NULL;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     shell_job job;
     memset(&job, 0, sizeof job);
     cpu_rounds rounds = {0.0, 0};
@@ -335,7 +335,7 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ren
             outcome.relative_noise = render_result_relative_noise(r);
         char spp[32];
         snprintf(spp, sizeof spp, "%u", outcome.spp);
-        st = render_result_set_attr(r, "dropref:spp", spp, err);
+        st = dr_image_set_attribute(r, "dropref:spp", spp, err);
     }
     if (st == DR_OK && b->finish)
         st = b->finish(ctx, &outcome, r, stats, err);
@@ -350,7 +350,7 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ren
         render_env_sampler_release(&env_sampler);
     render_env_release(&env);
     if (st != DR_OK) {
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
         return st;
     }
     *out = r;

@@ -3,14 +3,14 @@
 
 #include "render_result.h"
 
-dr_status render_result_check_finite(const dr_render_result *r, const char *scene_name,
+dr_status render_result_check_finite(const dr_image *r, const char *scene_name,
                                      dr_error *err)
 {
-    int w = dr_render_result_width(r), h = dr_render_result_height(r);
+    int w = dr_image_width(r), h = dr_image_height(r);
     size_t pixels = (size_t)w * (size_t)h;
-    for (size_t c = 0; c < dr_render_result_channel_count(r); c++) {
-        const char *name = dr_render_result_channel_name(r, c);
-        const float *v = dr_render_result_channel(r, name);
+    for (size_t c = 0; c < dr_image_channel_count(r); c++) {
+        const char *name = dr_image_channel_name(r, c);
+        const float *v = dr_image_channel(r, name);
         for (size_t p = 0; p < pixels; p++)
             if (!isfinite(v[p]))
                 return dr_error_set(err, DR_ERR_NONFINITE,

@@ -102,7 +102,7 @@ int suite_backend_parse(const char *spec, suite_backend *out, char *why, size_t 
 }
 
 dr_status suite_backend_render(const suite_backend *b, const dr_scene *scene, uint32_t spp,
-                               dr_render_result **out, dr_error *err)
+                               dr_image **out, dr_error *err)
 {
     dr_render_desc desc = {0};
     desc.scene = scene;

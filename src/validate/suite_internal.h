@@ -27,7 +27,7 @@ int suite_backend_parse(const char *spec, suite_backend *out, char *why, size_t 
 
 /* Renders `scene` with b at spp samples per pixel (0: the scene's). */
 dr_status suite_backend_render(const suite_backend *b, const dr_scene *scene, uint32_t spp,
-                               dr_render_result **out, dr_error *err);
+                               dr_image **out, dr_error *err);
 
 /* ---- a loaded suite (suite_parse.c) ---------------------------------------- */
 
@@ -67,7 +67,7 @@ struct dr_suite_result {
     dr_verdict *verdict;
     /* the two images, kept until the result is destroyed (the page writes
      * them); NULL when the case did not run */
-    dr_render_result *test, *reference;
+    dr_image *test, *reference;
     char **notes;
     size_t note_count;
 };

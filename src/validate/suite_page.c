@@ -191,9 +191,9 @@ static dr_status write_images(dr_suite_page *page, const dr_suite_result *r, cha
             return dr_error_set(err, DR_ERR_IO, "%s: the page's directory name is too long",
                                 page->dir);
         if (k == 0)
-            st = dr_render_write_preview(r->reference, path, 0.0, err);
+            st = dr_image_write_preview(r->reference, path, 0.0, err);
         else if (k == 1)
-            st = dr_render_write_preview(r->test, path, 0.0, err);
+            st = dr_image_write_preview(r->test, path, 0.0, err);
         else
             st = dr_compare_write_heatmap(r->report, path, err);
     }

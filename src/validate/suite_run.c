@@ -25,24 +25,8 @@ static char *text_of(const char *fmt, ...)
     return text;
 }
 
-static const float *result_lookup(const void *owner, const char *name)
-{
-    return dr_render_result_channel((const dr_render_result *)owner, name);
-}
-
-static dr_compare_image result_view(const dr_render_result *r, const char *label)
-{
-    dr_compare_image view = {0};
-    view.label = label;
-    view.width = dr_render_result_width(r);
-    view.height = dr_render_result_height(r);
-    view.lookup = result_lookup;
-    view.owner = r;
-    return view;
-}
-
 static dr_status render_with(const suite_case *c, const suite_backend *b, const dr_scene *scene,
-                             dr_render_result **out, dr_error *err)
+                             dr_image **out, dr_error *err)
 {
     dr_status st = suite_backend_render(b, scene, c->spp, out, err);
     if (st != DR_OK)
@@ -55,7 +39,7 @@ static dr_status render_with(const suite_case *c, const suite_backend *b, const 
 static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
 {
     dr_scene *scene = NULL;
-    dr_render_result *test = NULL, *reference = NULL;
+    dr_image *test = NULL, *reference = NULL;
     dr_status st = dr_scene_load(c->scene_path, NULL, &scene, err);
     if (st != DR_OK)
         dr_error_prefix(err, "case '%s': scene", c->name);
@@ -65,8 +49,10 @@ static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
         st = render_with(c, &c->reference, scene, &reference, err);
     if (st == DR_OK) {
         dr_compare_desc desc = {0};
-        desc.test = result_view(test, r->test_label);
-        desc.reference = result_view(reference, r->reference_label);
+        desc.test = test;
+        desc.test_label = r->test_label;
+        desc.reference = reference;
+        desc.reference_label = r->reference_label;
         /* The percentage rules count pixels over fail_abs (0 without them). */
         desc.fail_abs = desc.warn_abs = c->fail_abs;
         st = dr_compare_run(&desc, &r->report, err);
@@ -77,8 +63,8 @@ static dr_status run(const suite_case *c, dr_suite_result *r, dr_error *err)
         r->test = test;
         r->reference = reference;
     } else {
-        dr_render_result_destroy(test);
-        dr_render_result_destroy(reference);
+        dr_image_destroy(test);
+        dr_image_destroy(reference);
     }
     dr_scene_destroy(scene);
     return st;
@@ -164,8 +150,8 @@ void dr_suite_result_destroy(dr_suite_result *r)
     free(r->notes);
     dr_verdict_destroy(r->verdict);
     dr_compare_report_destroy(r->report);
-    dr_render_result_destroy(r->test);
-    dr_render_result_destroy(r->reference);
+    dr_image_destroy(r->test);
+    dr_image_destroy(r->reference);
     free(r->name);
     free(r->test_label);
     free(r->reference_label);

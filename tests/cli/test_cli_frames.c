@@ -60,26 +60,26 @@ static int exists(const char *name)
     return access(path, F_OK) == 0;
 }
 
-static dr_exr_image *read_exr(const char *name)
+static dr_image *read_exr(const char *name)
 {
     char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     dr_error err;
-    if (!th_check(dr_exr_read(path, &img, &err) == DR_OK, "%s", err.message))
+    if (!th_check(dr_image_read_exr(path, &img, &err) == DR_OK, "%s", err.message))
         return NULL;
     return img;
 }
 
 /* 1 when every channel of a and b has the same bits. */
-static int same_pixels(const dr_exr_image *a, const dr_exr_image *b)
+static int same_pixels(const dr_image *a, const dr_image *b)
 {
-    size_t n = (size_t)dr_exr_image_width(a) * (size_t)dr_exr_image_height(a);
-    if (dr_exr_image_channel_count(a) != dr_exr_image_channel_count(b))
+    size_t n = (size_t)dr_image_width(a) * (size_t)dr_image_height(a);
+    if (dr_image_channel_count(a) != dr_image_channel_count(b))
         return 0;
-    for (size_t c = 0; c < dr_exr_image_channel_count(a); c++) {
-        const char *name = dr_exr_image_channel_name(a, c);
-        const float *x = dr_exr_image_channel(a, name), *y = dr_exr_image_channel(b, name);
+    for (size_t c = 0; c < dr_image_channel_count(a); c++) {
+        const char *name = dr_image_channel_name(a, c);
+        const float *x = dr_image_channel(a, name), *y = dr_image_channel(b, name);
         if (!y || memcmp(x, y, n * sizeof *x) != 0)
             return 0;
     }
@@ -136,18 +136,18 @@ int main(int argc, char **argv)
     th_check(!exists("out.0000.exr") && exists("out.0001.exr") && exists("out.0002.exr") &&
                  exists("out.0003.exr") && !exists("out.0004.exr"),
              "--frames 1:3 did not write exactly out.0001..0003.exr");
-    dr_exr_image *frame[4] = {NULL, NULL, NULL, NULL};
+    dr_image *frame[4] = {NULL, NULL, NULL, NULL};
     for (int f = 1; f <= 3; f++) {
         char name[64], want[16];
         snprintf(name, sizeof name, "out.%04d.exr", f);
         snprintf(want, sizeof want, "%d", f);
         if (!(frame[f] = read_exr(name)))
             continue;
-        const char *tag = dr_exr_image_attribute(frame[f], "dropref:frame");
+        const char *tag = dr_image_attribute(frame[f], "dropref:frame");
         th_check(tag && strcmp(tag, want) == 0, "%s: dropref:frame is %s, want %s", name,
                  tag ? tag : "(none)", want);
         /* The droplet's column: id.id is 0 where the pixel-centre ray meets it. */
-        const float *id = dr_exr_image_channel(frame[f], "id.id");
+        const float *id = dr_image_channel(frame[f], "id.id");
         int lo = 99, hi = -1;
         for (int i = 0; id && i < 24; i++)
             if (id[8 * 24 + i] == 0.0f) {
@@ -164,14 +164,14 @@ int main(int argc, char **argv)
 
     /* One frame of a job array: the same image as frame 2 of the range. */
     expect("TASK=2", "series.json --frame-index-from-env TASK -o task.%04d.exr", 0, NULL);
-    dr_exr_image *task = exists("task.0002.exr") ? read_exr("task.0002.exr") : NULL;
+    dr_image *task = exists("task.0002.exr") ? read_exr("task.0002.exr") : NULL;
     th_check(task && frame[2] && same_pixels(task, frame[2]) && !exists("task.0000.exr"),
              "--frame-index-from-env TASK=2 is not frame 2 of --frames 1:3 bit for bit");
     expect("TASK=3", "series.json --frames 1:3 --frame-index-from-env TASK -o t3.%d.exr", 0, NULL);
     th_check(exists("t3.3.exr") && !exists("t3.1.exr"), "TASK=3 within --frames 1:3 was not frame 3");
-    dr_exr_image_destroy(task);
+    dr_image_destroy(task);
     for (int f = 0; f < 4; f++)
-        dr_exr_image_destroy(frame[f]);
+        dr_image_destroy(frame[f]);
 
     /* A missing frame: frames 2 and 3 written, then a located error. */
     expect("", "series.json --frames 2:5 -o miss.%04d.exr", 1,

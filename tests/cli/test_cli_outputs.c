@@ -221,11 +221,11 @@ static void check_signal(int sig, const char *name)
              "%s: the run did not end by the signal", name);
     th_measure_le("temporary files left after the signal", (double)count_temps(), 0);
     /* Held until the write was complete: the image is whole. */
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     dr_error err;
-    th_check(dr_exr_read(out_path, &img, &err) == DR_OK && dr_exr_image_width(img) == 1024,
+    th_check(dr_image_read_exr(out_path, &img, &err) == DR_OK && dr_image_width(img) == 1024,
              "%s: the EXR is not whole: %s", name, err.message);
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
     unlink(out_path);
     char scene[512];
     path_in(scene, sizeof scene, "big.json");

@@ -53,16 +53,16 @@ int main(int argc, char **argv)
     snprintf(args, sizeof args, "--spp 1 --threads 2 '%s/golden/scenes/single_ortho.json' -o cli_render.exr",
              root);
     expect(args, 0, NULL);
-    dr_exr_image *img;
+    dr_image *img;
     dr_error err;
-    if (th_check(dr_exr_read("cli_render.exr", &img, &err) == DR_OK, "%s", err.message)) {
-        th_check(dr_exr_image_width(img) == 48 && dr_exr_image_height(img) == 48 &&
-                     dr_exr_image_channel(img, "front_diffuse.R") != NULL &&
-                     dr_exr_image_attribute(img, "dropref:scene_hash") != NULL,
+    if (th_check(dr_image_read_exr("cli_render.exr", &img, &err) == DR_OK, "%s", err.message)) {
+        th_check(dr_image_width(img) == 48 && dr_image_height(img) == 48 &&
+                     dr_image_channel(img, "front_diffuse.R") != NULL &&
+                     dr_image_attribute(img, "dropref:scene_hash") != NULL,
                  "the EXR lacks its size, layers or metadata");
-        const char *spp = dr_exr_image_attribute(img, "dropref:spp");
+        const char *spp = dr_image_attribute(img, "dropref:spp");
         th_check(spp && strcmp(spp, "1") == 0, "dropref:spp is %s, want 1", spp ? spp : "(none)");
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
     }
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json'", root);
     expect(args, 2, "-o");
@@ -85,19 +85,19 @@ int main(int argc, char **argv)
              "-o cli_physical.exr",
              root);
     expect(args, 0, NULL);
-    if (th_check(dr_exr_read("cli_physical.exr", &img, &err) == DR_OK, "%s", err.message)) {
-        th_check(dr_exr_image_channel(img, "reflected.R") != NULL &&
-                     dr_exr_image_channel(img, "opaque_indirect.B") != NULL &&
-                     dr_exr_image_channel(img, "variance.G") != NULL &&
-                     dr_exr_image_channel(img, "front_diffuse.R") == NULL,
+    if (th_check(dr_image_read_exr("cli_physical.exr", &img, &err) == DR_OK, "%s", err.message)) {
+        th_check(dr_image_channel(img, "reflected.R") != NULL &&
+                     dr_image_channel(img, "opaque_indirect.B") != NULL &&
+                     dr_image_channel(img, "variance.G") != NULL &&
+                     dr_image_channel(img, "front_diffuse.R") == NULL,
                  "the physical EXR lacks its path classes or variance, or has the model's terms");
-        const char *b = dr_exr_image_attribute(img, "dropref:backend");
-        const char *pol = dr_exr_image_attribute(img, "dropref:polarization");
-        const char *tn = dr_exr_image_attribute(img, "dropref:target_noise");
+        const char *b = dr_image_attribute(img, "dropref:backend");
+        const char *pol = dr_image_attribute(img, "dropref:polarization");
+        const char *tn = dr_image_attribute(img, "dropref:target_noise");
         th_check(b && strcmp(b, "physical") == 0 && pol && strcmp(pol, "sp") == 0 && tn,
                  "physical metadata: backend %s, polarization %s, target noise %s", b ? b : "-",
                  pol ? pol : "-", tn ? tn : "-");
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
     }
     unlink("cli_physical.exr");
     snprintf(args, sizeof args, "'%s/golden/scenes/single_ortho.json' -o x.exr --target-noise 0.1", root);

@@ -21,35 +21,66 @@ typedef struct planes {
     float r[MAX_W * MAX_H], g[MAX_W * MAX_H], b[MAX_W * MAX_H];
     float a[MAX_W * MAX_H], id[MAX_W * MAX_H];
     float vr[MAX_W * MAX_H], vg[MAX_W * MAX_H], vb[MAX_W * MAX_H];
-    dr_compare_plane list[8];
+    dr_image *image; /* the last view of these planes (view()) */
+    int with_coverage, with_variance; /* what that view holds */
 } planes;
 
-static dr_compare_image view(planes *p, const char *label, int with_coverage, int with_variance)
+/* Copies a test-owned plane into the image as channel `name`. */
+static void add_plane(dr_image *image, const char *name, const float *data, size_t pixels)
 {
-    size_t n = 0;
-    p->list[n++] = (dr_compare_plane){"R", p->r};
-    p->list[n++] = (dr_compare_plane){"G", p->g};
-    p->list[n++] = (dr_compare_plane){"B", p->b};
+    float *plane = NULL;
+    dr_error err;
+    if (dr_image_add_channel(image, name, &plane, &err) != DR_OK) {
+        printf("FAIL: %s\n", err.message);
+        exit(EXIT_FAILURE);
+    }
+    memcpy(plane, data, pixels * sizeof *plane);
+}
+
+static const dr_image *view(planes *p, int with_coverage, int with_variance)
+{
+    p->with_coverage = with_coverage;
+    p->with_variance = with_variance;
+    dr_image_destroy(p->image);
+    p->image = NULL;
+    dr_error err;
+    if (dr_image_create(p->w, p->h, &p->image, &err) != DR_OK) {
+        printf("FAIL: %s\n", err.message);
+        exit(EXIT_FAILURE);
+    }
+    size_t pixels = (size_t)p->w * (size_t)p->h;
+    add_plane(p->image, "R", p->r, pixels);
+    add_plane(p->image, "G", p->g, pixels);
+    add_plane(p->image, "B", p->b, pixels);
     if (with_coverage) {
-        p->list[n++] = (dr_compare_plane){"A", p->a};
-        p->list[n++] = (dr_compare_plane){"id.id", p->id};
+        add_plane(p->image, "A", p->a, pixels);
+        add_plane(p->image, "id.id", p->id, pixels);
     }
     if (with_variance) {
-        p->list[n++] = (dr_compare_plane){"variance.R", p->vr};
-        p->list[n++] = (dr_compare_plane){"variance.G", p->vg};
-        p->list[n++] = (dr_compare_plane){"variance.B", p->vb};
+        add_plane(p->image, "variance.R", p->vr, pixels);
+        add_plane(p->image, "variance.G", p->vg, pixels);
+        add_plane(p->image, "variance.B", p->vb, pixels);
     }
-    dr_compare_image v = {0};
-    v.label = label;
-    v.width = p->w;
-    v.height = p->h;
-    v.planes = p->list;
-    v.plane_count = n;
-    return v;
+    return p->image;
+}
+
+static planes A, B;
+
+/* dr_compare_run on the planes as they are now: a view is a copy, so the
+ * images of A and B are made again from their planes first (a test changes
+ * a plane between two runs). */
+static dr_status run(dr_compare_desc *d, dr_compare_report **r, dr_error *err)
+{
+    if (d->test && d->test == A.image)
+        d->test = view(&A, A.with_coverage, A.with_variance);
+    if (d->reference && d->reference == B.image)
+        d->reference = view(&B, B.with_coverage, B.with_variance);
+    return dr_compare_run(d, r, err);
 }
 
 static void fill(planes *p, int w, int h, float value)
 {
+    dr_image_destroy(p->image);
     memset(p, 0, sizeof *p);
     p->w = w;
     p->h = h;
@@ -59,7 +90,6 @@ static void fill(planes *p, int w, int h, float value)
     }
 }
 
-static planes A, B;
 
 static void test_metrics(void)
 {
@@ -72,13 +102,15 @@ static void test_metrics(void)
     A.g[1 * 4 + 2] -= 0.25f;
     A.b[2 * 4 + 3] += 1.0f;
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", 0, 0);
-    d.reference = view(&B, "b", 0, 0);
+    d.test_label = "a";
+    d.test = view(&A, 0, 0);
+    d.reference_label = "b";
+    d.reference = view(&B, 0, 0);
     d.fail_abs = 0.3;
     d.warn_abs = 0.2;
     dr_compare_report *r = NULL;
     dr_error err;
-    if (!th_check(dr_compare_run(&d, &r, &err) == DR_OK, "run: %s", err.message))
+    if (!th_check(run(&d, &r, &err) == DR_OK, "run: %s", err.message))
         return;
     const dr_compare_stats *s = dr_compare_report_stats(r, 0, DR_COMPARE_MASK_ALL);
     double values = 36.0;
@@ -108,7 +140,7 @@ static void test_metrics(void)
     /* relative thresholds: R(1,0) has rel 0.5, G(2,1) 0.25, B(3,2) 1 */
     d.fail_abs = 0.0;
     d.fail_relative = 0.6;
-    dr_compare_run(&d, &r, &err);
+    run(&d, &r, &err);
     s = dr_compare_report_stats(r, 0, DR_COMPARE_MASK_ALL);
     th_check(s->over_fail == 1, "over fail with --failrelative 0.6: %zu (1)", s->over_fail);
     dr_compare_report_destroy(r);
@@ -126,10 +158,12 @@ static void test_square_masks(void)
             A.id[y * 7 + x] = B.id[y * 7 + x] = 0.0f;
         }
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", 1, 0);
-    d.reference = view(&B, "b", 1, 0);
+    d.test_label = "a";
+    d.test = view(&A, 1, 0);
+    d.reference_label = "b";
+    d.reference = view(&B, 1, 0);
     dr_compare_report *r = NULL;
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_summary s;
     dr_compare_report_summary(r, &s);
     th_check(s.has_masks && s.mask_pixels[DR_COMPARE_MASK_INTERIOR] == 1 &&
@@ -142,7 +176,7 @@ static void test_square_masks(void)
      * silhouette, not background. Two ids meeting make an edge too. */
     B.a[0] = 0.3f;
     A.id[3 * 7 + 3] = 1.0f; /* the centre belongs to another droplet in A */
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_report_summary(r, &s);
     th_check(s.mask_pixels[2] == 0 && s.mask_pixels[3] == 10 && s.mask_pixels[1] == 39,
              "partial + id edge: interior %zu (0) silhouette %zu (10) background %zu (39)",
@@ -183,10 +217,12 @@ static void test_disks(void)
                             inside_disk(x, y + 1, 24, 24, 12) && inside_disk(x, y - 1, 24, 24, 12);
             }
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", 1, 0);
-    d.reference = view(&B, "b", 1, 0);
+    d.test_label = "a";
+    d.test = view(&A, 1, 0);
+    d.reference_label = "b";
+    d.reference = view(&B, 1, 0);
     dr_compare_report *r = NULL;
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_summary s;
     dr_compare_report_summary(r, &s);
     printf("disk r=12: %zu inside, %zu interior\n", inside, interior);
@@ -200,14 +236,14 @@ static void test_disks(void)
 
     /* Radii 10 and 12: the outlines are 2 px apart. */
     disk(&A, 24, 24, 10);
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_report_summary(r, &s);
     th_measure_le("radii 10 vs 12: |mean deviation - 2| px", fabs(s.silhouette_mean_px - 2.0), 0.5);
     th_measure_le("radii 10 vs 12: |max deviation - 2| px", fabs(s.silhouette_max_px - 2.0), 0.5);
     dr_compare_report_destroy(r);
     /* A shift by 3 px along x: the farthest edge pixel is 3 px off. */
     disk(&A, 27, 24, 12);
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_report_summary(r, &s);
     th_measure_le("shift 3 px: |max deviation - 3| px", fabs(s.silhouette_max_px - 3.0), 0.5);
     dr_compare_report_destroy(r);
@@ -220,12 +256,14 @@ static void test_nonfinite_and_errors(void)
     A.r[1 * 4 + 2] = NAN;
     B.g[2 * 4 + 3] = INFINITY;
     dr_compare_desc d = {0};
-    d.test = view(&A, "a.exr", 0, 0);
-    d.reference = view(&B, "b.exr", 0, 0);
+    d.test_label = "a.exr";
+    d.test = view(&A, 0, 0);
+    d.reference_label = "b.exr";
+    d.reference = view(&B, 0, 0);
     d.fail_abs = 1e30;
     dr_compare_report *r = NULL;
     dr_error err;
-    th_check(dr_compare_run(&d, &r, &err) == DR_OK, "NaN is reported, not an error");
+    th_check(run(&d, &r, &err) == DR_OK, "NaN is reported, not an error");
     dr_compare_summary s;
     dr_compare_report_summary(r, &s);
     th_check(s.nonfinite == 2 && s.nonfinite_x == 2 && s.nonfinite_y == 1 &&
@@ -237,19 +275,21 @@ static void test_nonfinite_and_errors(void)
     dr_compare_report_destroy(r);
 
     fill(&B, 3, 4, 1.0f);
-    d.reference = view(&B, "b.exr", 0, 0);
-    th_check(dr_compare_run(&d, &r, &err) == DR_ERR_INVALID && !r, "size mismatch is an error");
+    d.reference_label = "b.exr";
+    d.reference = view(&B, 0, 0);
+    th_check(run(&d, &r, &err) == DR_ERR_INVALID && !r, "size mismatch is an error");
     printf("size mismatch: %s\n", err.message);
     th_check(strstr(err.message, "a.exr") && strstr(err.message, "b.exr") &&
                  strstr(err.message, "4x3") && strstr(err.message, "3x4"),
              "size message names both files and sizes: %s", err.message);
 
     fill(&B, 4, 3, 1.0f);
-    d.reference = view(&B, "b.exr", 0, 0);
+    d.reference_label = "b.exr";
+    d.reference = view(&B, 0, 0);
     const char *need[1] = {"front_diffuse"};
     d.required_layers = need;
     d.required_layer_count = 1;
-    th_check(dr_compare_run(&d, &r, &err) == DR_ERR_INVALID, "missing layer is an error");
+    th_check(run(&d, &r, &err) == DR_ERR_INVALID, "missing layer is an error");
     printf("missing layer: %s\n", err.message);
     th_check(strstr(err.message, "front_diffuse") && strstr(err.message, "a.exr") &&
                  strstr(err.message, "b.exr"),
@@ -278,10 +318,12 @@ static void test_ztest(void)
             va[c][i] = vb[c][i] = (float)sigma2;
         }
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", 0, 1);
-    d.reference = view(&B, "b", 0, 1);
+    d.test_label = "a";
+    d.test = view(&A, 0, 1);
+    d.reference_label = "b";
+    d.reference = view(&B, 0, 1);
     dr_compare_report *r = NULL;
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_summary s;
     dr_compare_report_summary(r, &s);
     double alpha_value = 1.0 - pow(1.0 - 0.01, 1.0 / (3.0 * w * h));
@@ -294,7 +336,7 @@ static void test_ztest(void)
     dr_compare_report_destroy(r);
     /* One pixel shifted by 10 standard deviations of a − b fails it. */
     A.g[5 * w + 9] += (float)(10.0 * sqrt(2.0 * sigma2));
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_report_summary(r, &s);
     th_check(s.ztest_rejected >= 1 && !dr_compare_report_passed(r) && s.ztest_worst_x == 9 &&
                  s.ztest_worst_y == 5,
@@ -307,7 +349,7 @@ static void test_ztest(void)
     for (int c = 0; c < 3; c++)
         for (int i = 0; i < w * h; i++)
             ca[c][i] = cb[c][i] + 0.8f;
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     dr_compare_report_summary(r, &s);
     th_measure_le("shifted image: fraction passing", s.ztest_fraction_passing, 0.0);
     dr_compare_report_destroy(r);
@@ -324,10 +366,12 @@ static void test_heatmap(void)
     fill(&B, 20, 10, 1.0f);
     A.r[3 * 20 + 7] += 0.5f; /* the max error: the top colour of viridis */
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", 0, 0);
-    d.reference = view(&B, "b", 0, 0);
+    d.test_label = "a";
+    d.test = view(&A, 0, 0);
+    d.reference_label = "b";
+    d.reference = view(&B, 0, 0);
     dr_compare_report *r = NULL;
-    dr_compare_run(&d, &r, NULL);
+    run(&d, &r, NULL);
     char folder[] = "/tmp/test_compare_heatmap_XXXXXX", path[64];
     if (!th_check(mkdtemp(folder) != NULL, "mkdtemp"))
         return;
@@ -412,5 +456,7 @@ int main(void)
     test_nonfinite_and_errors();
     test_ztest();
     test_heatmap();
+    dr_image_destroy(A.image);
+    dr_image_destroy(B.image);
     return th_finish("test_compare_metrics");
 }

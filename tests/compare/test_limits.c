@@ -29,12 +29,13 @@ enum { W = 6, H = 6, N = W * H };
 
 typedef struct planes {
     float r[N], g[N], b[N], a[N], id[N], var[N], depth[N];
-    dr_compare_plane list[10];
+    dr_image *image; /* the last view of these planes (view()) */
 } planes;
 
 /* B's droplet at x0..x0+3, y 1..4. */
 static void fill(planes *p, int droplet_x0)
 {
+    dr_image_destroy(p->image);
     memset(p, 0, sizeof *p);
     for (int i = 0; i < N; i++) {
         int x = i % W, y = i / W;
@@ -49,30 +50,43 @@ static void fill(planes *p, int droplet_x0)
 
 enum { COVERAGE = 1, VARIANCE = 2, DEPTH = 4 };
 
-static dr_compare_image view(planes *p, const char *label, int with)
+/* Copies a test-owned plane into the image as channel `name`. */
+static void add_plane(dr_image *image, const char *name, const float *data, size_t pixels)
 {
-    size_t n = 0;
-    p->list[n++] = (dr_compare_plane){"R", p->r};
-    p->list[n++] = (dr_compare_plane){"G", p->g};
-    p->list[n++] = (dr_compare_plane){"B", p->b};
+    float *plane = NULL;
+    dr_error err;
+    if (dr_image_add_channel(image, name, &plane, &err) != DR_OK) {
+        printf("FAIL: %s\n", err.message);
+        exit(EXIT_FAILURE);
+    }
+    memcpy(plane, data, pixels * sizeof *plane);
+}
+
+static const dr_image *view(planes *p, int with)
+{
+    dr_image_destroy(p->image);
+    p->image = NULL;
+    dr_error err;
+    if (dr_image_create(W, H, &p->image, &err) != DR_OK) {
+        printf("FAIL: %s\n", err.message);
+        exit(EXIT_FAILURE);
+    }
+    size_t pixels = N;
+    add_plane(p->image, "R", p->r, pixels);
+    add_plane(p->image, "G", p->g, pixels);
+    add_plane(p->image, "B", p->b, pixels);
     if (with & COVERAGE) {
-        p->list[n++] = (dr_compare_plane){"A", p->a};
-        p->list[n++] = (dr_compare_plane){"id.id", p->id};
+        add_plane(p->image, "A", p->a, pixels);
+        add_plane(p->image, "id.id", p->id, pixels);
     }
     if (with & VARIANCE) {
-        p->list[n++] = (dr_compare_plane){"variance.R", p->var};
-        p->list[n++] = (dr_compare_plane){"variance.G", p->var};
-        p->list[n++] = (dr_compare_plane){"variance.B", p->var};
+        add_plane(p->image, "variance.R", p->var, pixels);
+        add_plane(p->image, "variance.G", p->var, pixels);
+        add_plane(p->image, "variance.B", p->var, pixels);
     }
     if (with & DEPTH)
-        p->list[n++] = (dr_compare_plane){"depth.Z", p->depth};
-    dr_compare_image v = {0};
-    v.label = label;
-    v.width = W;
-    v.height = H;
-    v.planes = p->list;
-    v.plane_count = n;
-    return v;
+        add_plane(p->image, "depth.Z", p->depth, pixels);
+    return p->image;
 }
 
 static planes A, B;
@@ -80,8 +94,10 @@ static planes A, B;
 static dr_compare_report *compare(int with_a, int with_b)
 {
     dr_compare_desc d = {0};
-    d.test = view(&A, "a", with_a);
-    d.reference = view(&B, "b", with_b);
+    d.test_label = "a";
+    d.test = view(&A, with_a);
+    d.reference_label = "b";
+    d.reference = view(&B, with_b);
     d.fail_abs = 0.3;
     d.warn_abs = 0.2;
     dr_compare_report *r = NULL;
@@ -461,5 +477,7 @@ int main(void)
     test_nonfinite_and_ztest();
     test_unmeasurable();
     test_verdict();
+    dr_image_destroy(A.image);
+    dr_image_destroy(B.image);
     return th_finish("test_limits");
 }

@@ -127,7 +127,7 @@ int fuzz_scene_renders_finite(const dr_scene *scene, int *rendered, dr_error *er
     desc.scene = scene;
     desc.threads = 1;
     desc.spp = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error why;
     dr_error_clear(&why);
     dr_status st = dr_render(&desc, &r, &why);
@@ -144,9 +144,9 @@ int fuzz_scene_renders_finite(const dr_scene *scene, int *rendered, dr_error *er
     *rendered = 1;
     int ok = 1;
     size_t pixels = (size_t)s->camera.width * s->camera.height;
-    for (size_t c = 0; ok && c < dr_render_result_channel_count(r); c++) {
-        const char *name = dr_render_result_channel_name(r, c);
-        const float *v = dr_render_result_channel(r, name);
+    for (size_t c = 0; ok && c < dr_image_channel_count(r); c++) {
+        const char *name = dr_image_channel_name(r, c);
+        const float *v = dr_image_channel(r, name);
         for (size_t p = 0; ok && p < pixels; p++)
             if (!isfinite(v[p])) {
                 dr_error_set(err, DR_ERR_INVALID, "%s: channel %s pixel %zu is %g", s->name,
@@ -154,6 +154,6 @@ int fuzz_scene_renders_finite(const dr_scene *scene, int *rendered, dr_error *er
                 ok = 0;
             }
     }
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     return ok;
 }

@@ -40,19 +40,19 @@ static inline int gc_covered(const float *alpha, const float *id, size_t p)
 /* Interior: both cover, with the same first droplet, and no 8-neighbour
  * differs in coverage or first droplet in either image. Band: within one
  * pixel of such an edge. Background: neither covers, off the band. */
-static inline gc_regions gc_split(const dr_render_result *oracle, const dr_render_result *gl)
+static inline gc_regions gc_split(const dr_image *oracle, const dr_image *gl)
 {
     gc_regions g;
-    g.width = dr_render_result_width(oracle);
-    g.height = dr_render_result_height(oracle);
+    g.width = dr_image_width(oracle);
+    g.height = dr_image_height(oracle);
     size_t n = (size_t)g.width * (size_t)g.height;
     g.region = calloc(n, 1);
     g.mismatched = 0;
-    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
-    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    const float *ao = dr_image_channel(oracle, "A"), *ag = dr_image_channel(gl, "A");
+    const float *io = dr_image_channel(oracle, "id.id"), *ig = dr_image_channel(gl, "id.id");
     /* Deeper layers' outlines show in the layer count. */
-    const float *lo = dr_render_result_channel(oracle, "layers.count"),
-                *lg = dr_render_result_channel(gl, "layers.count");
+    const float *lo = dr_image_channel(oracle, "layers.count"),
+                *lg = dr_image_channel(gl, "layers.count");
     for (int j = 0; j < g.height; j++)
         for (int i = 0; i < g.width; i++) {
             size_t p = (size_t)j * (size_t)g.width + (size_t)i;
@@ -79,7 +79,7 @@ typedef struct gc_error {
 } gc_error;
 
 /* Errors of the three channels prefix.R/G/B (prefix "" = beauty R, G, B). */
-static inline gc_error gc_layer_error(const dr_render_result *oracle, const dr_render_result *gl,
+static inline gc_error gc_layer_error(const dr_image *oracle, const dr_image *gl,
                                const gc_regions *g, const char *prefix, int region)
 {
     gc_error e = {0.0, 0.0, 0.0, 0};
@@ -88,7 +88,7 @@ static inline gc_error gc_layer_error(const dr_render_result *oracle, const dr_r
     for (int c = 0; c < 3; c++) {
         char name[64];
         snprintf(name, sizeof name, "%s%s%s", prefix, prefix[0] ? "." : "", rgb[c]);
-        const float *o = dr_render_result_channel(oracle, name), *q = dr_render_result_channel(gl, name);
+        const float *o = dr_image_channel(oracle, name), *q = dr_image_channel(gl, name);
         if (!o || !q)
             return e;
         for (size_t p = 0; p < (size_t)g->width * (size_t)g->height; p++) {

@@ -24,7 +24,7 @@ static inline const char *gru_options(char *buf, size_t size, gl_geometry geomet
  * kept droplets into kept_mask (both may be NULL). The result is what
  * dr_render would return, bit for bit. */
 static inline dr_status gru_render(const dr_render_desc *desc, gl_stats *st,
-                                   unsigned char *kept_mask, dr_render_result **out,
+                                   unsigned char *kept_mask, dr_image **out,
                                    dr_error *err)
 {
     *out = NULL;

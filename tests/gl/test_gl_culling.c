@@ -153,7 +153,7 @@ static int nearest_point_hidden(const dr_scene_data *s, const dr_tracer *tracer,
     return dr_tracer_intersect_opaque(tracer, &ray, &oh) && oh.t < len - d->radius;
 }
 
-static dr_render_result *gl_render(const dr_scene *scene, gl_geometry geometry, int no_cull, int no_cascade,
+static dr_image *gl_render(const dr_scene *scene, gl_geometry geometry, int no_cull, int no_cascade,
                                    gl_stats *st, unsigned char *mask)
 {
     dr_render_desc d = {0};
@@ -162,7 +162,7 @@ static dr_render_result *gl_render(const dr_scene *scene, gl_geometry geometry, 
     d.scene = scene;
     d.spp = 1;
     dr_error err = {0};
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_status status = gru_render(&d, st, mask, &r, &err);
     th_check(status == DR_OK, "gru_render (GL, %s%s%s): %s: %s", gl_geometry_name(geometry),
              no_cull ? ", no culling" : "", no_cascade ? ", no cascade" : "",
@@ -172,25 +172,25 @@ static dr_render_result *gl_render(const dr_scene *scene, gl_geometry geometry, 
 
 /* Pixels where any channel differs; when `allowed` is given, also the
  * pixels that differ outside it. */
-static int differing_pixels(const dr_render_result *a, const dr_render_result *b, const unsigned char *allowed,
+static int differing_pixels(const dr_image *a, const dr_image *b, const unsigned char *allowed,
                             int *outside)
 {
-    int w = dr_render_result_width(a), h = dr_render_result_height(a), n = 0;
+    int w = dr_image_width(a), h = dr_image_height(a), n = 0;
     *outside = 0;
     for (size_t p = 0; p < (size_t)w * (size_t)h; p++) {
         int differs = 0;
-        for (size_t c = 0; c < dr_render_result_channel_count(a); c++) {
-            const char *name = dr_render_result_channel_name(a, c);
-            const float *x = dr_render_result_channel(a, name), *y = dr_render_result_channel(b, name);
+        for (size_t c = 0; c < dr_image_channel_count(a); c++) {
+            const char *name = dr_image_channel_name(a, c);
+            const float *x = dr_image_channel(a, name), *y = dr_image_channel(b, name);
             if (!y || memcmp(&x[p], &y[p], sizeof(float)) != 0)
                 differs = 1;
         }
         n += differs;
         if (differs && !allowed) {
-            const float *ia = dr_render_result_channel(a, "id.id"), *ib = dr_render_result_channel(b, "id.id");
-            const float *la = dr_render_result_channel(a, "layers.count"),
-                        *lb = dr_render_result_channel(b, "layers.count");
-            const float *ra = dr_render_result_channel(a, "R"), *rb = dr_render_result_channel(b, "R");
+            const float *ia = dr_image_channel(a, "id.id"), *ib = dr_image_channel(b, "id.id");
+            const float *la = dr_image_channel(a, "layers.count"),
+                        *lb = dr_image_channel(b, "layers.count");
+            const float *ra = dr_image_channel(a, "R"), *rb = dr_image_channel(b, "R");
             printf("  pixel (%zu, %zu): id %g / %g, layers %g / %g, R %.6g / %.6g\n", p % (size_t)w,
                    p / (size_t)w, (double)ia[p], (double)ib[p], (double)la[p], (double)lb[p], (double)ra[p],
                    (double)rb[p]);
@@ -232,7 +232,7 @@ int main(void)
     exact_visibility(s, tracer, visible, layers_at);
 
     gl_stats st_cull;
-    dr_render_result *culled = gl_render(scene, GL_GEOMETRY_TESSELLATION, 0, 0, &st_cull, kept);
+    dr_image *culled = gl_render(scene, GL_GEOMETRY_TESSELLATION, 0, 0, &st_cull, kept);
     if (!culled)
         return th_finish("test_gl_culling");
 
@@ -285,14 +285,14 @@ int main(void)
         for (int q = 0; q < MAX_K; q++)
             if (layers_at[p * MAX_K + (size_t)q] >= 0 && missed[layers_at[p * MAX_K + (size_t)q]])
                 allowed[p] = 1;
-    dr_render_result_destroy(culled);
+    dr_image_destroy(culled);
     for (int g = 0; g < 2; g++) {
         gl_geometry geometry = g ? GL_GEOMETRY_IMPOSTOR : GL_GEOMETRY_TESSELLATION;
         const char *gname = gl_geometry_name(geometry);
         gl_stats st_on, st_nocull, st_nocascade;
-        dr_render_result *on = gl_render(scene, geometry, 0, 0, &st_on, NULL);
-        dr_render_result *unculled = gl_render(scene, geometry, 1, 0, &st_nocull, NULL);
-        dr_render_result *no_cascade = gl_render(scene, geometry, 0, 1, &st_nocascade, NULL);
+        dr_image *on = gl_render(scene, geometry, 0, 0, &st_on, NULL);
+        dr_image *unculled = gl_render(scene, geometry, 1, 0, &st_nocull, NULL);
+        dr_image *no_cascade = gl_render(scene, geometry, 0, 1, &st_nocascade, NULL);
         if (on && unculled && no_cascade) {
             char name[160];
             int outside;
@@ -312,9 +312,9 @@ int main(void)
                      "%s: cascade culling dropped nothing (%zu → %zu): the test scene does not exercise it", gname,
                      st_on.kept_after_cascade[0], st_on.kept_after_cascade[st_on.layers - 1]);
         }
-        dr_render_result_destroy(on);
-        dr_render_result_destroy(unculled);
-        dr_render_result_destroy(no_cascade);
+        dr_image_destroy(on);
+        dr_image_destroy(unculled);
+        dr_image_destroy(no_cascade);
     }
 
     free(allowed);

@@ -132,13 +132,13 @@ static dr_rgb reference_latlong(dr_vec3 d, double *u_out, double *v_out)
 
 /* ---------------------------------------------------------- rendering */
 
-static dr_render_result *render_oracle(const dr_scene *scene)
+static dr_image *render_oracle(const dr_scene *scene)
 {
     dr_render_desc d = {0};
     d.scene = scene;
     d.spp = 1;
     d.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     if (dr_render(&d, &r, &err) != DR_OK) {
         th_check(0, "oracle render: %s", err.message);
@@ -147,14 +147,14 @@ static dr_render_result *render_oracle(const dr_scene *scene)
     return r;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene)
+static dr_image *render_gl(const dr_scene *scene)
 {
     dr_render_desc d = {0};
     d.backend = "gl";
     d.options = "exact_normal";
     d.scene = scene;
     d.spp = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);
     th_check(st == DR_OK, "dr_render (GL, %s): %s: %s", dr_scene_get(scene)->name,
@@ -186,18 +186,18 @@ static double rgb_error(const float *const a[3], const float *const b[3], size_t
     return e;
 }
 
-static void channels(const dr_render_result *r, const char *layer, const float *out[3])
+static void channels(const dr_image *r, const char *layer, const float *out[3])
 {
     static const char *const rgb[3] = {"R", "G", "B"};
     for (int c = 0; c < 3; c++) {
         char name[64];
         snprintf(name, sizeof name, "%s.%s", layer, rgb[c]);
-        out[c] = dr_render_result_channel(r, name);
+        out[c] = dr_image_channel(r, name);
     }
 }
 
-static void compare_view(const dr_scene *scene, int cubemap, const dr_render_result *oracle,
-                         const dr_render_result *gl, coverage *cov, maxima *m)
+static void compare_view(const dr_scene *scene, int cubemap, const dr_image *oracle,
+                         const dr_image *gl, coverage *cov, maxima *m)
 {
     const dr_scene_data *s = dr_scene_get(scene);
     gc_regions g = gc_split(oracle, gl);
@@ -296,8 +296,8 @@ static void run_environment(temp_dir *d, int cubemap)
         dr_error err = {0};
         if (!th_check(dr_scene_load(path, NULL, &scene, &err) == DR_OK, "%s: %s", path, err.message))
             return;
-        dr_render_result *oracle = render_oracle(scene);
-        dr_render_result *gl = oracle ? render_gl(scene) : NULL;
+        dr_image *oracle = render_oracle(scene);
+        dr_image *gl = oracle ? render_gl(scene) : NULL;
         if (gl) {
             maxima m;
             memset(&m, 0, sizeof m);
@@ -322,8 +322,8 @@ static void run_environment(temp_dir *d, int cubemap)
             if (m.refraction_peak > all.refraction_peak)
                 all.refraction_peak = m.refraction_peak;
         }
-        dr_render_result_destroy(gl);
-        dr_render_result_destroy(oracle);
+        dr_image_destroy(gl);
+        dr_image_destroy(oracle);
         dr_scene_destroy(scene);
     }
     char name[160];

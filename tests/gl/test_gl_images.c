@@ -87,13 +87,13 @@ static char *many_droplets(void)
     return s;
 }
 
-static dr_render_result *render_oracle(const dr_scene *scene)
+static dr_image *render_oracle(const dr_scene *scene)
 {
     dr_render_desc d = {0};
     d.scene = scene;
     d.spp = 1;
     d.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     if (dr_render(&d, &r, &err) != DR_OK) {
         th_check(0, "oracle render: %s", err.message);
@@ -107,7 +107,7 @@ typedef enum variant { EXACT_NORMAL, INTERPOLATED, IMPOSTOR, VARIANT_COUNT } var
 static const char *const variant_names[VARIANT_COUNT] = {"exact normal", "interpolated normal",
                                                          "impostor"};
 
-static dr_render_result *render_gl(const dr_scene *scene, variant v, gl_stats *stats)
+static dr_image *render_gl(const dr_scene *scene, variant v, gl_stats *stats)
 {
     dr_render_desc d = {0};
     char options[128];
@@ -116,7 +116,7 @@ static dr_render_result *render_gl(const dr_scene *scene, variant v, gl_stats *s
                             v == EXACT_NORMAL);
     d.scene = scene;
     d.spp = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     dr_status st = gru_render(&d, stats, NULL, &r, &err);
     th_check(st == DR_OK, "gru_render (GL, %s, %s): %s: %s", dr_scene_get(scene)->name,
@@ -202,12 +202,12 @@ static int at_surface_crossing(const dr_scene_data *s, const dr_tracer *tracer, 
  * float rounding (gc_rim_rounding, or the depth test at a crossing); they
  * are counted and bounded by the pixel centres in those bands. */
 static void check_impostor_silhouette(const char *label, const dr_scene_data *s, const gc_regions *g,
-                                      const dr_render_result *oracle, const dr_render_result *gl,
+                                      const dr_image *oracle, const dr_image *gl,
                                       const dr_tracer *tracer)
 {
     gc_outlines o = gc_outlines_make(s);
-    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
-    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    const float *ao = dr_image_channel(oracle, "A"), *ag = dr_image_channel(gl, "A");
+    const float *io = dr_image_channel(oracle, "id.id"), *ig = dr_image_channel(gl, "id.id");
     int rim = 0, crossing = 0, unexplained = 0;
     double worst = 0.0;
     for (int j = 0; j < g->height; j++)
@@ -250,12 +250,12 @@ static void check_impostor_silhouette(const char *label, const dr_scene_data *s,
 }
 
 static void check_silhouette(const char *label, const dr_scene_data *s, const gc_regions *g,
-                             const dr_render_result *oracle, const dr_render_result *gl, int cap,
+                             const dr_image *oracle, const dr_image *gl, int cap,
                              const dr_tracer *tracer)
 {
     gc_outlines o = gc_outlines_make(s);
-    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
-    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    const float *ao = dr_image_channel(oracle, "A"), *ag = dr_image_channel(gl, "A");
+    const float *io = dr_image_channel(oracle, "id.id"), *ig = dr_image_channel(gl, "id.id");
     double worst_ratio = 0.0, worst = 0.0, worst_capped = 0.0;
     int capped_pixels = 0, outside = 0, crossing = 0;
     for (int j = 0; j < g->height; j++)
@@ -309,7 +309,7 @@ static void compare_case(const scene_case *c)
                   "%s: %s", c->name, err.message))
         return;
     const dr_scene_data *s = dr_scene_get(scene);
-    dr_render_result *oracle = render_oracle(scene);
+    dr_image *oracle = render_oracle(scene);
     dr_mesh meshes[8];
     dr_tracer_desc td = {0};
     for (size_t m = 0; m < s->object_count && m < 8; m++)
@@ -318,13 +318,13 @@ static void compare_case(const scene_case *c)
     td.mesh_count = s->object_count < 8 ? s->object_count : 8;
     dr_tracer *tracer = NULL;
     if (!th_check(dr_tracer_create(&td, &tracer, &err) == DR_OK, "%s: tracer: %s", c->name, err.message)) {
-        dr_render_result_destroy(oracle);
+        dr_image_destroy(oracle);
         dr_scene_destroy(scene);
         return;
     }
     for (int v = 0; v < VARIANT_COUNT && oracle; v++) {
         gl_stats st;
-        dr_render_result *gl = render_gl(scene, (variant)v, &st);
+        dr_image *gl = render_gl(scene, (variant)v, &st);
         if (!gl)
             break;
         int exact = v != INTERPOLATED; /* the impostor's normal is the sphere's */
@@ -332,15 +332,15 @@ static void compare_case(const scene_case *c)
         snprintf(label, sizeof label, "%s [%s]", c->name, variant_names[v]);
         printf("%s: %zu droplets, kept %zu, levels %d..%d (cap %d, %zu capped), %dx%d, K=%d, GL %.0f ms\n",
                label, st.droplets, st.kept_after_cull, st.level_min, st.level_max, st.level_cap,
-               st.bound_broken, dr_render_result_width(gl), dr_render_result_height(gl), st.layers,
+               st.bound_broken, dr_image_width(gl), dr_image_height(gl), st.layers,
                st.total_ms);
-        th_check(dr_render_result_channel_count(gl) == dr_render_result_channel_count(oracle),
-                 "%s: %zu channels, the oracle has %zu", label, dr_render_result_channel_count(gl),
-                 dr_render_result_channel_count(oracle));
-        for (size_t k = 0; k < dr_render_result_channel_count(oracle); k++)
-            th_check(strcmp(dr_render_result_channel_name(gl, k), dr_render_result_channel_name(oracle, k)) == 0,
+        th_check(dr_image_channel_count(gl) == dr_image_channel_count(oracle),
+                 "%s: %zu channels, the oracle has %zu", label, dr_image_channel_count(gl),
+                 dr_image_channel_count(oracle));
+        for (size_t k = 0; k < dr_image_channel_count(oracle); k++)
+            th_check(strcmp(dr_image_channel_name(gl, k), dr_image_channel_name(oracle, k)) == 0,
                      "%s: channel %zu is %s, the oracle's is %s", label, k,
-                     dr_render_result_channel_name(gl, k), dr_render_result_channel_name(oracle, k));
+                     dr_image_channel_name(gl, k), dr_image_channel_name(oracle, k));
         gc_regions g = gc_split(oracle, gl);
         size_t interior = 0, band = 0;
         for (size_t p = 0; p < (size_t)g.width * (size_t)g.height; p++) {
@@ -371,9 +371,9 @@ static void compare_case(const scene_case *c)
             }
         }
         /* depth.Z, id and layer count in the interior. */
-        const float *dzo = dr_render_result_channel(oracle, "depth.Z"), *dzg = dr_render_result_channel(gl, "depth.Z");
-        const float *lco = dr_render_result_channel(oracle, "layers.count"),
-                    *lcg = dr_render_result_channel(gl, "layers.count");
+        const float *dzo = dr_image_channel(oracle, "depth.Z"), *dzg = dr_image_channel(gl, "depth.Z");
+        const float *lco = dr_image_channel(oracle, "layers.count"),
+                    *lcg = dr_image_channel(gl, "layers.count");
         double depth_err = 0.0;
         int count_diff = 0;
         for (size_t p = 0; p < (size_t)g.width * (size_t)g.height; p++) {
@@ -398,10 +398,10 @@ static void compare_case(const scene_case *c)
         else
             check_silhouette(label, s, &g, oracle, gl, st.level_cap, tracer);
         free(g.region);
-        dr_render_result_destroy(gl);
+        dr_image_destroy(gl);
     }
     dr_tracer_destroy(tracer);
-    dr_render_result_destroy(oracle);
+    dr_image_destroy(oracle);
     dr_scene_destroy(scene);
 }
 

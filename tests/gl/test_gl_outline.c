@@ -72,14 +72,14 @@ static const char ortho_cam[] =
     " \"up\": [0, 1, 0], \"ortho_height\": 3, \"near\": 0.05, \"far\": 40,"
     " \"width\": 160, \"height\": 120}";
 
-static dr_render_result *render(const dr_scene *scene, int gl, gl_geometry geometry,
+static dr_image *render(const dr_scene *scene, int gl, gl_geometry geometry,
                                 gl_stats *stats)
 {
     dr_render_desc d = {0};
     char options[128];
     d.scene = scene;
     d.spp = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     dr_status st;
     if (gl) {
@@ -111,14 +111,14 @@ typedef struct outline_result {
     int rounding, near_plane, unexplained, candidates;
 } outline_result;
 
-static outline_result measure(const dr_scene_data *s, const dr_render_result *oracle,
-                              const dr_render_result *gl)
+static outline_result measure(const dr_scene_data *s, const dr_image *oracle,
+                              const dr_image *gl)
 {
     outline_result m;
     memset(&m, 0, sizeof m);
     gc_outlines o = gc_outlines_make(s);
-    const float *ao = dr_render_result_channel(oracle, "A"), *ag = dr_render_result_channel(gl, "A");
-    const float *io = dr_render_result_channel(oracle, "id.id"), *ig = dr_render_result_channel(gl, "id.id");
+    const float *ao = dr_image_channel(oracle, "A"), *ag = dr_image_channel(gl, "A");
+    const float *io = dr_image_channel(oracle, "id.id"), *ig = dr_image_channel(gl, "id.id");
     for (int j = 0; j < HEIGHT; j++)
         for (int i = 0; i < WIDTH; i++) {
             size_t p = (size_t)j * WIDTH + (size_t)i;
@@ -168,14 +168,14 @@ static void run_case(const sphere_case *c)
         return;
     const dr_scene_data *s = dr_scene_get(scene);
     double d = sqrt(c->cx * c->cx + c->cy * c->cy + c->cz * c->cz);
-    dr_render_result *oracle = render(scene, 0, GL_GEOMETRY_SCENE, NULL);
+    dr_image *oracle = render(scene, 0, GL_GEOMETRY_SCENE, NULL);
     for (int g = 0; oracle && g < 2; g++) {
         gl_geometry geometry = g == 0 ? GL_GEOMETRY_TESSELLATION : GL_GEOMETRY_IMPOSTOR;
         if (geometry == GL_GEOMETRY_TESSELLATION && !c->tessellation)
             continue;
         gl_stats st;
         memset(&st, 0, sizeof st);
-        dr_render_result *gl = render(scene, 1, geometry, &st);
+        dr_image *gl = render(scene, 1, geometry, &st);
         if (!gl)
             continue;
         outline_result m = measure(s, oracle, gl);
@@ -200,9 +200,9 @@ static void run_case(const sphere_case *c)
             snprintf(name, sizeof name, "%s, impostor: pixels differing in the rounding bands", c->label);
             th_measure_le(name, (double)(m.rounding + m.near_plane), (double)m.candidates);
         }
-        dr_render_result_destroy(gl);
+        dr_image_destroy(gl);
     }
-    dr_render_result_destroy(oracle);
+    dr_image_destroy(oracle);
     dr_scene_destroy(scene);
 }
 

@@ -62,7 +62,7 @@ static dr_scene *load(const char *json)
     return scene;
 }
 
-static dr_render_result *render_geometry(const dr_scene *scene, gl_geometry geometry, int no_cascade,
+static dr_image *render_geometry(const dr_scene *scene, gl_geometry geometry, int no_cascade,
                                          uint32_t spp, gl_stats *st)
 {
     dr_render_desc d = {0};
@@ -70,7 +70,7 @@ static dr_render_result *render_geometry(const dr_scene *scene, gl_geometry geom
     d.options = gru_options(options, sizeof options, geometry, 0, no_cascade, 0);
     d.scene = scene;
     d.spp = spp;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     dr_status status = gru_render(&d, st, NULL, &r, &err);
     if (!th_check(status == DR_OK, "gru_render (GL, %s, %s, spp %u): %s: %s",
@@ -80,24 +80,24 @@ static dr_render_result *render_geometry(const dr_scene *scene, gl_geometry geom
     return r;
 }
 
-static dr_render_result *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, gl_stats *st)
+static dr_image *render_gl(const dr_scene *scene, int no_cascade, uint32_t spp, gl_stats *st)
 {
     return render_geometry(scene, GL_GEOMETRY_SCENE, no_cascade, spp, st);
 }
 
 /* Channels of a and b whose bits differ somewhere (every channel, in a's
  * order; the names must agree too). */
-static int differing_channels(const dr_render_result *a, const dr_render_result *b, const char *label)
+static int differing_channels(const dr_image *a, const dr_image *b, const char *label)
 {
     int differ = 0;
-    size_t n = (size_t)dr_render_result_width(a) * (size_t)dr_render_result_height(a);
-    if (!th_check(dr_render_result_channel_count(a) == dr_render_result_channel_count(b),
-                  "%s: %zu vs %zu channels", label, dr_render_result_channel_count(a),
-                  dr_render_result_channel_count(b)))
+    size_t n = (size_t)dr_image_width(a) * (size_t)dr_image_height(a);
+    if (!th_check(dr_image_channel_count(a) == dr_image_channel_count(b),
+                  "%s: %zu vs %zu channels", label, dr_image_channel_count(a),
+                  dr_image_channel_count(b)))
         return 1 << 20;
-    for (size_t c = 0; c < dr_render_result_channel_count(a); c++) {
-        const char *name = dr_render_result_channel_name(a, c);
-        const float *x = dr_render_result_channel(a, name), *y = dr_render_result_channel(b, name);
+    for (size_t c = 0; c < dr_image_channel_count(a); c++) {
+        const char *name = dr_image_channel_name(a, c);
+        const float *x = dr_image_channel(a, name), *y = dr_image_channel(b, name);
         if (!y || memcmp(x, y, n * sizeof *x) != 0) {
             if (differ++ < 4)
                 printf("  %s: channel %s differs\n", label, name);
@@ -106,12 +106,12 @@ static int differing_channels(const dr_render_result *a, const dr_render_result 
     return differ;
 }
 
-static double max_abs_diff(const dr_render_result *a, const dr_render_result *b, const char *channel)
+static double max_abs_diff(const dr_image *a, const dr_image *b, const char *channel)
 {
-    const float *x = dr_render_result_channel(a, channel), *y = dr_render_result_channel(b, channel);
+    const float *x = dr_image_channel(a, channel), *y = dr_image_channel(b, channel);
     if (!th_check(x && y, "channel %s missing", channel))
         return INFINITY;
-    size_t n = (size_t)dr_render_result_width(a) * (size_t)dr_render_result_height(a);
+    size_t n = (size_t)dr_image_width(a) * (size_t)dr_image_height(a);
     double m = 0.0;
     for (size_t p = 0; p < n; p++) {
         double d = fabs((double)x[p] - (double)y[p]);
@@ -121,10 +121,10 @@ static double max_abs_diff(const dr_render_result *a, const dr_render_result *b,
     return m;
 }
 
-static float channel_max(const dr_render_result *r, const char *channel)
+static float channel_max(const dr_image *r, const char *channel)
 {
-    const float *x = dr_render_result_channel(r, channel);
-    size_t n = (size_t)dr_render_result_width(r) * (size_t)dr_render_result_height(r);
+    const float *x = dr_image_channel(r, channel);
+    size_t n = (size_t)dr_image_width(r) * (size_t)dr_image_height(r);
     float m = 0.0f;
     for (size_t p = 0; x && p < n; p++)
         if (x[p] > m)
@@ -144,7 +144,7 @@ static void check_early_stop(const char *label, const char *droplets, int env_re
     free(jsonk);
     for (int no_cascade = 0; s8 && sk && no_cascade <= 1; no_cascade++) {
         gl_stats st8, stk;
-        dr_render_result *r8 = render_gl(s8, no_cascade, 1, &st8), *rk = render_gl(sk, no_cascade, 1, &stk);
+        dr_image *r8 = render_gl(s8, no_cascade, 1, &st8), *rk = render_gl(sk, no_cascade, 1, &stk);
         if (r8 && rk) {
             char name[200];
             printf("%s, cascade %s: K = 8 drew %d peels (%d shaded), K = %d drew %d; per layer kept",
@@ -166,8 +166,8 @@ static void check_early_stop(const char *label, const char *droplets, int env_re
                 th_measure_le(name, max_abs_diff(r8, rk, channels[c]), 0.0);
             }
         }
-        dr_render_result_destroy(r8);
-        dr_render_result_destroy(rk);
+        dr_image_destroy(r8);
+        dr_image_destroy(rk);
     }
     dr_scene_destroy(s8);
     dr_scene_destroy(sk);
@@ -187,8 +187,8 @@ static void check_impostor_peeling(void)
         free(json1);
         for (int no_cascade = 0; s8 && s1 && no_cascade <= 1; no_cascade++) {
             gl_stats st8, st1;
-            dr_render_result *r8 = render_geometry(s8, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st8);
-            dr_render_result *r1 = render_geometry(s1, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st1);
+            dr_image *r8 = render_geometry(s8, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st8);
+            dr_image *r1 = render_geometry(s1, GL_GEOMETRY_IMPOSTOR, no_cascade, 1, &st1);
             if (r8 && r1) {
                 char label[160];
                 snprintf(label, sizeof label, "impostor, one droplet, env_refraction %s, cascade %s",
@@ -203,8 +203,8 @@ static void check_impostor_peeling(void)
                 snprintf(name, sizeof name, "%s: channels differing in any bit, K = 8 vs K = 1", label);
                 th_measure_le(name, differing_channels(r8, r1, label), 0);
             }
-            dr_render_result_destroy(r8);
-            dr_render_result_destroy(r1);
+            dr_image_destroy(r8);
+            dr_image_destroy(r1);
         }
         dr_scene_destroy(s8);
         dr_scene_destroy(s1);
@@ -227,7 +227,7 @@ static void check_size_limit(GLint max_texture_size)
     dr_render_desc d = {0};
     d.backend = "gl";
     d.scene = scene;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err = {0};
     dr_status st = dr_render(&d, &r, &err);
     printf("a %dx1 image: status %d, \"%s\"\n", width, (int)st, err.message);
@@ -237,7 +237,7 @@ static void check_size_limit(GLint max_texture_size)
     snprintf(limit, sizeof limit, "%d", (int)max_texture_size);
     th_check(strstr(err.message, "pipeline test") && strstr(err.message, size) && strstr(err.message, limit),
              "the message '%s' does not name the scene, the size %s and the limit %s", err.message, size, limit);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 
@@ -250,21 +250,21 @@ static void check_term_sum(void)
     dr_scene *scene = load(json);
     free(json);
     gl_stats st;
-    dr_render_result *r = scene ? render_gl(scene, 0, 64, &st) : NULL;
+    dr_image *r = scene ? render_gl(scene, 0, 64, &st) : NULL;
     if (r) {
         const float *beauty[3], *term[TERMS][3];
         static const char *const rgb[] = {"R", "G", "B"};
         int ok = 1;
         for (int c = 0; c < 3; c++) {
-            ok &= (beauty[c] = dr_render_result_channel(r, rgb[c])) != NULL;
+            ok &= (beauty[c] = dr_image_channel(r, rgb[c])) != NULL;
             for (int t = 0; t < TERMS; t++) {
                 char name[64];
                 snprintf(name, sizeof name, "%s.%s", terms[t], rgb[c]);
-                ok &= (term[t][c] = dr_render_result_channel(r, name)) != NULL;
+                ok &= (term[t][c] = dr_image_channel(r, name)) != NULL;
             }
         }
         if (th_check(ok, "spp 64: a beauty or term channel is missing")) {
-            size_t n = (size_t)dr_render_result_width(r) * (size_t)dr_render_result_height(r);
+            size_t n = (size_t)dr_image_width(r) * (size_t)dr_image_height(r);
             double worst = 0.0;
             for (size_t p = 0; p < n; p++)
                 for (int c = 0; c < 3; c++) {
@@ -282,7 +282,7 @@ static void check_term_sum(void)
             th_measure_le("spp 64: |beauty − Σ term layers| / Σ |terms|", worst, 8.0 * 0x1p-24);
         }
     }
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

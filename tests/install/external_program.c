@@ -46,21 +46,21 @@ int main(void)
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.threads = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     if (dr_render(&desc, &r, &err) != DR_OK) {
         printf("FAIL: the render: %s\n", err.message);
         dr_scene_destroy(scene);
         return EXIT_FAILURE;
     }
-    int w = dr_render_result_width(r), h = dr_render_result_height(r);
+    int w = dr_image_width(r), h = dr_image_height(r);
     check(w == 8 && h == 6, "image width", w, 8);
-    const float *red = dr_render_result_channel(r, "R"), *alpha = dr_render_result_channel(r, "A");
+    const float *red = dr_image_channel(r, "R"), *alpha = dr_image_channel(r, "A");
     check(red && red[0] == 0.25f, "corner R (the environment)", red ? red[0] : -1.0, 0.25);
     size_t centre = (size_t)(h / 2) * (size_t)w + (size_t)(w / 2);
     check(alpha && alpha[centre] == 1.0f, "centre A (the droplet)", alpha ? alpha[centre] : -1.0,
           1.0);
     check(alpha && alpha[0] == 0.0f, "corner A", alpha ? alpha[0] : -1.0, 0.0);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
     printf("external program: %d failed\n", failures);
     return failures ? EXIT_FAILURE : EXIT_SUCCESS;

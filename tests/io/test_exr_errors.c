@@ -43,13 +43,13 @@ static void expect_failure(const char *label, dr_status got, dr_status want,
 /* First value of channel R of path, or NAN if unreadable. */
 static float first_r(const char *path)
 {
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     dr_error err = {0};
-    if (dr_exr_read(path, &img, &err) != DR_OK)
+    if (dr_image_read_exr(path, &img, &err) != DR_OK)
         return NAN;
-    const float *r = dr_exr_image_channel(img, "R");
+    const float *r = dr_image_channel(img, "R");
     float v = r ? r[0] : NAN;
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
     return v;
 }
 
@@ -173,10 +173,10 @@ static void check_bad_reads(const char *dir)
 {
     char path[4096];
     dr_error err = {0};
-    dr_exr_image *img = (dr_exr_image *)&err; /* must be reset to NULL */
+    dr_image *img = (dr_image *)&err; /* must be reset to NULL */
 
     tu_join(path, sizeof path, dir, "missing.exr");
-    expect_failure("read missing file", dr_exr_read(path, &img, &err),
+    expect_failure("read missing file", dr_image_read_exr(path, &img, &err),
                    DR_ERR_IO, &err, path, "No such file");
     th_check(img == NULL, "failed read leaves *out NULL");
 
@@ -184,7 +184,7 @@ static void check_bad_reads(const char *dir)
     FILE *fp = fopen(path, "wb");
     fputs("this is plain text, not an OpenEXR image\n", fp);
     fclose(fp);
-    expect_failure("read non-EXR file", dr_exr_read(path, &img, &err),
+    expect_failure("read non-EXR file", dr_image_read_exr(path, &img, &err),
                    DR_ERR_PARSE, &err, path, "not a readable OpenEXR file");
 
     /* A truncated EXR: a real file cut in half. */
@@ -203,13 +203,13 @@ static void check_bad_reads(const char *dir)
     th_check(dr_exr_write(path, &d, &err) == DR_OK, "write for truncation: %s",
              err.message);
     th_check(truncate(path, 8000) == 0, "truncate");
-    dr_status s = dr_exr_read(path, &img, &err);
+    dr_status s = dr_image_read_exr(path, &img, &err);
     th_check(s != DR_OK && strstr(err.message, path) != NULL,
              "truncated EXR: status %s, message '%s'", dr_status_name(s),
              err.message);
     printf("%-40s -> %s\n", "read truncated EXR", err.message);
     if (s == DR_OK)
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
 
     /* A damaged EXR read as an image keeps our reader's message: it is not
      * handed on to a second decoder. */
@@ -223,7 +223,7 @@ static void check_bad_reads(const char *dir)
     /* The decoded size is held to the bound before anything is allocated. */
     tu_join(path, sizeof path, dir, "bounded.exr");
     th_check(dr_exr_write(path, &d, &err) == DR_OK, "write: %s", err.message);
-    s = dr_exr_read_bounded(path, 64 * 64 * 4 - 1, &img, &err);
+    s = dr_image_read_exr_bounded(path, 64 * 64 * 4 - 1, &img, &err);
     th_check(s == DR_ERR_NOMEM && strstr(err.message, "64x64 pixels x 1 channels need 16384"),
              "EXR over its bound: %s '%s'", dr_status_name(s), err.message);
     printf("%-40s -> %s\n", "read EXR over its bound", err.message);
@@ -232,9 +232,9 @@ static void check_bad_reads(const char *dir)
              dr_status_name(s), err.message);
     if (s == DR_OK)
         dr_float_image_free(&fi);
-    th_check(dr_exr_read_bounded(path, 64 * 64 * 4, &img, &err) == DR_OK,
+    th_check(dr_image_read_exr_bounded(path, 64 * 64 * 4, &img, &err) == DR_OK,
              "EXR within its bound: %s", err.message);
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
     img = NULL;
 
     tu_join(path, sizeof path, dir, "missing.png");

@@ -1,4 +1,4 @@
-/* test_exr_roundtrip.c — dr_exr_write then dr_exr_read: float channels come
+/* test_exr_roundtrip.c — dr_exr_write then dr_image_read_exr: float channels come
  * back bit-exact, half channels equal an independent float->half rounding
  * (round to nearest even, from the bit patterns), across odd sizes, several
  * layers, both compressions, and string/double/int attributes. */
@@ -93,30 +93,30 @@ static void run_case(const char *dir, int width, int height, int half,
     dr_status s = dr_exr_write(path, &desc, &err);
     if (!th_check(s == DR_OK, "%s: write: %s", label, err.message))
         goto done;
-    dr_exr_image *img = NULL;
-    s = dr_exr_read(path, &img, &err);
+    dr_image *img = NULL;
+    s = dr_image_read_exr(path, &img, &err);
     if (!th_check(s == DR_OK, "%s: read: %s", label, err.message))
         goto done;
 
-    th_check(dr_exr_image_width(img) == width &&
-                 dr_exr_image_height(img) == height,
-             "%s: size read back %dx%d", label, dr_exr_image_width(img),
-             dr_exr_image_height(img));
-    th_check(dr_exr_image_channel_count(img) == channel_count,
+    th_check(dr_image_width(img) == width &&
+                 dr_image_height(img) == height,
+             "%s: size read back %dx%d", label, dr_image_width(img),
+             dr_image_height(img));
+    th_check(dr_image_channel_count(img) == channel_count,
              "%s: %zu channels read back", label,
-             dr_exr_image_channel_count(img));
-    th_check(dr_exr_image_is_half(img) == half, "%s: is_half = %d", label,
-             dr_exr_image_is_half(img));
-    for (size_t i = 1; i < dr_exr_image_channel_count(img); i++)
-        th_check(strcmp(dr_exr_image_channel_name(img, i - 1),
-                        dr_exr_image_channel_name(img, i)) < 0,
+             dr_image_channel_count(img));
+    th_check(dr_image_is_half(img) == half, "%s: is_half = %d", label,
+             dr_image_is_half(img));
+    for (size_t i = 1; i < dr_image_channel_count(img); i++)
+        th_check(strcmp(dr_image_channel_name(img, i - 1),
+                        dr_image_channel_name(img, i)) < 0,
                  "%s: channels stored sorted", label);
-    th_check(dr_exr_image_channel(img, "nonexistent.X") == NULL,
+    th_check(dr_image_channel(img, "nonexistent.X") == NULL,
              "%s: absent channel gives NULL", label);
 
     size_t mismatches = 0;
     for (size_t c = 0; c < channel_count; c++) {
-        const float *back = dr_exr_image_channel(img, channel_names[c]);
+        const float *back = dr_image_channel(img, channel_names[c]);
         if (!th_check(back != NULL, "%s: channel %s missing", label,
                       channel_names[c]))
             continue;
@@ -139,27 +139,27 @@ static void run_case(const char *dir, int width, int height, int half,
     snprintf(name, sizeof name, "%s: values differing from reference", label);
     th_measure_le(name, (double)mismatches, 0.0);
 
-    const char *hash = dr_exr_image_attribute(img, "dropref:sceneHash");
-    const char *effects = dr_exr_image_attribute(img, "dropref:effects");
+    const char *hash = dr_image_attribute(img, "dropref:sceneHash");
+    const char *effects = dr_image_attribute(img, "dropref:effects");
     double exposure = 0.0, spp = 0.0, seed_back = 0.0;
     th_check(hash && strcmp(hash, "3f2a9c") == 0, "%s: sceneHash '%s'", label,
              hash ? hash : "(null)");
     th_check(effects && strcmp(effects, "reflection,refraction,tir") == 0,
              "%s: effects '%s'", label, effects ? effects : "(null)");
-    th_check(dr_exr_image_attribute_number(img, "dropref:exposure", &exposure) &&
+    th_check(dr_image_attribute_number(img, "dropref:exposure", &exposure) &&
                  exposure == -1.25,
              "%s: exposure %g", label, exposure);
-    th_check(dr_exr_image_attribute_number(img, "dropref:spp", &spp) &&
+    th_check(dr_image_attribute_number(img, "dropref:spp", &spp) &&
                  spp == 4096.0,
              "%s: spp %g", label, spp);
-    th_check(dr_exr_image_attribute_number(img, "dropref:seed", &seed_back) &&
+    th_check(dr_image_attribute_number(img, "dropref:seed", &seed_back) &&
                  seed_back == -7.0,
              "%s: seed %g", label, seed_back);
-    th_check(dr_exr_image_attribute(img, "dropref:spp") == NULL,
+    th_check(dr_image_attribute(img, "dropref:spp") == NULL,
              "%s: numeric attribute is not a string", label);
-    th_check(dr_exr_image_attribute(img, "absent") == NULL,
+    th_check(dr_image_attribute(img, "absent") == NULL,
              "%s: absent attribute gives NULL", label);
-    dr_exr_image_destroy(img);
+    dr_image_destroy(img);
 done:
     for (size_t c = 0; c < channel_count; c++)
         free(planes[c]);
@@ -204,17 +204,17 @@ static void check_long_names(const char *dir)
     d.strings = s;
     d.string_count = 1;
     dr_error err = {0};
-    dr_exr_image *img = NULL;
+    dr_image *img = NULL;
     th_check(dr_exr_write(path, &d, &err) == DR_OK, "long names: write: %s",
              err.message);
-    if (th_check(dr_exr_read(path, &img, &err) == DR_OK,
+    if (th_check(dr_image_read_exr(path, &img, &err) == DR_OK,
                  "long names: read: %s", err.message)) {
-        const float *back = dr_exr_image_channel(img, long_name);
-        const char *a = dr_exr_image_attribute(img, long_attr);
+        const float *back = dr_image_channel(img, long_name);
+        const char *a = dr_image_attribute(img, long_attr);
         th_check(back && back[0] == 0.25f && back[1] == -8.0f,
                  "long channel name round trip");
         th_check(a && strcmp(a, "yes") == 0, "long attribute name round trip");
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
     }
     memset(too_long, 'x', 256);
     too_long[256] = '\0';
@@ -301,19 +301,19 @@ static void check_threads_and_levels(const char *dir)
         d.channel_count = C;
         d.zip_level = levels[l];
         tu_join(path, sizeof path, dir, "level.exr");
-        dr_exr_image *img = NULL;
-        if (!th_check(dr_exr_write(path, &d, &err) == DR_OK && dr_exr_read(path, &img, &err) == DR_OK,
+        dr_image *img = NULL;
+        if (!th_check(dr_exr_write(path, &d, &err) == DR_OK && dr_image_read_exr(path, &img, &err) == DR_OK,
                       "zip level %d: %s", levels[l], err.message))
             continue;
         free(file_bytes(path, &sizes[l]));
         long wrong = 0;
         for (int c = 0; c < C; c++) {
-            const float *back = dr_exr_image_channel(img, channel_names[c]);
+            const float *back = dr_image_channel(img, channel_names[c]);
             for (size_t i = 0; i < (size_t)W * H; i++)
                 wrong += !back || tu_float_bits(back[i]) != tu_float_bits(planes[c][i]);
         }
         th_check(wrong == 0, "zip level %d: %ld values differ after reading back", levels[l], wrong);
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
     }
     printf("zip levels 1, 6, 9: %ld, %ld, %ld bytes\n", sizes[0], sizes[1], sizes[2]);
     dr_exr_desc bad = {0};

@@ -5,7 +5,7 @@
  *      every length 0..300 and a few large odd and even ones;
  *   2. images that compress well (zeros, a smooth ramp) and one that does
  *      not (random bits: every chunk stored as packed) come back bit-exact
- *      through dr_exr_read, at zip levels 1 and 9 and on 1 and 3 threads,
+ *      through dr_image_read_exr, at zip levels 1 and 9 and on 1 and 3 threads,
  *      and the files are the same bytes for any thread count. */
 #include "../harness.h"
 #include "dropref/dr_image.h"
@@ -102,16 +102,16 @@ static void roundtrip(const char *dir, const char *kind, int level)
         d.threads = t ? 3 : 1;
         dr_error err = {0};
         th_check(dr_exr_write(path[t], &d, &err) == DR_OK, "%s write: %s", kind, err.message);
-        dr_exr_image *img = NULL;
-        th_check(dr_exr_read(path[t], &img, &err) == DR_OK, "%s read: %s", kind, err.message);
+        dr_image *img = NULL;
+        th_check(dr_image_read_exr(path[t], &img, &err) == DR_OK, "%s read: %s", kind, err.message);
         int same = img != NULL;
         for (int c = 0; same && c < C; c++) {
-            const float *got = dr_exr_image_channel(img, ch[c].name);
+            const float *got = dr_image_channel(img, ch[c].name);
             same = got && memcmp(got, data[c], sizeof data[c]) == 0;
         }
         th_check(same, "%s (level %d, %d threads) does not read back bit-exact", kind, level,
                  d.threads);
-        dr_exr_image_destroy(img);
+        dr_image_destroy(img);
     }
     char *a = read_file(path[0], &sizes[0]), *b = read_file(path[1], &sizes[1]);
     th_check(a && b && sizes[0] == sizes[1] && memcmp(a, b, sizes[0]) == 0,

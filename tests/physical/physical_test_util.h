@@ -26,7 +26,7 @@ static inline dr_scene *pt_scene(const char *json)
 /* Renders with `backend` and its options (may be NULL); spp 0 = the
  * scene's; stats may be NULL. Exits the test on failure (a broken set-up is
  * not a measurement). */
-static inline dr_render_result *pt_render_stats(const dr_scene *scene, const char *backend,
+static inline dr_image *pt_render_stats(const dr_scene *scene, const char *backend,
                                                 const char *options, uint32_t spp, uint64_t seed,
                                                 int threads, dr_stats *stats)
 {
@@ -39,7 +39,7 @@ static inline dr_render_result *pt_render_stats(const dr_scene *scene, const cha
     desc.override_seed = 1;
     desc.seed = seed;
     desc.threads = threads;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err;
     if (dr_render(&desc, &r, &err) != DR_OK) {
         printf("FAIL: render failed: %s\n", err.message);
@@ -48,16 +48,16 @@ static inline dr_render_result *pt_render_stats(const dr_scene *scene, const cha
     return r;
 }
 
-static inline dr_render_result *pt_render(const dr_scene *scene, const char *backend,
+static inline dr_image *pt_render(const dr_scene *scene, const char *backend,
                                           const char *options, uint32_t spp, uint64_t seed,
                                           int threads)
 {
     return pt_render_stats(scene, backend, options, spp, seed, threads, NULL);
 }
 
-static inline const float *pt_channel(const dr_render_result *r, const char *name)
+static inline const float *pt_channel(const dr_image *r, const char *name)
 {
-    const float *c = dr_render_result_channel(r, name);
+    const float *c = dr_image_channel(r, name);
     if (!c) {
         printf("FAIL: no channel %s\n", name);
         exit(EXIT_FAILURE);
@@ -68,10 +68,10 @@ static inline const float *pt_channel(const dr_render_result *r, const char *nam
 /* max over pixels and channels of |Σ classes − beauty| / (1 + |beauty|):
  * the class layers partition the paths, so they must sum to beauty (to
  * the rounding of the floats they are stored in). */
-static inline double pt_class_sum_error(const dr_render_result *r)
+static inline double pt_class_sum_error(const dr_image *r)
 {
     static const char *const ch[3] = {"R", "G", "B"};
-    size_t n = (size_t)dr_render_result_width(r) * dr_render_result_height(r);
+    size_t n = (size_t)dr_image_width(r) * dr_image_height(r);
     double worst = 0;
     for (int c = 0; c < 3; c++) {
         const float *b = pt_channel(r, ch[c]);
@@ -95,12 +95,12 @@ static inline double pt_class_sum_error(const dr_render_result *r)
  * (want[3 p + c]) with the image's own variance layer: max |z| and the
  * count of values tested. Values whose variance is 0 must match exactly
  * (to `exact_tol`), else they count as |z| = inf. */
-static inline double pt_max_z(const dr_render_result *r, const double *want, const int *mask,
+static inline double pt_max_z(const dr_image *r, const double *want, const int *mask,
                               double exact_tol, size_t *tested)
 {
     static const char *const ch[3] = {"R", "G", "B"};
     static const char *const var[3] = {"variance.R", "variance.G", "variance.B"};
-    size_t n = (size_t)dr_render_result_width(r) * dr_render_result_height(r);
+    size_t n = (size_t)dr_image_width(r) * dr_image_height(r);
     double worst = 0;
     *tested = 0;
     for (int c = 0; c < 3; c++) {

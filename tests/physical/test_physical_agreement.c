@@ -42,29 +42,15 @@ static void scene_text(double n, int fresnel)
              n, fresnel ? "true" : "false");
 }
 
-static const float *lookup(const void *owner, const char *name)
-{
-    return dr_render_result_channel((const dr_render_result *)owner, name);
-}
-
-static dr_compare_image view(const dr_render_result *r, const char *label)
-{
-    dr_compare_image v = {0};
-    v.label = label;
-    v.width = dr_render_result_width(r);
-    v.height = dr_render_result_height(r);
-    v.lookup = lookup;
-    v.owner = r;
-    return v;
-}
-
 /* Runs the z-test of physical (test) against model (reference). */
-static int ztest(const dr_render_result *phys, const dr_render_result *model, const char *what,
+static int ztest(const dr_image *phys, const dr_image *model, const char *what,
                  int expect_pass)
 {
     dr_compare_desc d = {0};
-    d.test = view(phys, "physical");
-    d.reference = view(model, "model");
+    d.test = phys;
+    d.test_label = "physical";
+    d.reference = model;
+    d.reference_label = "model";
     d.alpha = 0.01;
     dr_compare_report *rep = NULL;
     dr_error err;
@@ -91,8 +77,8 @@ int main(void)
 {
     scene_text(1.33, 1);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *model = pt_render(scene, "model", NULL, 4096, 21, 2);
-    dr_render_result *phys = pt_render(scene, "physical", NULL, 4096, 21, 2);
+    dr_image *model = pt_render(scene, "model", NULL, 4096, 21, 2);
+    dr_image *phys = pt_render(scene, "physical", NULL, 4096, 21, 2);
     th_check(ztest(phys, model, "n = 1.33: physical vs model front reflection, z rejections", 1),
              "no z-test ran (variance layers missing)");
     /* The reflection is the only droplet term on both sides. */
@@ -102,24 +88,24 @@ int main(void)
     for (int p = 0; p < 32 * 24; p++)
         leak = leak > (double)tr[p] ? leak : (double)tr[p];
     th_measure_le("physical: light through the opaque-absorbing droplets", leak, 0);
-    dr_render_result_destroy(phys);
+    dr_image_destroy(phys);
 
-    dr_render_result *phys_sp = pt_render(scene, "physical", "polarization=sp", 4096, 22, 2);
+    dr_image *phys_sp = pt_render(scene, "physical", "polarization=sp", 4096, 22, 2);
     ztest(phys_sp, model, "n = 1.33: s/p physical vs model (one reflection: same mean), z rejections", 1);
-    dr_render_result_destroy(phys_sp);
-    dr_render_result_destroy(model);
+    dr_image_destroy(phys_sp);
+    dr_image_destroy(model);
     dr_scene_destroy(scene);
 
     /* Control: the model without Fresnel reflects everything. */
     scene_text(1.33, 0);
     dr_scene *nofresnel = pt_scene(json);
-    dr_render_result *model_nf = pt_render(nofresnel, "model", NULL, 4096, 21, 2);
+    dr_image *model_nf = pt_render(nofresnel, "model", NULL, 4096, 21, 2);
     scene_text(1.33, 1);
     dr_scene *again = pt_scene(json);
-    dr_render_result *phys2 = pt_render(again, "physical", NULL, 4096, 21, 2);
+    dr_image *phys2 = pt_render(again, "physical", NULL, 4096, 21, 2);
     ztest(phys2, model_nf, "control: physical vs model without Fresnel", 0);
-    dr_render_result_destroy(phys2);
-    dr_render_result_destroy(model_nf);
+    dr_image_destroy(phys2);
+    dr_image_destroy(model_nf);
     dr_scene_destroy(again);
     dr_scene_destroy(nofresnel);
     return th_finish("physical_agreement");

@@ -57,7 +57,7 @@ static void test_n1_absorption(void)
     double chi = 0.9;
     sphere_scene(1.0, chi, 1);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *r = pt_render(scene, "physical", NULL, 1, 7, 2);
+    dr_image *r = pt_render(scene, "physical", NULL, 1, 7, 2);
     static const char *const ch[3] = {"R", "G", "B"};
     const double chis[3] = {chi, 0.5 * chi, 2 * chi};
     double worst = 0;
@@ -81,7 +81,7 @@ static void test_n1_absorption(void)
     /* Stored as float (6e-8), the chord and exp in double: 2e-7. */
     th_measure_le("n = 1: |pixel - L exp(-2 chi sqrt(R^2 - b^2))| / value", worst, 2e-7);
     th_measure_le("n = 1: class layers vs beauty", pt_class_sum_error(r), 1e-6);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 
@@ -90,7 +90,7 @@ static void test_lossless_uniform(void)
     sphere_scene(1.33, 0.0, 16);
     dr_scene *scene = pt_scene(json);
     /* grazing rays reflect thousands of times */
-    dr_render_result *r = pt_render(scene, "physical", "max_depth=65536", 16, 3, 2);
+    dr_image *r = pt_render(scene, "physical", "max_depth=65536", 16, 3, 2);
     static const char *const ch[3] = {"R", "G", "B"};
     double worst = 0;
     for (int c = 0; c < 3; c++) {
@@ -99,7 +99,7 @@ static void test_lossless_uniform(void)
             worst = fmax(worst, fabs((double)b[p] - env_rgb[c]) / env_rgb[c]);
     }
     th_measure_le("lossless sphere, uniform L: max |pixel - L| / L", worst, 1.2e-7);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 
@@ -124,7 +124,7 @@ static void test_absorbing_uniform(int polarized, double n)
      * every pixel has seen many of them (~120 here). */
     sphere_scene(n, chi, 4096);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *r = pt_render(scene, "physical",
+    dr_image *r = pt_render(scene, "physical",
                                     polarized ? "polarization=sp" : "polarization=unpolarized",
                                     4096, 11 + polarized, 2);
     static double want[3 * W * H], other[3 * W * H];
@@ -214,7 +214,7 @@ static void test_absorbing_uniform(int polarized, double n)
         th_check(z_other > 6.0, "n = %g: the test cannot tell s/p from unpolarised (summed |Z| %g)",
                  n, z_other);
     th_measure_le("class layers vs beauty", pt_class_sum_error(r), 1e-6);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 
@@ -236,7 +236,7 @@ static void test_ground(void)
              " \"render\": {\"spp\": 64, \"layers\": 1}}\n",
              W, H, lx, ly, e, e, e, zen[0], zen[1], zen[2], hor[0], hor[1], hor[2], rho, rho, rho);
     dr_scene *scene = pt_scene(json);
-    dr_render_result *r = pt_render(scene, "physical", NULL, 64, 5, 2);
+    dr_image *r = pt_render(scene, "physical", NULL, 64, 5, 2);
     static double want[3 * W * H];
     for (int p = 0; p < W * H; p++)
         for (int c = 0; c < 3; c++)
@@ -258,7 +258,7 @@ static void test_ground(void)
     printf("ground: image mean %.6f, closed form %.6f, standard error %.2g\n", m, want[1], se);
     th_measure_le("ground: |image mean - closed form| / standard error", fabs(m - want[1]) / se, 4.0);
     th_measure_le("ground: class layers vs beauty", pt_class_sum_error(r), 1e-6);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

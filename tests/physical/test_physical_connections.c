@@ -44,27 +44,13 @@ static void scene_text(double radius_deg, double cx, double size)
              cx, cx, size, W, H, radius_deg);
 }
 
-static const float *lookup(const void *owner, const char *name)
-{
-    return dr_render_result_channel((const dr_render_result *)owner, name);
-}
-
-static dr_compare_image view(const dr_render_result *r, const char *label)
-{
-    dr_compare_image v = {0};
-    v.label = label;
-    v.width = W;
-    v.height = H;
-    v.lookup = lookup;
-    v.owner = r;
-    return v;
-}
-
-static size_t rejections(const dr_render_result *a, const dr_render_result *b, const char *what)
+static size_t rejections(const dr_image *a, const dr_image *b, const char *what)
 {
     dr_compare_desc d = {0};
-    d.test = view(a, "a");
-    d.reference = view(b, "b");
+    d.test = a;
+    d.test_label = "a";
+    d.reference = b;
+    d.reference_label = "b";
     d.alpha = 0.01;
     dr_compare_report *rep = NULL;
     dr_error err;
@@ -82,7 +68,7 @@ static size_t rejections(const dr_render_result *a, const dr_render_result *b, c
     return rej;
 }
 
-static double sum_channel(const dr_render_result *r, const char *name)
+static double sum_channel(const dr_image *r, const char *name)
 {
     const float *c = pt_channel(r, name);
     double s = 0;
@@ -102,8 +88,8 @@ int main(void)
     W = H = 8;
     scene_text(5.0, 0.85, 0.6);
     dr_scene *focus = pt_scene(json);
-    dr_render_result *a = pt_render(focus, "physical", conn, 1024, 31, 2);
-    dr_render_result *b = pt_render(focus, "physical", plain, 65536, 32, 2);
+    dr_image *a = pt_render(focus, "physical", conn, 1024, 31, 2);
+    dr_image *b = pt_render(focus, "physical", plain, 65536, 32, 2);
     double ea = sum_channel(a, "opaque_indirect.G"), eb = sum_channel(b, "opaque_indirect.G");
     printf("5 deg, focus: refracted light, summed over the image: connections %.5g, plain %.5g\n", ea,
            eb);
@@ -117,23 +103,23 @@ int main(void)
      * through the droplet) must be rejected. */
     scene_text(0.0, 0.85, 0.6);
     dr_scene *focus_delta = pt_scene(json);
-    dr_render_result *d0 = pt_render(focus_delta, "physical", plain, 1024, 33, 2);
+    dr_image *d0 = pt_render(focus_delta, "physical", plain, 1024, 33, 2);
     size_t rej = rejections(d0, b, "control: delta light by plain tracing vs 5 deg plain");
     th_check(rej > 0 && rej != (size_t)-1, "control: the z-test cannot see a missing caustic (%zu)",
              rej);
     printf("delta light: plain tracing finds %.5g of refracted light (5 deg connections: %.5g)\n",
            sum_channel(d0, "opaque_indirect.G"), ea);
-    dr_render_result_destroy(d0);
-    dr_render_result *d1 = pt_render(focus_delta, "physical", conn, 64, 34, 2);
+    dr_image_destroy(d0);
+    dr_image *d1 = pt_render(focus_delta, "physical", conn, 64, 34, 2);
     double ed = sum_channel(d1, "opaque_indirect.G");
     printf("delta light: connections find %.5g\n", ed);
     /* The 5° disc blurs the focus: the delta's sum over this view is
      * larger, not smaller. */
     th_check(ed > 0.8 * ea, "connections find the caustic of a delta light (%g vs %g at 5 deg)", ed, ea);
-    dr_render_result_destroy(d1);
+    dr_image_destroy(d1);
     dr_scene_destroy(focus_delta);
-    dr_render_result_destroy(a);
-    dr_render_result_destroy(b);
+    dr_image_destroy(a);
+    dr_image_destroy(b);
     dr_scene_destroy(focus);
 
     /* 2. The real sun over the whole shadow: plain tracing misses what the
@@ -141,8 +127,8 @@ int main(void)
     W = H = 24;
     scene_text(0.2665, 1.0, 1.0);
     dr_scene *sun = pt_scene(json);
-    dr_render_result *sc = pt_render(sun, "physical", conn, 256, 41, 2);
-    dr_render_result *sp = pt_render(sun, "physical", plain, 256, 42, 2);
+    dr_image *sc = pt_render(sun, "physical", conn, 256, 41, 2);
+    dr_image *sp = pt_render(sun, "physical", plain, 256, 42, 2);
     const float *ic = pt_channel(sc, "opaque_indirect.G"), *ip = pt_channel(sp, "opaque_indirect.G");
     const float *vc = pt_channel(sc, "variance.G");
     int lit = 0, missed = 0;
@@ -165,8 +151,8 @@ int main(void)
     th_measure_le("real sun: connections' relative standard error over those pixels",
                   sum > 0 ? sqrt(var) / sum : 1.0, 0.02);
     th_measure_le("real sun: class layers vs beauty", pt_class_sum_error(sc), 1e-6);
-    dr_render_result_destroy(sc);
-    dr_render_result_destroy(sp);
+    dr_image_destroy(sc);
+    dr_image_destroy(sp);
     dr_scene_destroy(sun);
     return th_finish("physical_connections");
 }

@@ -50,7 +50,7 @@ static void test_rate(void)
     static const char *const var[3] = {"variance.R", "variance.G", "variance.B"};
     double lx_sum = 0, ly_sum = 0, lxx = 0, lxy = 0;
     for (int i = 0; i < 4; i++) {
-        dr_render_result *r = pt_render(scene, "physical", NULL, spps[i], 100 + i, 2);
+        dr_image *r = pt_render(scene, "physical", NULL, spps[i], 100 + i, 2);
         double se = 0, predicted = 0;
         for (int c = 0; c < 3; c++) {
             const float *b = pt_channel(r, ch[c]), *v = pt_channel(r, var[c]);
@@ -71,7 +71,7 @@ static void test_rate(void)
         ly_sum += y;
         lxx += x * x;
         lxy += x * y;
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
     double slope = (4 * lxy - lx_sum * ly_sum) / (4 * lxx - lx_sum * lx_sum);
     printf("log-log slope of the RMS error: %.4f (1/sqrt(spp): -0.5)\n", slope);
@@ -92,15 +92,15 @@ static const char droplet_scene[] =
     " \"droplets\": [[0, 0.5, 0, 0.35], [0.7, 0.25, 0.2, 0.2], [0.45, 0.8, -0.3, 0.12], [-0.4, 0.15, 0.5, 0.1]],\n"
     " \"render\": {\"spp\": 8}}\n";
 
-static int same_bits(const dr_render_result *a, const dr_render_result *b)
+static int same_bits(const dr_image *a, const dr_image *b)
 {
-    size_t n = dr_render_result_channel_count(a);
-    if (n != dr_render_result_channel_count(b))
+    size_t n = dr_image_channel_count(a);
+    if (n != dr_image_channel_count(b))
         return 0;
-    size_t pixels = (size_t)dr_render_result_width(a) * dr_render_result_height(a);
+    size_t pixels = (size_t)dr_image_width(a) * dr_image_height(a);
     for (size_t i = 0; i < n; i++) {
-        const char *name = dr_render_result_channel_name(a, i);
-        const float *x = dr_render_result_channel(a, name), *y = dr_render_result_channel(b, name);
+        const char *name = dr_image_channel_name(a, i);
+        const float *x = dr_image_channel(a, name), *y = dr_image_channel(b, name);
         if (!y || memcmp(x, y, pixels * sizeof *x) != 0) {
             printf("  channel %s differs\n", name);
             return 0;
@@ -112,8 +112,8 @@ static int same_bits(const dr_render_result *a, const dr_render_result *b)
 static void test_threads(void)
 {
     dr_scene *scene = pt_scene(droplet_scene);
-    dr_render_result *a = pt_render(scene, "physical", "polarization=sp", 8, 9, 1);
-    dr_render_result *b = pt_render(scene, "physical", "polarization=sp", 8, 9, 2);
+    dr_image *a = pt_render(scene, "physical", "polarization=sp", 8, 9, 1);
+    dr_image *b = pt_render(scene, "physical", "polarization=sp", 8, 9, 2);
     th_check(same_bits(a, b), "fixed spp: 1 and 2 threads give different bits");
     th_measure_le("droplet scene: class layers vs beauty", pt_class_sum_error(a), 1e-6);
     /* The scene exercises what it should. */
@@ -128,8 +128,8 @@ static void test_threads(void)
         printf("  class %-16s summed %.4g\n", dr_path_class_name(k), cls[k]);
         th_check(cls[k] > 0, "class %s is empty in the droplet scene", dr_path_class_name(k));
     }
-    dr_render_result_destroy(a);
-    dr_render_result_destroy(b);
+    dr_image_destroy(a);
+    dr_image_destroy(b);
 
     dr_stats *s1 = NULL, *s2 = NULL;
     dr_error err;
@@ -147,10 +147,14 @@ static void test_threads(void)
     th_check(spp1 == spp2 && rounds > 1, "target noise: %.0f/%.0f spp, %.0f rounds", spp1, spp2,
              rounds);
     th_measure_le("target noise: relative noise reached / target", noise / 0.12, 1.0);
+    /* The image's metadata says what the statistics say. */
+    const char *attr = dr_image_attribute(a, "dropref:spp");
+    th_check(attr && strtod(attr, NULL) == spp1, "dropref:spp %s against %.0f spp in the stats",
+             attr ? attr : "(none)", spp1);
     dr_stats_destroy(s1);
     dr_stats_destroy(s2);
-    dr_render_result_destroy(a);
-    dr_render_result_destroy(b);
+    dr_image_destroy(a);
+    dr_image_destroy(b);
     dr_scene_destroy(scene);
 }
 
@@ -164,13 +168,13 @@ static void test_silhouette_policy(void)
     desc.backend = "physical";
     desc.spp = 1;
     desc.silhouette = DR_RENDER_SILHOUETTE_HEMISPHERE;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err;
     dr_status st = dr_render(&desc, &r, &err);
     th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "hemisphere outline") != NULL,
              "an explicit hemisphere silhouette: status %d, '%s'", (int)st,
              st != DR_OK ? err.message : "");
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

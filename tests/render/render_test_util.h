@@ -10,7 +10,7 @@
 
 /* Renders `json`; exits the test on failure (a broken set-up is not a
  * measurement). */
-static inline dr_render_result *rt_render(const char *json, int threads, dr_render_silhouette sil)
+static inline dr_image *rt_render(const char *json, int threads, dr_render_silhouette sil)
 {
     dr_scene *scene = NULL;
     dr_error err;
@@ -22,7 +22,7 @@ static inline dr_render_result *rt_render(const char *json, int threads, dr_rend
     desc.scene = scene;
     desc.threads = threads;
     desc.silhouette = sil;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     if (dr_render(&desc, &r, &err) != DR_OK) {
         printf("FAIL: render failed: %s\n", err.message);
         exit(EXIT_FAILURE);
@@ -31,9 +31,9 @@ static inline dr_render_result *rt_render(const char *json, int threads, dr_rend
     return r;
 }
 
-static inline const float *rt_channel(const dr_render_result *r, const char *name)
+static inline const float *rt_channel(const dr_image *r, const char *name)
 {
-    const float *c = dr_render_result_channel(r, name);
+    const float *c = dr_image_channel(r, name);
     if (!c) {
         printf("FAIL: no channel %s\n", name);
         exit(EXIT_FAILURE);

@@ -157,7 +157,7 @@ static void test_front_diffuse(void)
                " \"back_specular\": false, \"light_refraction\": false, \"env_reflection\": false,"
                " \"env_refraction\": false}",
                light, ortho_camera);
-    dr_render_result *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
     const float *fd = rt_channel(r, "front_diffuse.G");
     double worst = 0;
     int lit = 0;
@@ -176,7 +176,7 @@ static void test_front_diffuse(void)
     th_check(lit > 200, "front_diffuse: only %d lit pixels", lit);
     /* Stored as float: half an ulp of float relative error, 6e-8. */
     th_measure_le("front_diffuse vs analytic Lambert, max rel error", worst, 1.2e-7);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
 }
 
 static void test_absorption_chord(void)
@@ -186,7 +186,7 @@ static void test_absorption_chord(void)
                " \"back_specular\": false, \"light_refraction\": false, \"fresnel\": false,"
                " \"absorption\": true, \"env_reflection\": false, \"env_refraction\": false}",
                light, ortho_camera);
-    dr_render_result *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
     const float *bd = rt_channel(r, "back_diffuse.R");
     double worst = 0;
     int lit = 0;
@@ -206,7 +206,7 @@ static void test_absorption_chord(void)
         }
     th_check(lit > 200, "absorption: only %d lit back points", lit);
     th_measure_le("back_diffuse with Beer along the view chord, max rel error", worst, 1e-6);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
 }
 
 static void test_refracted_back(void)
@@ -216,7 +216,7 @@ static void test_refracted_back(void)
                " \"back_specular\": false, \"light_refraction\": true, \"fresnel\": false,"
                " \"absorption\": false, \"env_reflection\": false, \"env_refraction\": false}",
                light, ortho_camera);
-    dr_render_result *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *r = rt_render(scene_json, 2, DR_RENDER_SILHOUETTE_SCENE);
     const float *bd = rt_channel(r, "back_diffuse.B");
     double worst = 0;
     int refracted = 0, multi = 0;
@@ -244,7 +244,7 @@ static void test_refracted_back(void)
     th_check(refracted > 20 && multi > 0, "too few refracted-light pixels to test (%d, %d)",
              refracted, multi);
     th_measure_le("back_diffuse by refracted light vs brute force, max rel error", worst, 1e-6);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
 }
 
 /* 1 spp on pixel centres: A = 1 exactly where the analytic test says. */
@@ -255,7 +255,7 @@ static void test_coverage(void)
     /* Orthographic: the disk. */
     make_scene(effects, light, ortho_camera);
     for (int s = 0; s < 2; s++) {
-        dr_render_result *r = rt_render(scene_json, 1, s ? DR_RENDER_SILHOUETTE_HEMISPHERE
+        dr_image *r = rt_render(scene_json, 1, s ? DR_RENDER_SILHOUETTE_HEMISPHERE
                                                            : DR_RENDER_SILHOUETTE_EXACT);
         const float *a = rt_channel(r, "A");
         int wrong = 0;
@@ -269,7 +269,7 @@ static void test_coverage(void)
         printf("ortho coverage (%s): %d pixels differ from the disk\n", s ? "hemisphere" : "exact",
                wrong);
         th_check(wrong == 0, "ortho coverage differs in %d pixels", wrong);
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
     /* Perspective, sphere off axis: the cone of the tangent circle. */
     static const char persp[] =
@@ -283,7 +283,7 @@ static void test_coverage(void)
     double th = tan(50.0 * pi / 360.0);
     v3 c = mk(cx, cy, 0);
     for (int s = 0; s < 2; s++) {
-        dr_render_result *r = rt_render(scene_json, 1, s ? DR_RENDER_SILHOUETTE_HEMISPHERE
+        dr_image *r = rt_render(scene_json, 1, s ? DR_RENDER_SILHOUETTE_HEMISPHERE
                                                            : DR_RENDER_SILHOUETTE_EXACT);
         const float *a = rt_channel(r, "A");
         int wrong = 0, inside = 0;
@@ -300,7 +300,7 @@ static void test_coverage(void)
         printf("perspective coverage (%s): %d of %d covered pixels, %d differ from the cone\n",
                s ? "hemisphere" : "exact", inside, W * H, wrong);
         th_check(inside > 50 && wrong == 0, "perspective coverage differs in %d pixels", wrong);
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
 }
 

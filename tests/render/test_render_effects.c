@@ -33,13 +33,13 @@ static void make_scene(char *out, size_t size, const char *effects, int spp)
              effects, spp);
 }
 
-static size_t pixels(const dr_render_result *r)
+static size_t pixels(const dr_image *r)
 {
-    return (size_t)dr_render_result_width(r) * (size_t)dr_render_result_height(r);
+    return (size_t)dr_image_width(r) * (size_t)dr_image_height(r);
 }
 
 /* Largest |a − b| over a term's three channels. */
-static double term_diff(const dr_render_result *a, const dr_render_result *b, const char *term)
+static double term_diff(const dr_image *a, const dr_image *b, const char *term)
 {
     double worst = 0;
     static const char *const ch[3] = {"R", "G", "B"};
@@ -53,7 +53,7 @@ static double term_diff(const dr_render_result *a, const dr_render_result *b, co
     return worst;
 }
 
-static double term_max(const dr_render_result *a, const char *term)
+static double term_max(const dr_image *a, const char *term)
 {
     double worst = 0;
     static const char *const ch[3] = {"R", "G", "B"};
@@ -71,7 +71,7 @@ static void test_switches(void)
 {
     static char json[4096];
     make_scene(json, sizeof json, "{}", 1);
-    dr_render_result *all = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *all = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
     for (int t = 0; t < TERMS - 1; t++)
         th_check(term_max(all, terms[t]) > 1e-4, "term %s is zero with every effect on", terms[t]);
     /* Each term effect off: its layer is zero, the others are unchanged. The
@@ -80,7 +80,7 @@ static void test_switches(void)
         char effects[128];
         snprintf(effects, sizeof effects, "{\"%s\": false}", terms[t]);
         make_scene(json, sizeof json, effects, 1);
-        dr_render_result *off = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
+        dr_image *off = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
         char label[128];
         snprintf(label, sizeof label, "%s off: its layer, max |value|", terms[t]);
         th_measure_le(label, term_max(off, terms[t]), 0.0);
@@ -102,7 +102,7 @@ static void test_switches(void)
         if (strcmp(terms[t], "env_refraction") == 0)
             th_check(term_max(off, "background") > 1e-4,
                      "env_refraction off: the background must show through droplets");
-        dr_render_result_destroy(off);
+        dr_image_destroy(off);
     }
     /* The weighting effects change their terms and leave the others. */
     static const struct {
@@ -117,7 +117,7 @@ static void test_switches(void)
         char effects[128];
         snprintf(effects, sizeof effects, "{\"%s\": false}", weights[w].effect);
         make_scene(json, sizeof json, effects, 1);
-        dr_render_result *off = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
+        dr_image *off = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
         double changed = 0;
         for (int u = 0; u < TERMS; u++)
             changed = fmax(changed, term_diff(all, off, terms[u]));
@@ -128,7 +128,7 @@ static void test_switches(void)
                      weights[w].untouched[k]);
             th_measure_le(label, term_diff(all, off, weights[w].untouched[k]), 0.0);
         }
-        dr_render_result_destroy(off);
+        dr_image_destroy(off);
     }
     /* beauty = Σ term layers (§9), up to the float rounding of each layer. */
     double worst = 0;
@@ -146,20 +146,20 @@ static void test_switches(void)
         }
     }
     th_measure_le("beauty vs sum of term layers, max rel difference", worst, 1e-6);
-    dr_render_result_destroy(all);
+    dr_image_destroy(all);
 }
 
 static void test_determinism(void)
 {
     static char json[4096];
     make_scene(json, sizeof json, "{\"env_refraction\": false}", 6);
-    dr_render_result *one = rt_render(json, 1, DR_RENDER_SILHOUETTE_SCENE);
-    dr_render_result *two = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
-    dr_render_result *again = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *one = rt_render(json, 1, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *two = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
+    dr_image *again = rt_render(json, 2, DR_RENDER_SILHOUETTE_SCENE);
     /* The small BVH (four droplets per Embree primitive) changes no pixel. */
     dr_scene *scene = NULL;
     dr_error err;
-    dr_render_result *small = NULL;
+    dr_image *small = NULL;
     if (dr_scene_from_string(json, "test-scene", NULL, NULL, &scene, &err) == DR_OK) {
         dr_render_desc desc = {0};
         desc.scene = scene;
@@ -170,10 +170,10 @@ static void test_determinism(void)
     }
     th_check(small != NULL, "the small-BVH render failed: %s", err.message);
     size_t differ_threads = 0, differ_runs = 0, differ_memory = 0;
-    size_t n = dr_render_result_channel_count(one);
-    th_check(n == dr_render_result_channel_count(two), "channel counts differ");
+    size_t n = dr_image_channel_count(one);
+    th_check(n == dr_image_channel_count(two), "channel counts differ");
     for (size_t c = 0; c < n; c++) {
-        const char *name = dr_render_result_channel_name(one, c);
+        const char *name = dr_image_channel_name(one, c);
         const float *a = rt_channel(one, name), *b = rt_channel(two, name), *d = rt_channel(again, name);
         differ_threads += memcmp(a, b, pixels(one) * sizeof *a) != 0;
         differ_runs += memcmp(b, d, pixels(one) * sizeof *a) != 0;
@@ -185,11 +185,11 @@ static void test_determinism(void)
            n, differ_threads, differ_runs, differ_memory);
     th_check(differ_threads == 0 && differ_runs == 0 && differ_memory == 0,
              "images are not bitwise identical");
-    dr_render_result_destroy(small);
+    dr_image_destroy(small);
     dr_scene_destroy(scene);
-    dr_render_result_destroy(one);
-    dr_render_result_destroy(two);
-    dr_render_result_destroy(again);
+    dr_image_destroy(one);
+    dr_image_destroy(two);
+    dr_image_destroy(again);
 }
 
 /* The paper's fixed Newton count for the entry solve (desc.entry_iterations
@@ -208,14 +208,14 @@ static void test_entry_iterations(void)
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.threads = 2;
-    dr_render_result *exact = NULL;
+    dr_image *exact = NULL;
     if (!th_check(dr_render(&desc, &exact, &err) == DR_OK, "%s", err.message))
         return;
     static const int ks[] = {1, 2, 4, 8, 32};
     double previous = INFINITY, scale = term_max(exact, "front_specular") + term_max(exact, "front_diffuse");
     for (size_t i = 0; i < sizeof ks / sizeof ks[0]; i++) {
         desc.entry_iterations = ks[i];
-        dr_render_result *k = NULL;
+        dr_image *k = NULL;
         if (!th_check(dr_render(&desc, &k, &err) == DR_OK, "K = %d: %s", ks[i], err.message))
             continue;
         double e = 0.0;
@@ -231,15 +231,15 @@ static void test_entry_iterations(void)
         previous = e;
         if (ks[i] == 1)
             th_check(e > 1e-3 * scale, "one Newton step is indistinguishable from exact (%.3g)", e);
-        dr_render_result_destroy(k);
+        dr_image_destroy(k);
     }
     th_measure_le("entry solve, 32 Newton steps: max |term - exact| / max term", previous / scale,
                   1e-6);
     desc.entry_iterations = 65;
-    dr_render_result *bad = NULL;
+    dr_image *bad = NULL;
     th_check(dr_render(&desc, &bad, &err) == DR_ERR_INVALID && strstr(err.message, "entry_iterations"),
              "entry_iterations 65 is refused naming the field (%s)", err.message);
-    dr_render_result_destroy(exact);
+    dr_image_destroy(exact);
     dr_scene_destroy(scene);
 }
 
@@ -260,11 +260,11 @@ static void test_smoke_1e5(void)
     if (!th_check(dr_stats_create(&stats, &err) == DR_OK, "%s", err.message))
         return;
     desc.stats = stats;
-    dr_render_result *r;
+    dr_image *r;
     if (th_check(dr_render(&desc, &r, &err) == DR_OK, "render: %s", err.message)) {
         size_t bad = 0, covered = 0;
-        for (size_t c = 0; c < dr_render_result_channel_count(r); c++) {
-            const float *x = rt_channel(r, dr_render_result_channel_name(r, c));
+        for (size_t c = 0; c < dr_image_channel_count(r); c++) {
+            const float *x = rt_channel(r, dr_image_channel_name(r, c));
             for (size_t p = 0; p < pixels(r); p++)
                 bad += !isfinite(x[p]);
         }
@@ -276,7 +276,7 @@ static void test_smoke_1e5(void)
                droplets, covered, pixels(r), bad);
         th_check(droplets == 100000 && bad == 0 && covered > 20,
                  "smoke test: droplets %.0f, non-finite %zu, covered %zu", droplets, bad, covered);
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
     dr_stats_destroy(stats);
     dr_scene_destroy(scene);

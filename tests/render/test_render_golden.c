@@ -16,15 +16,15 @@
 
 static const char *const scenes[] = {"single_ortho", "layers_perspective", "splash"};
 
-static void write_diff(const char *name, const dr_render_result *r, const dr_exr_image *ref)
+static void write_diff(const char *name, const dr_image *r, const dr_image *ref)
 {
-    int w = dr_render_result_width(r), h = dr_render_result_height(r);
+    int w = dr_image_width(r), h = dr_image_height(r);
     static const char *const ch[3] = {"R", "G", "B"};
     float *diff[3];
     dr_exr_channel channels[3];
     for (int c = 0; c < 3; c++) {
         diff[c] = malloc((size_t)w * (size_t)h * sizeof(float));
-        const float *a = rt_channel(r, ch[c]), *b = dr_exr_image_channel(ref, ch[c]);
+        const float *a = rt_channel(r, ch[c]), *b = dr_image_channel(ref, ch[c]);
         for (int p = 0; p < w * h; p++)
             diff[c][p] = b ? fabsf(a[p] - b[p]) : INFINITY;
         channels[c].name = ch[c];
@@ -58,27 +58,27 @@ static void check_scene(const char *name)
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.threads = 2;
-    dr_render_result *r;
+    dr_image *r;
     if (!th_check(dr_render(&desc, &r, &err) == DR_OK, "%s", err.message)) {
         dr_scene_destroy(scene);
         return;
     }
-    dr_exr_image *ref;
-    if (th_check(dr_exr_read(ref_path, &ref, &err) == DR_OK, "%s", err.message)) {
-        int w = dr_render_result_width(r), h = dr_render_result_height(r);
-        if (!th_check(dr_exr_image_width(ref) == w && dr_exr_image_height(ref) == h,
+    dr_image *ref;
+    if (th_check(dr_image_read_exr(ref_path, &ref, &err) == DR_OK, "%s", err.message)) {
+        int w = dr_image_width(r), h = dr_image_height(r);
+        if (!th_check(dr_image_width(ref) == w && dr_image_height(ref) == h,
                       "%s: the render is %dx%d, the reference %dx%d: nothing more to compare",
-                      name, w, h, dr_exr_image_width(ref), dr_exr_image_height(ref))) {
-            dr_exr_image_destroy(ref);
-            dr_render_result_destroy(r);
+                      name, w, h, dr_image_width(ref), dr_image_height(ref))) {
+            dr_image_destroy(ref);
+            dr_image_destroy(r);
             dr_scene_destroy(scene);
             return;
         }
         double worst = 0;
         const char *worst_channel = "";
-        for (size_t c = 0; c < dr_render_result_channel_count(r); c++) {
-            const char *cn = dr_render_result_channel_name(r, c);
-            const float *a = rt_channel(r, cn), *b = dr_exr_image_channel(ref, cn);
+        for (size_t c = 0; c < dr_image_channel_count(r); c++) {
+            const char *cn = dr_image_channel_name(r, c);
+            const float *a = rt_channel(r, cn), *b = dr_image_channel(ref, cn);
             if (!th_check(b != NULL, "%s: the reference has no channel %s", name, cn))
                 continue;
             for (int p = 0; p < w * h; p++) {
@@ -93,11 +93,11 @@ static void check_scene(const char *name)
         snprintf(label, sizeof label, "%s: max |diff| / (1e-6 + 1e-5|ref|) (%s)", name, worst_channel);
         if (!th_measure_le(label, worst, 1.0))
             write_diff(name, r, ref);
-        th_check(dr_exr_image_channel_count(ref) == dr_render_result_channel_count(r),
+        th_check(dr_image_channel_count(ref) == dr_image_channel_count(r),
                  "%s: channel count differs from the reference", name);
-        dr_exr_image_destroy(ref);
+        dr_image_destroy(ref);
     }
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

@@ -54,9 +54,9 @@ static dr_status render_text(const char *json, const char *base_dir, size_t max_
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.threads = 1;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     st = dr_render(&desc, &r, err);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
     return st;
 }
@@ -246,7 +246,7 @@ static void check_finite_guard(void)
     dr_render_desc desc = {0};
     desc.scene = scene;
     render_plan plan;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     result_planes planes;
     if (!th_check(render_plan_make(&desc, backend_registry_at(0), &plan, &err) == DR_OK &&
                       render_result_create(&plan, 0, &r, &planes, &err) == DR_OK,
@@ -265,7 +265,7 @@ static void check_finite_guard(void)
                  strstr(err.message, "x.json: channel front_specular.G is inf at pixel (2, 1)"),
              "non-finite result: %s %s, want %s naming the channel and pixel", dr_status_name(st),
              err.message, dr_status_name(DR_ERR_NONFINITE));
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

@@ -94,7 +94,7 @@ static void cut_tiles(fake_source *f, uint32_t height, int keep)
             }
 }
 
-static dr_render_result *render_with(const dr_scene *scene, const char *backend, int threads,
+static dr_image *render_with(const dr_scene *scene, const char *backend, int threads,
                                      const char *options, fake_source *f, dr_status *status,
                                      dr_error *err)
 {
@@ -105,12 +105,12 @@ static dr_render_result *render_with(const dr_scene *scene, const char *backend,
     desc.threads = threads;
     desc.options = options;
     desc.tiles = f ? &src : NULL;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     *status = dr_render(&desc, &r, err);
     return r;
 }
 
-static dr_render_result *render(const dr_scene *scene, const char *backend, int threads,
+static dr_image *render(const dr_scene *scene, const char *backend, int threads,
                                 fake_source *f, dr_status *status, dr_error *err)
 {
     return render_with(scene, backend, threads, NULL, f, status, err);
@@ -118,17 +118,17 @@ static dr_render_result *render(const dr_scene *scene, const char *backend, int 
 
 /* Channels whose floats differ in their bits (memcmp); *compared = the
  * channels looked at. */
-static int differing_channels(const dr_render_result *a, const dr_render_result *b,
+static int differing_channels(const dr_image *a, const dr_image *b,
                               size_t *compared, char *first_name, size_t size)
 {
-    size_t pixels = (size_t)dr_render_result_width(a) * (size_t)dr_render_result_height(a);
+    size_t pixels = (size_t)dr_image_width(a) * (size_t)dr_image_height(a);
     int bad = 0;
-    *compared = dr_render_result_channel_count(a);
-    if (dr_render_result_channel_count(b) != *compared)
+    *compared = dr_image_channel_count(a);
+    if (dr_image_channel_count(b) != *compared)
         return -1;
     for (size_t c = 0; c < *compared; c++) {
-        const char *name = dr_render_result_channel_name(a, c);
-        const float *x = dr_render_result_channel(a, name), *y = dr_render_result_channel(b, name);
+        const char *name = dr_image_channel_name(a, c);
+        const float *x = dr_image_channel(a, name), *y = dr_image_channel(b, name);
         if (!y || memcmp(x, y, pixels * sizeof *x) != 0) {
             if (!bad)
                 snprintf(first_name, size, "%s", name);
@@ -147,7 +147,7 @@ static void check_scene(const char *path, const char *backend)
     const char *bname = backend;
     uint32_t width = dr_scene_get(scene)->camera.width, height = dr_scene_get(scene)->camera.height;
     dr_status st;
-    dr_render_result *ref = render(scene, backend, 2, NULL, &st, &err);
+    dr_image *ref = render(scene, backend, 2, NULL, &st, &err);
     if (!th_check(st == DR_OK, "%s %s reference: %s", bname, path, err.message)) {
         dr_scene_destroy(scene);
         return;
@@ -158,7 +158,7 @@ static void check_scene(const char *path, const char *backend)
         fake_source f;
         cut_tiles(&f, height, -1);
         f.wait_every = 3;
-        dr_render_result *r = render(scene, backend, threads, &f, &st, &err);
+        dr_image *r = render(scene, backend, threads, &f, &st, &err);
         if (th_check(st == DR_OK, "%s tiles, %d threads: %s", bname, threads, err.message)) {
             int bad = differing_channels(ref, r, &compared, name, sizeof name);
             th_check(bad == 0, "%s %s: %d threads, %d scrambled tiles: %d of %zu channels differ "
@@ -172,11 +172,11 @@ static void check_scene(const char *path, const char *backend)
                    "channels x %ux%u pixels identical to one process\n",
                    bname, path, threads, f.tiles, f.waits, compared, width, height);
         }
-        dr_render_result_destroy(r);
+        dr_image_destroy(r);
     }
     /* Two "processes": the even tiles of the cut in one, the odd in the other. */
     fake_source half[2];
-    dr_render_result *part[2];
+    dr_image *part[2];
     for (int p = 0; p < 2; p++) {
         cut_tiles(&half[p], height, p);
         part[p] = render(scene, backend, 2, &half[p], &st, &err);
@@ -184,13 +184,13 @@ static void check_scene(const char *path, const char *backend)
     }
     if (part[0] && part[1]) {
         size_t pixels = (size_t)width * height;
-        size_t channels = dr_render_result_channel_count(ref);
+        size_t channels = dr_image_channel_count(ref);
         int merged_bad = 0, outside_nonzero = 0;
         for (size_t c = 0; c < channels; c++) {
-            const char *cn = dr_render_result_channel_name(ref, c);
-            const float *want = dr_render_result_channel(ref, cn);
-            const float *a = dr_render_result_channel(part[0], cn),
-                        *b = dr_render_result_channel(part[1], cn);
+            const char *cn = dr_image_channel_name(ref, c);
+            const float *want = dr_image_channel(ref, cn);
+            const float *a = dr_image_channel(part[0], cn),
+                        *b = dr_image_channel(part[1], cn);
             for (size_t p = 0; p < pixels; p++) {
                 uint32_t j = (uint32_t)(p / width);
                 int in_a = half[0].done_rows[j] == 1;
@@ -206,9 +206,9 @@ static void check_scene(const char *path, const char *backend)
         printf("%s %s: %d + %d tiles of two sources put together: %s\n", bname, path,
                half[0].tiles, half[1].tiles, merged_bad ? "DIFFER" : "identical");
     }
-    dr_render_result_destroy(part[0]);
-    dr_render_result_destroy(part[1]);
-    dr_render_result_destroy(ref);
+    dr_image_destroy(part[0]);
+    dr_image_destroy(part[1]);
+    dr_image_destroy(ref);
     dr_scene_destroy(scene);
 }
 
@@ -218,12 +218,12 @@ static void expect_failure(const char *what, const dr_scene *scene, const char *
     dr_error err;
     dr_error_clear(&err);
     dr_status st;
-    dr_render_result *r = render(scene, backend, 2, f, &st, &err);
+    dr_image *r = render(scene, backend, 2, f, &st, &err);
     th_check(st == want && r == NULL && strstr(err.message, needle) != NULL,
              "%s: status %d (want %d), result %p, message '%s' lacks '%s'", what, (int)st,
              (int)want, (void *)r, err.message, needle);
     printf("%-28s %s\n", what, err.message);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
 }
 
 static void check_failures(const char *path)
@@ -266,11 +266,11 @@ static void check_failures(const char *path)
     /* Rounds to a target noise need every row in one process. */
     cut_tiles(&f, height, -1);
     dr_status st;
-    dr_render_result *r = render_with(scene, "physical", 2, "target_noise=0.1", &f, &st, &err);
+    dr_image *r = render_with(scene, "physical", 2, "target_noise=0.1", &f, &st, &err);
     th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "target_noise"),
              "physical target noise with tiles: status %d, message '%s'", (int)st, err.message);
     printf("%-28s %s\n", "target noise with tiles", err.message);
-    dr_render_result_destroy(r);
+    dr_image_destroy(r);
     dr_scene_destroy(scene);
 }
 

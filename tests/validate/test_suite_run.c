@@ -47,13 +47,13 @@ typedef struct diff {
     size_t coverage_differs; /* pixels with A > 0.5 in one image only */
 } diff;
 
-static dr_render_result *render(const dr_scene *scene, dr_render_silhouette silhouette)
+static dr_image *render(const dr_scene *scene, dr_render_silhouette silhouette)
 {
     dr_render_desc desc = {0};
     desc.scene = scene;
     desc.spp = 1;
     desc.silhouette = silhouette;
-    dr_render_result *r = NULL;
+    dr_image *r = NULL;
     dr_error err;
     if (dr_render(&desc, &r, &err) != DR_OK) {
         printf("dr_render: %s\n", err.message);
@@ -70,15 +70,15 @@ static diff brute_force(const char *scene_path)
         printf("dr_scene_load: %s\n", err.message);
         exit(EXIT_FAILURE);
     }
-    dr_render_result *a = render(scene, DR_RENDER_SILHOUETTE_EXACT);
-    dr_render_result *b = render(scene, DR_RENDER_SILHOUETTE_HEMISPHERE);
-    size_t n = (size_t)dr_render_result_width(a) * (size_t)dr_render_result_height(a);
+    dr_image *a = render(scene, DR_RENDER_SILHOUETTE_EXACT);
+    dr_image *b = render(scene, DR_RENDER_SILHOUETTE_HEMISPHERE);
+    size_t n = (size_t)dr_image_width(a) * (size_t)dr_image_height(a);
     static const char *const channels[3] = {"R", "G", "B"};
     diff d = {0.0, 0.0, 0};
     double sum = 0.0;
     for (int c = 0; c < 3; c++) {
-        const float *pa = dr_render_result_channel(a, channels[c]);
-        const float *pb = dr_render_result_channel(b, channels[c]);
+        const float *pa = dr_image_channel(a, channels[c]);
+        const float *pb = dr_image_channel(b, channels[c]);
         for (size_t p = 0; p < n; p++) {
             double e = fabs((double)pa[p] - (double)pb[p]);
             d.max_abs = e > d.max_abs ? e : d.max_abs;
@@ -86,12 +86,12 @@ static diff brute_force(const char *scene_path)
         }
     }
     d.mean_abs = sum / (double)(3 * n);
-    const float *aa = dr_render_result_channel(a, "A");
-    const float *ab = dr_render_result_channel(b, "A");
+    const float *aa = dr_image_channel(a, "A");
+    const float *ab = dr_image_channel(b, "A");
     for (size_t p = 0; p < n; p++)
         d.coverage_differs += (aa[p] > 0.5f) != (ab[p] > 0.5f);
-    dr_render_result_destroy(a);
-    dr_render_result_destroy(b);
+    dr_image_destroy(a);
+    dr_image_destroy(b);
     dr_scene_destroy(scene);
     return d;
 }

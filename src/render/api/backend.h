@@ -48,7 +48,7 @@ typedef struct backend_ops {
      * *out (render_result_create) and, when stats is not NULL, the
      * backend's own entries; the render set-up adds the common ones and
      * checks that every value is finite. */
-    dr_status (*render)(const render_plan *plan, dr_render_result **out, dr_stats *stats,
+    dr_status (*render)(const render_plan *plan, dr_image **out, dr_stats *stats,
                         dr_error *err);
 } backend_ops;
 

@@ -114,12 +114,12 @@ typedef struct cpu_backend {
                    cpu_view_hits *centre, uint64_t *counters);
     /* After the pixels: the backend's own metadata and statistics (stats
      * may be NULL). May be NULL. */
-    dr_status (*finish)(const void *ctx, const cpu_outcome *outcome, dr_render_result *result,
+    dr_status (*finish)(const void *ctx, const cpu_outcome *outcome, dr_image *result,
                         dr_stats *stats, dr_error *err);
 } cpu_backend;
 
 /* Renders the plan with backend b. */
-dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_render_result **out,
+dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_image **out,
                            dr_stats *stats, dr_error *err);
 
 #endif

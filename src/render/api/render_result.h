@@ -1,4 +1,4 @@
-/* render_result.h — building a dr_render_result from a render plan.
+/* render_result.h — building a dr_image from a render plan.
  *
  * Every backend's image has the channels of docs/model.md §9, §11 in one
  * order (beauty R G B A; variance.R/G/B when spp > 1; <layer>.R/G/B for each
@@ -7,8 +7,8 @@
  * layers.count) and the same metadata (effects, scene
  * hash, spp, seed, version, backend, silhouette, hemisphere pole, layers,
  * scene; frame for a frame of a time series, docs/scene.md "Frames"), both
- * decided here from the plan; a backend may add layers
- * (render_result_add_layer) and attributes of its own after those.
+ * decided here from the plan; a backend may add attributes of its own
+ * after those (dr_image_set_attribute).
  */
 #ifndef DROPREF_RENDER_RESULT_H
 #define DROPREF_RENDER_RESULT_H
@@ -38,16 +38,13 @@ typedef struct result_planes {
  * (dr_scene_load_desc.max_memory_bytes, less what the droplets and meshes
  * took). Fails with DR_ERR_NOMEM naming the scene and the numbers. */
 dr_status render_result_create(const render_plan *plan, size_t host_planes,
-                               dr_render_result **out, result_planes *planes, dr_error *err);
+                               dr_image **out, result_planes *planes, dr_error *err);
 
-/* Adds a string attribute (copied) after the common ones. */
-dr_status render_result_add_attr(dr_render_result *result, const char *name, const char *value,
-                                 dr_error *err);
 
 /* Channel `index`'s floats, writable (NULL when out of range): for the
  * layers that put a result together from tiles rendered elsewhere (the MPI
  * gather, src/mpi/). */
-float *render_result_channel_data(dr_render_result *result, size_t index);
+float *render_result_channel_data(dr_image *result, size_t index);
 
 /* The number of float channels render_result_create gives the plan. */
 size_t render_result_plane_count(const render_plan *plan);
@@ -57,28 +54,18 @@ size_t render_result_plane_count(const render_plan *plan);
  * at the top). The scene's domain (docs/scene.md) is chosen so that this
  * never fires; it is the last line, should a case slip past it: no backend
  * writes a non-finite value silently (dr_render checks every result). */
-dr_status render_result_check_finite(const dr_render_result *r, const char *scene_name,
+dr_status render_result_check_finite(const dr_image *r, const char *scene_name,
                                      dr_error *err);
-/* Sets an attribute, replacing the value of one already there (e.g. the
- * spp a target-noise render ended with). */
-dr_status render_result_set_attr(dr_render_result *result, const char *name, const char *value,
-                                 dr_error *err);
 
-/* An attribute's value; NULL when the result has none of that name. */
-const char *render_result_attr(const dr_render_result *result, const char *name);
 
 /* **Relative noise** (docs/model.md §13): the root-mean-square standard
  * error of the pixel means (the variance planes) over the mean beauty,
  * R, G and B together; 0 without variance planes (one sample) or light. */
-double render_result_relative_noise(const dr_render_result *result);
+double render_result_relative_noise(const dr_image *result);
 
-/* Adds a backend's own layer after the common channels: `channels` zeroed
- * channels "<layer>.<suffix>", their floats returned in planes[0 …]. */
-dr_status render_result_add_layer(dr_render_result *result, const char *layer, int channels,
-                                  const char *const *suffixes, float **planes, dr_error *err);
 
 /* The bytes of the float channels the result holds. */
-size_t render_result_bytes(const dr_render_result *result);
+size_t render_result_bytes(const dr_image *result);
 
 /* Stores pixel p from its sums over spp samples (docs/model.md §11): the
  * mean of each of the `layers` radiance layers, the beauty mean, the
