@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "dropref/dr_camera.h"
+#include "../optics/kernels/lod.h"
 
 dr_status dr_droplet_lod(const dr_camera *cam, const dr_droplet *d, double dp, int cap,
                          dr_lod *out, dr_error *err)
@@ -15,7 +16,7 @@ dr_status dr_droplet_lod(const dr_camera *cam, const dr_droplet *d, double dp, i
     ld.ortho = cam->type == DR_CAMERA_ORTHOGRAPHIC;
     if (!ld.ortho) {
         /* The outline is the tangent circle, seen from the eye at the tangent
-         * length sqrt(d² − R²) (docs/model.md §2): written (d − R)(d + R). */
+         * length sqrt(d² − R²) (docs/model.md §2). */
         double ex = d->center.x - cam->position.x, ey = d->center.y - cam->position.y,
                ez = d->center.z - cam->position.z;
         double dist = sqrt(ex * ex + ey * ey + ez * ez);
@@ -24,7 +25,7 @@ dr_status dr_droplet_lod(const dr_camera *cam, const dr_droplet *d, double dp, i
                                 "droplet LOD: the eye is inside or on the droplet (distance %g, "
                                 "radius %g): it has no outline",
                                 dist, d->radius);
-        ld.distance = sqrt((dist - d->radius) * (dist + d->radius));
+        ld.distance = drk_lod_outline_distance(dist, d->radius);
     }
     ld.width = (int)cam->width;
     ld.height = (int)cam->height;

@@ -1,20 +1,15 @@
 /* sphere.c — robust ray–sphere intersection in double precision.
  *
- * The formulation of Ray Tracing Gems ch. 7 ("Precision Improvements for
- * Ray/Sphere Intersection"): with f = origin − centre and b = f·dir,
- *
- *   Δ = r² − |f − b·dir|²      (not b² − (|f|² − r²): no cancellation of two
- *                               huge squares for a far or grazing sphere)
- *   q = −b − sign(b)·sqrt(Δ),  t_near = c/q,  t_far = q,  c = |f|² − r²
- *
- * so neither root comes from subtracting nearly equal numbers. The hit point
- * is then re-projected onto the sphere (pbrt-v4): the point o + t·d carries
+ * The front hit is the kernel of src/optics/kernels/sphere.h (Ray Tracing
+ * Gems ch. 7, "Precision Improvements for Ray/Sphere Intersection"). The
+ * hit point is then re-projected onto the sphere (pbrt-v4): o + t·d carries
  * the rounding of t times |d| and of the origin; c + r·(p − c)/|p − c| lies
  * on the sphere to the rounding of the final sum.
  */
 #include "sphere.h"
 
 #include "dropref/dr_trace.h"
+#include "../optics/kernels/sphere.h"
 
 #include <math.h>
 
@@ -26,22 +21,10 @@ static double dot3(dr_vec3 a, dr_vec3 b)
 int dr_sphere_front_t(dr_vec3 origin, dr_vec3 dir, dr_vec3 centre,
                       double radius, double *t)
 {
-    dr_vec3 f = {origin.x - centre.x, origin.y - centre.y, origin.z - centre.z};
-    double b = dot3(f, dir);
-    double c = dot3(f, f) - radius * radius;
-    /* Inside or on the sphere: it has no entering point ahead of the origin.
-     * Outside and moving away (b ≥ 0): both roots are behind. */
-    if (!(c > 0.0) || !(b < 0.0))
-        return 0;
-    dr_vec3 v = {f.x - b * dir.x, f.y - b * dir.y, f.z - b * dir.z};
-    double delta = radius * radius - dot3(v, v);
-    if (!(delta >= 0.0))
-        return 0;
-    /* b < 0, so sign(b) = −1 and q = −b + sqrt(Δ) > 0: a sum of two
-     * non-negative terms. The nearer root is c/q (c > 0, q > 0). */
-    double q = -b + sqrt(delta);
-    *t = c / q;
-    return 1;
+    drk_sphere_hit h = drk_sphere_front_hit(origin, dir, centre, radius);
+    if (h.met)
+        *t = h.t;
+    return h.met;
 }
 
 void dr_sphere_project(dr_vec3 origin, dr_vec3 dir, double t, dr_vec3 centre,

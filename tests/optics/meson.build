@@ -2,10 +2,13 @@
 # src/optics (brute force, __float128, dense sampling). The __float128
 # references need the type and libquadmath (tests/quad_ref.h); without them
 # each test is still registered and reports SKIP, so none disappears.
-foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry', 'connection']
+# test_root also drives the root kernel by hand (src/optics/kernels/root.h)
+# to hold the function-pointer form to it bit for bit.
+foreach name : ['fresnel', 'refraction', 'hemisphere', 'lod', 'shading', 'entry', 'connection',
+                'root']
   if have_float128
     exe = executable('test_optics_' + name, 'test_' + name + '.c',
-      include_directories : [inc, test_inc],
+      include_directories : [inc, test_inc, include_directories('../../src/optics')],
       dependencies : [optics_dep, quadmath_dep, libm])
     test('optics_' + name, exe, suite : 'optics', timeout : 120)
   else
