@@ -8,14 +8,19 @@
  *     #define <permutation define> 1        (one per define)
  *     #line <L> 1    <part 1: tables.glsl, the shared tables>
  *     #line <L> 2    <part 2: common.glsl>
- *     #line <L> 3    <part 3: optics.glsl>
- *     #line <L> 4    <part 4, the stage file>
+ *     #line <L> 3    <part 3: kernels/lang.h, the first optics kernel>
+ *     ...            <the other kernels of src/optics/kernels, in order>
+ *     #line <L> K    <part K: optics.glsl>
+ *     ...            <the libraries the stage file names>
+ *     #line <L> N    <part N, the stage file>
  *
  * Each marker sets the GLSL source string number to the part's index and
  * keeps the natural line numbering (L is the number the next line has
  * anyway). Mesa reports every location as "0:LINE(COL)" whatever the source
  * number, so a compiler message is mapped back through the parts' line
- * offsets: "0:123(5): error ..." becomes "optics.glsl:17:5: error ...".
+ * offsets: "0:123(5): error ..." becomes "kernels/entry.h:17:5: error ...".
+ * The core parts (1 .. K) and their order are gl_core_parts of the generated
+ * gl_shader_sources.h.
  */
 #ifndef DROPREF_GL_SHADER_H
 #define DROPREF_GL_SHADER_H
@@ -30,7 +35,7 @@ typedef struct gl_source_part {
     const char *text;
 } gl_source_part;
 
-enum { GLSH_MAX_PARTS = 8, GLSH_MAX_STAGES = 6 };
+enum { GLSH_MAX_PARTS = 24, GLSH_MAX_STAGES = 6 };
 
 typedef struct gl_stage_source {
     GLenum stage;     /* GL_VERTEX_SHADER, GL_TESS_CONTROL_SHADER, ... */
@@ -71,13 +76,20 @@ dr_status gl_program_build(const gl_stage_source *stages, int count,
 dr_status gl_program_build_desc(const gl_program_desc *desc, GLuint *program,
                                 dr_error *err);
 
-/* The standard assembly tables.glsl + common.glsl + optics.glsl + [the libraries the
- * stage file names on a "// @libraries: a.glsl b.glsl" line] + `stage_file`,
- * all looked up among the embedded sources (gl_shader_sources.h), exactly as
- * the build-time check assembles them. stage == 0
- * takes the stage from the file's suffix (.vert .tesc .tese .geom .frag
- * .comp). Fails naming the file when it is not embedded. */
+/* The standard assembly: the core parts (tables.glsl, common.glsl, the
+ * optics kernels, optics.glsl) + [the libraries the stage file names on a
+ * "// @libraries: a.glsl b.glsl" line] + `stage_file`, all looked up among
+ * the embedded sources (gl_shader_sources.h), exactly as the build-time
+ * check assembles them. stage == 0 takes the stage from the file's suffix
+ * (.vert .tesc .tese .geom .frag .comp). Fails naming the file when it is
+ * not embedded. */
 dr_status gl_stage_from_file(GLenum stage, const char *stage_file,
+                             gl_stage_source *out, dr_error *err);
+
+/* The same assembly around a stage text that is not embedded (a test's
+ * harness read from a file): `name` labels it in messages. `text` is
+ * referenced, not copied. */
+dr_status gl_stage_from_text(GLenum stage, const char *name, const char *text,
                              gl_stage_source *out, dr_error *err);
 
 /* Adds one more part before the stage file (e.g. environment.glsl), which
@@ -87,6 +99,9 @@ dr_status gl_stage_insert_library(gl_stage_source *stage, const char *library_fi
 
 /* The stage for a file suffix ("x.frag" → GL_FRAGMENT_SHADER); 0 if none. */
 GLenum gl_stage_for_file(const char *file_name);
+
+/* The stage's name for messages: its name, else its last part's. */
+const char *gl_stage_label(const gl_stage_source *s);
 
 /* "vertex", "tessellation control", ...; never NULL. */
 const char *gl_stage_name(GLenum stage);

@@ -54,12 +54,19 @@ foreach name : ['common.glsl', 'optics.glsl'] + gl_pipeline_shaders
   gl_shader_files += files('shaders' / name)
 endforeach
 
+# The optics kernels (src/optics/meson.build), embedded after common.glsl
+# in their order: C and GLSL at once.
+kernel_args = []
+foreach k : optics_kernels
+  kernel_args += ['--kernel', k]
+endforeach
+
 gl_shader_sources = custom_target('gl_shader_sources',
   input : [gl_tables_glsl] + gl_shader_files,
   output : ['gl_shader_sources.c', 'gl_shader_sources.h'],
   command : [python3, embed_script, 'embed',
-             '--c', '@OUTPUT0@', '--h', '@OUTPUT1@', '@INPUT@'],
-  depend_files : embed_script)
+             '--c', '@OUTPUT0@', '--h', '@OUTPUT1@'] + kernel_args + ['@INPUT@'],
+  depend_files : [embed_script, optics_kernels])
 
 # The same assembly the host compiles, validated at build time: a shader
 # error fails the build with glslang's message naming the file.
@@ -75,14 +82,14 @@ if glslang.found()
                '--validator', glslang,
                '--stamp', '@OUTPUT@',
                '--work', meson.current_build_dir() / 'shader_check'] +
-              table_args + ['@INPUT@'],
-    depend_files : [embed_script, gl_table_headers],
+              table_args + kernel_args + ['@INPUT@'],
+    depend_files : [embed_script, gl_table_headers, optics_kernels],
     build_by_default : true)
 else
   warning('glslangValidator not found (Debian: glslang-tools): GLSL is not checked at build time')
 endif
 
-gl_sources = files('gl_context.c', 'gl_shader.c') + files(gl_pipeline_sources)
+gl_sources = files('gl_context.c', 'gl_shader.c', 'gl_stage.c') + files(gl_pipeline_sources)
 
 gl_generated_inc = include_directories('.')  # build dir twin holds the generated header
 gl_lib = static_library('dropref_gl',

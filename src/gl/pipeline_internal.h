@@ -52,8 +52,9 @@ enum { PL_TERM_TARGETS = (1u << DR_TERM_BACKGROUND) - 1u };
 
 /* Replaces the tessellated cap by other geometry (the bench's naive
  * instanced-sphere baseline; the impostor is a geometry of its own, not a
- * hook): `vertex_source` is a vertex stage (appended to common.glsl,
- * optics.glsl, pipeline.glsl) writing pl_offset, pl_sphere and pl_id like
+ * hook): `vertex_source` is a vertex stage (appended to the core parts —
+ * common.glsl, the optics kernels, optics.glsl — and pipeline.glsl) writing
+ * pl_offset, pl_sphere and pl_id like
  * droplet.tese; `draw` issues the draw call with the program bound and
  * every uniform set, reading `count` records from `droplets`. */
 typedef struct pl_geometry_hook {

@@ -1,23 +1,25 @@
 # Tests of the GL path. Each needs an OpenGL context: without one (no EGL
 # display, no GL 4.x) it exits 77 and meson reports SKIP.
-foreach name : ['optics', 'images', 'culling', 'environment', 'outline']
+foreach name : ['optics', 'entry', 'lod', 'images', 'culling', 'environment', 'outline']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
-    include_directories : [inc, test_inc],
+    include_directories : [inc, test_inc, include_directories('../../src/optics')],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
     dependencies : [dropref_dep, libm])
   test('gl_' + name, exe, suite : 'gl', timeout : 120,
     workdir : meson.current_build_dir())
 endforeach
 
-# The pipeline's named formulas in GLSL (camera ray, sphere front hit,
-# droplet LOD level, sky radiance, environment lookup, opaque shading,
-# droplet layer) against their C functions, in a compute shader.
-test_gl_pipeline_functions = executable('test_gl_pipeline_functions',
-  'test_gl_pipeline_functions.c',
-  include_directories : [inc, test_inc, include_directories('../../src/trace')],
-  c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
-  dependencies : [dropref_dep, libm])
-test('gl_pipeline_functions', test_gl_pipeline_functions, suite : 'gl', timeout : 120)
+# The pipeline's named formulas in GLSL against their C functions, in a
+# compute shader: the geometry (camera ray, sphere front hit, droplet LOD
+# level, sphere screen bound) and the shading (sky radiance, environment
+# lookup, opaque shading, droplet layer).
+foreach name : ['functions', 'shading']
+  exe = executable('test_gl_pipeline_' + name, 'test_gl_pipeline_' + name + '.c',
+    include_directories : [inc, test_inc, include_directories('../../src/trace')],
+    c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
+    dependencies : [dropref_dep, libm])
+  test('gl_pipeline_' + name, exe, suite : 'gl', timeout : 120)
+endforeach
 
 # Peeling's early stop, the image size limit, the term sums at spp > 1 and
 # the CLI's refusal of options the GL path lacks (argv[1]: dropref).

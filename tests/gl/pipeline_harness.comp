@@ -30,11 +30,10 @@ void main()
         dr_camera_ray(vec2(arg(i, 0), arg(i, 1)), origin, dir);
         put3(i, 0, origin); put3(i, 3, dir);
     } else if (u_function == 1) { // (origin, dir, centre, radius) → sphere front hit
-        float t;
-        bool met = dr_sphere_front_t(arg3(i, 0), arg3(i, 3), arg3(i, 6), arg(i, 9), t);
-        put(i, 0, met ? 1.0 : 0.0); put(i, 1, t);
+        drk_sphere_hit h = drk_sphere_front_hit(arg3(i, 0), arg3(i, 3), arg3(i, 6), arg(i, 9));
+        put(i, 0, h.met ? 1.0 : 0.0); put(i, 1, h.t);
     } else if (u_function == 2) { // (centre, radius) → droplet LOD level
-        dr_lod_t lod = dr_droplet_lod(vec4(arg3(i, 0), arg(i, 3)));
+        drk_lod lod = dr_droplet_lod(vec4(arg3(i, 0), arg(i, 3)));
         put(i, 0, lod.alpha); put(i, 1, lod.below_tolerance ? 1.0 : 0.0);
         put(i, 2, float(lod.sectors)); put(i, 3, float(lod.edge_level));
         put(i, 4, float(lod.level)); put(i, 5, lod.bound_holds ? 1.0 : 0.0);
@@ -49,8 +48,8 @@ void main()
             put3(i, 3 * q, sh.term[q]);
         put3(i, 3 * DR_TERM_BACKGROUND, sh.transmittance);
     } else if (u_function == 6) { // (centre, radius) → sphere screen bound
-        dr_screen_bound_t b = dr_sphere_screen_bound(vec4(arg3(i, 0), arg(i, 3)));
-        put(i, 0, b.bounded ? 1.0 : 0.0); put(i, 1, b.axis.x); put(i, 2, b.axis.y);
+        drk_screen_bound b = dr_sphere_screen_bound(vec4(arg3(i, 0), arg(i, 3)));
+        put(i, 0, b.bounded ? 1.0 : 0.0); put(i, 1, b.axis_x); put(i, 2, b.axis_y);
         put(i, 3, b.rho_min); put(i, 4, b.rho_max); put(i, 5, b.tau);
     }
 }

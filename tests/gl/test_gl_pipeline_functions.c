@@ -1,17 +1,17 @@
-/* test_gl_pipeline_functions.c — the GLSL of the pipeline's named formulas
+/* test_gl_pipeline_functions.c — the GLSL of the pipeline's geometry
  * (docs/model.md §3–§12: camera ray, sphere front hit, droplet LOD level,
- * sphere screen bound, sky radiance, environment lookup, opaque shading,
- * droplet layer), run in a
- * compute shader (tests/gl/pipeline_harness.comp) on dense sweeps of inputs,
- * against the C function of the same name.
+ * sphere screen bound), run in a compute shader
+ * (tests/gl/pipeline_harness.comp) on dense sweeps of inputs, against the
+ * C function of the same formula (the sphere front hit and the screen bound
+ * are one kernel of src/optics/kernels in both). The shading functions are
+ * test_gl_pipeline_shading.c's.
  *
  * The inputs are rounded to float first and the C side is evaluated in
- * double on exactly those values, so a difference is the float port's own.
- * Where a formula is sensitive to its inputs (the terminator, TIR, the
- * caustic), each value is held to its float rounding plus the allowance:
- * how far the C result moves when the inputs move by a few float ulps.
- * Every quantity prints its largest difference, where it occurs, and the
- * bound it is held to.
+ * double on exactly those values, so a difference is the float evaluation's
+ * own. Where a formula is sensitive to its inputs, each value is held to
+ * its float rounding plus the allowance: how far the C result moves when
+ * the inputs move by a few float ulps. Every quantity prints its largest
+ * difference, where it occurs, and the bound it is held to.
  */
 #include <float.h>
 #include <math.h>
@@ -19,179 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dropref/dr_camera.h"
-#include "dropref/dr_optics.h"
-#include "droplet_layer.h"
-#include "gl_harness.h"
-#include "gl_shader.h"
-#include "gl_shader_sources.h"
-#include "gl_test_util.h"
-#include "harness.h"
-#include "opaque_shading.h"
-#include "render_env.h"
+#include "pipeline_harness.h"
 #include "sphere.h"
-
-#ifndef DROPREF_GL_TEST_DIR
-#define DROPREF_GL_TEST_DIR "."
-#endif
-
-/* float's machine epsilon, in double. */
-#define FEPS ((double)FLT_EPSILON)
-
-enum {
-    FN_CAMERA_RAY = 0, FN_SPHERE_FRONT, FN_DROPLET_LOD, FN_ENVIRONMENT, FN_OPAQUE, FN_DROPLET_LAYER,
-    FN_SCREEN_BOUND
-};
-
-/* The scene every harness run shares: a liquid, a light, a sky and the two
- * cameras. */
-static const dr_liquid liquid = {1.33, {0.6, 0.2, 0.08}, {0.1, 0.12, 0.15}, 0.25, 0.9};
-
-static dr_light test_light(void)
-{
-    dr_light l;
-    l.direction = unit(-0.3, -0.8, -0.5);
-    l.intensity = (dr_rgb){2.5, 2.4, 2.2};
-    return l;
-}
-
-static dr_sky test_sky(void)
-{
-    dr_sky s;
-    memset(&s, 0, sizeof s);
-    s.zenith = (dr_rgb){0.15, 0.3, 0.8};
-    s.horizon = (dr_rgb){0.8, 0.85, 0.9};
-    s.ground = (dr_rgb){0.25, 0.22, 0.2};
-    s.has_sun = 1;
-    s.sun_direction = unit(0.3, 0.8, 0.5);
-    s.sun_angular_radius_degrees = 5.0;
-    s.sun_radiance = (dr_rgb){40.0, 38.0, 35.0};
-    return s;
-}
-
-static dr_camera test_camera(int ortho)
-{
-    dr_camera c;
-    memset(&c, 0, sizeof c);
-    c.type = ortho ? DR_CAMERA_ORTHOGRAPHIC : DR_CAMERA_PERSPECTIVE;
-    c.position = (dr_vec3){0.3, 1.2, 4.5};
-    c.look_at = (dr_vec3){0.0, 0.4, 0.0};
-    c.up = (dr_vec3){0.0, 1.0, 0.0};
-    c.fov_y_degrees = 45.0;
-    c.ortho_height = 3.0;
-    c.near_plane = 0.1;
-    c.far_plane = 50.0;
-    c.width = 640;
-    c.height = 480;
-    return c;
-}
-
-/* The single-precision values the pipeline's uniforms hold. */
-static dr_vec3 fl3(dr_vec3 v)
-{
-    dr_vec3 r = {fl(v.x), fl(v.y), fl(v.z)};
-    return r;
-}
-
-static void set3(GLuint p, const char *name, dr_vec3 v)
-{
-    glUniform3f(glGetUniformLocation(p, name), fl(v.x), fl(v.y), fl(v.z));
-}
-
-static void set_rgb3(GLuint p, const char *name, dr_rgb v)
-{
-    glUniform3f(glGetUniformLocation(p, name), fl(v.r), fl(v.g), fl(v.b));
-}
-
-/* The uniforms of pipeline.glsl, environment.glsl and droplet_layer.glsl, as
- * src/gl/pipeline_uniforms.c sets them. */
-static void set_scene_uniforms(GLuint p, const dr_camera *cam, double lod_dp, int lod_cap)
-{
-    double view[16], proj[16];
-    dr_camera_view_matrix(cam, view);
-    dr_camera_projection_matrix(cam, proj);
-    glUseProgram(p);
-    glUniform2f(glGetUniformLocation(p, "u_viewport"), (float)cam->width, (float)cam->height);
-    glUniform2f(glGetUniformLocation(p, "u_sample_offset"), 0.5f, 0.5f);
-    set3(p, "u_eye", cam->position);
-    set3(p, "u_cam_side", (dr_vec3){view[0], view[4], view[8]});
-    set3(p, "u_cam_up", (dr_vec3){view[1], view[5], view[9]});
-    set3(p, "u_cam_forward", dr_camera_forward(cam));
-    glUniform2f(glGetUniformLocation(p, "u_proj_scale"), fl(proj[0]), fl(proj[5]));
-    glUniform1f(glGetUniformLocation(p, "u_near"), fl(cam->near_plane));
-    glUniform1f(glGetUniformLocation(p, "u_far"), fl(cam->far_plane));
-    dr_light l = test_light();
-    set3(p, "u_light_dir", l.direction);
-    set_rgb3(p, "u_light_rgb", l.intensity);
-    glUniform1f(glGetUniformLocation(p, "u_n"), fl(liquid.n));
-    set_rgb3(p, "u_absorption", liquid.absorption);
-    set_rgb3(p, "u_diffuse", liquid.diffuse);
-    glUniform1f(glGetUniformLocation(p, "u_roughness"), fl(liquid.roughness));
-    glUniform1f(glGetUniformLocation(p, "u_specular_weight"), fl(liquid.specular_weight));
-    glUniform1i(glGetUniformLocation(p, "u_entry_iterations"), DR_ENTRY_EXACT);
-    glUniform1f(glGetUniformLocation(p, "u_lod_dp"), fl(lod_dp));
-    glUniform1i(glGetUniformLocation(p, "u_lod_cap"), lod_cap);
-    dr_sky s = test_sky();
-    set_rgb3(p, "u_env_color", (dr_rgb){0.4, 0.5, 0.6});
-    set_rgb3(p, "u_sky_zenith", s.zenith);
-    set_rgb3(p, "u_sky_horizon", s.horizon);
-    set_rgb3(p, "u_sky_ground", s.ground);
-    glUniform1i(glGetUniformLocation(p, "u_sky_has_sun"), 1);
-    set3(p, "u_sky_sun_direction", s.sun_direction);
-    glUniform1f(glGetUniformLocation(p, "u_sky_sun_cos"),
-                fl(cos(s.sun_angular_radius_degrees * DR_PI / 180.0)));
-    set_rgb3(p, "u_sky_sun_radiance", s.sun_radiance);
-}
-
-/* The C side's camera, environment and light with every value rounded to
- * the float the uniform holds, so that the comparison measures the GLSL. */
-static dr_camera float_camera(const dr_camera *c)
-{
-    dr_camera r = *c;
-    r.position = fl3(c->position);
-    return r;
-}
-
-static render_env float_env(int sky)
-{
-    render_env e;
-    memset(&e, 0, sizeof e);
-    e.type = sky ? DR_ENVIRONMENT_SKY : DR_ENVIRONMENT_CONSTANT;
-    e.color = (dr_rgb){fl(0.4), fl(0.5), fl(0.6)};
-    e.sky = test_sky();
-    e.sky.sun_direction = fl3(e.sky.sun_direction);
-    return e;
-}
-
-static GLuint build_harness(const char *text, int ortho, int sky)
-{
-    static const char *const libraries[] = {"tables.glsl", "common.glsl", "optics.glsl",
-                                            "pipeline.glsl", "environment.glsl",
-                                            "opaque_shading.glsl", "droplet_layer.glsl"};
-    gl_stage_source stage = {0};
-    stage.stage = GL_COMPUTE_SHADER;
-    stage.name = "pipeline_harness.comp";
-    for (size_t k = 0; k < sizeof libraries / sizeof libraries[0]; k++) {
-        stage.parts[k].name = libraries[k];
-        stage.parts[k].text = gl_shader_source_find(libraries[k]);
-    }
-    stage.parts[7].name = "pipeline_harness.comp";
-    stage.parts[7].text = text;
-    stage.part_count = 8;
-    const char *defines[16];
-    int n = 0;
-#define EFFECT_ON(NAME, key, bit) defines[n++] = "DR_EFFECT_" #NAME;
-    DR_EFFECT_TABLE(EFFECT_ON)
-#undef EFFECT_ON
-    if (ortho)
-        defines[n++] = "PL_CAMERA_ORTHO";
-    defines[n++] = sky ? "PL_ENV=3" : "PL_ENV=0";
-    GLuint program = 0;
-    dr_error err = {0};
-    th_check(gl_program_build(&stage, 1, defines, n, &program, &err) == DR_OK,
-             "building the pipeline harness (ortho %d, sky %d): %s", ortho, sky, err.message);
-    return program;
-}
 
 /* ---- camera ray and sphere front hit -------------------------------------- */
 
@@ -492,218 +321,27 @@ static void test_screen_bound(GLuint program, const dr_camera *cam, const char *
     batch_free(&b);
 }
 
-/* ---- environment, opaque shading, droplet layer ------------------------------- */
-
-static void test_environment(GLuint program, int sky)
-{
-    batch b = {0};
-    th_rng rng = th_rng_seeded(13);
-    for (int i = 0; i < 20000; i++)
-        put_vec(batch_add(&b), random_unit(&rng));
-    dr_camera cam = test_camera(0);
-    set_scene_uniforms(program, &cam, 0.5, 64);
-    if (!th_check(run_batch(program, FN_ENVIRONMENT, &b), "environment harness run"))
-        return;
-    render_env env = float_env(sky);
-    STAT(ss, "sky radiance");
-    STAT(se, sky ? "environment lookup (sky)" : "environment lookup (constant)");
-    long sun_edge = 0;
-    double cos_sun = cos(env.sky.sun_angular_radius_degrees * DR_PI / 180.0);
-    for (int i = 0; i < b.count; i++) {
-        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
-        dr_vec3 d = vec_of(in);
-        double c = d.x * env.sky.sun_direction.x + d.y * env.sky.sun_direction.y +
-                   d.z * env.sky.sun_direction.z;
-        if (fabs(c - cos_sun) <= 4.0 * FEPS) {
-            sun_edge++; /* the disc's edge: float decides */
-            continue;
-        }
-        dr_rgb s = dr_sky_radiance(&env.sky, d), e = dr_environment_lookup(&env, d);
-        for (int k = 0; k < 3; k++) {
-            double sv[3] = {s.r, s.g, s.b}, ev[3] = {e.r, e.g, e.b};
-            stat_check(&ss, out[k], sv[k], 0, "record %d channel %d", i, k);
-            stat_check(&se, out[3 + k], ev[k], 0, "record %d channel %d", i, k);
-        }
-    }
-    printf("environment (%s), %d directions (%ld on the sun disc's edge skipped):\n",
-           sky ? "sky" : "constant", b.count, sun_edge);
-    stat_report(&ss, 0.0, 8.0 * FEPS);
-    stat_report(&se, 0.0, 8.0 * FEPS);
-    batch_free(&b);
-}
-
-static void test_opaque(GLuint program)
-{
-    batch b = {0};
-    th_rng rng = th_rng_seeded(17);
-    for (int i = 0; i < 20000; i++) {
-        float *r = batch_add(&b);
-        r[0] = fl(th_uniform(&rng));
-        r[1] = fl(th_uniform(&rng));
-        r[2] = fl(th_uniform(&rng));
-        put_vec(r + 3, random_unit(&rng));
-        put_vec(r + 6, random_unit(&rng));
-    }
-    dr_camera cam = test_camera(0);
-    set_scene_uniforms(program, &cam, 0.5, 64);
-    if (!th_check(run_batch(program, FN_OPAQUE, &b), "opaque shading harness run"))
-        return;
-    render_env env = float_env(1);
-    dr_light l = test_light();
-    l.direction = fl3(l.direction);
-    STAT(so, "opaque shading");
-    for (int i = 0; i < b.count; i++) {
-        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
-        dr_rgb albedo = {in[0], in[1], in[2]};
-        dr_vec3 n = vec_of(in + 3), d = vec_of(in + 6);
-        /* The sun disc's edge and the facing flip at n·d = 0 are decided by
-         * float rounding; keep away from both. */
-        double nd = n.x * d.x + n.y * d.y + n.z * d.z;
-        if (fabs(nd) <= 8.0 * FEPS)
-            continue;
-        dr_vec3 nf = nd > 0.0 ? (dr_vec3){-n.x, -n.y, -n.z} : n;
-        double c = nf.x * env.sky.sun_direction.x + nf.y * env.sky.sun_direction.y +
-                   nf.z * env.sky.sun_direction.z;
-        if (fabs(c - cos(env.sky.sun_angular_radius_degrees * DR_PI / 180.0)) <= 8.0 * FEPS)
-            continue;
-        dr_rgb want = dr_opaque_shade(&l, &env, albedo, n, d);
-        double w[3] = {want.r, want.g, want.b};
-        for (int k = 0; k < 3; k++)
-            stat_check(&so, out[k], w[k], 0, "record %d channel %d", i, k);
-    }
-    printf("opaque shading, %d surface points:\n", b.count);
-    stat_report(&so, 0.0, 8.0 * FEPS);
-    batch_free(&b);
-}
-
-/* The C droplet layer at (radius, normal, dir), all terms and τ flattened. */
-static void c_layer(const droplet_model *m, double radius, dr_vec3 n, dr_vec3 d, double out[21])
-{
-    droplet_shading sh;
-    dr_droplet_layer(m, radius, n, d, &sh);
-    for (int q = 0; q < DR_TERM_BACKGROUND; q++) {
-        out[3 * q] = sh.term[q].r;
-        out[3 * q + 1] = sh.term[q].g;
-        out[3 * q + 2] = sh.term[q].b;
-    }
-    out[18] = sh.transmittance.r;
-    out[19] = sh.transmittance.g;
-    out[20] = sh.transmittance.b;
-}
-
-static dr_vec3 nudge(dr_vec3 v, th_rng *rng, double size)
-{
-    dr_vec3 r = {v.x + size * (2.0 * th_uniform(rng) - 1.0), v.y + size * (2.0 * th_uniform(rng) - 1.0),
-                 v.z + size * (2.0 * th_uniform(rng) - 1.0)};
-    return unit(r.x, r.y, r.z);
-}
-
-static void test_droplet_layer(GLuint program)
-{
-    batch b = {0};
-    th_rng rng = th_rng_seeded(19);
-    for (int i = 0; i < 12000; i++) {
-        float *r = batch_add(&b);
-        r[0] = fl(pow(10.0, -3.0 + 4.0 * th_uniform(&rng)));
-        dr_vec3 d = random_unit(&rng), n = random_unit(&rng);
-        double nd = n.x * d.x + n.y * d.y + n.z * d.z;
-        if (nd > 0.0) /* a front hit: the normal faces the ray */
-            n = (dr_vec3){-n.x, -n.y, -n.z};
-        put_vec(r + 1, n);
-        put_vec(r + 4, d);
-    }
-    dr_camera cam = test_camera(0);
-    set_scene_uniforms(program, &cam, 0.5, 64);
-    if (!th_check(run_batch(program, FN_DROPLET_LAYER, &b), "droplet layer harness run"))
-        return;
-    render_env env = float_env(1);
-    droplet_model m;
-    memset(&m, 0, sizeof m);
-    dr_liquid lq = liquid;
-    m.liquid = &lq;
-    m.light_dir = fl3(test_light().direction);
-    m.light_rgb = test_light().intensity;
-    m.effects = DR_EFFECT_ALL;
-    m.entry_iterations = DR_ENTRY_EXACT;
-    m.env = &env;
-    STAT(sl, "droplet layer terms and tau");
-    long refracted_values = 0;
-    th_rng jitter = th_rng_seeded(23);
-    for (int i = 0; i < b.count; i++) {
-        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
-        double radius = in[0];
-        dr_vec3 n = vec_of(in + 1), d = vec_of(in + 4);
-        double want[21];
-        c_layer(&m, radius, n, d, want);
-        /* The allowance: how far the C layer moves when the normal and the
-         * direction move by a few float ulps (the terminator, the caustic,
-         * TIR, the sun disc's edge move it by much more than float
-         * rounding). */
-        double allow[21] = {0};
-        for (int k = 0; k < 4; k++) {
-            double moved[21];
-            c_layer(&m, radius, nudge(n, &jitter, 8.0 * FEPS), nudge(d, &jitter, 8.0 * FEPS),
-                    moved);
-            for (int q = 0; q < 21; q++)
-                allow[q] = fmax(allow[q], fabs(moved[q] - want[q]));
-        }
-        /* Refracted light (docs/model.md §6): the entry solve finds t = sin β
-         * to float rounding, but near grazing entry φ = asin(n t) — and the
-         * path's Fresnel weight and direction with it — is conditioned like
-         * sqrt(ε) (dt/dφ = cos φ / n → 0): a term lit through the liquid
-         * carries that relative error in float. */
-        dr_vec3 L = m.light_dir;
-        dr_view_chord chord = dr_view_refract(liquid.n, d, n);
-        int front_refracted = L.x * n.x + L.y * n.y + L.z * n.z >= 0.0;
-        int back_refracted = L.x * chord.exit_normal.x + L.y * chord.exit_normal.y +
-                                 L.z * chord.exit_normal.z >= 0.0;
-        for (int q = 0; q < 21; q++) {
-            int term = q / 3;
-            int refracted = (term <= DR_TERM_FRONT_SPECULAR && front_refracted) ||
-                            ((term == DR_TERM_BACK_DIFFUSE || term == DR_TERM_BACK_SPECULAR) &&
-                             back_refracted);
-            double conditioning = refracted ? 16.0 * sqrt(FEPS) * fabs(want[q]) : 0.0;
-            refracted_values += refracted;
-            stat_check_allow(&sl, out[q], want[q],
-                             2.0 * allow[q] + conditioning + 1e-5 * (fabs(want[q]) + 1e-3),
-                             "record %d value %d (R %.3g%s)", i, q, radius,
-                             refracted ? ", refracted light" : "");
-        }
-    }
-    printf("droplet layer (n %.2f, all effects, sky), %d front hits, %ld values lit through the "
-           "liquid (allowance 16 sqrt(eps) relative):\n",
-           liquid.n, b.count, refracted_values);
-    stat_report_allow(&sl, 1e-4);
-    batch_free(&b);
-}
-
 int main(void)
 {
     gl_context *ctx = gtu_context_or_skip("gl_pipeline_functions", 4, 3, 0);
-    char *harness = gtu_read_text(DROPREF_GL_TEST_DIR "/pipeline_harness.comp");
-    if (!th_check(harness != NULL, "the harness shader could not be read")) {
+    char *harness = pipeline_harness_text();
+    if (!harness) {
         gl_context_destroy(ctx);
         return th_finish("gl_pipeline_functions");
     }
-    GLuint persp_sky = build_harness(harness, 0, 1), ortho_sky = build_harness(harness, 1, 1);
-    GLuint persp_const = build_harness(harness, 0, 0);
-    if (persp_sky && ortho_sky && persp_const) {
-        dr_camera persp = test_camera(0), ortho = test_camera(1);
-        test_camera_ray(persp_sky, &persp, "perspective");
-        test_camera_ray(ortho_sky, &ortho, "orthographic");
-        test_sphere_front(persp_sky);
-        test_droplet_lod(persp_sky, &persp, "perspective");
-        test_droplet_lod(ortho_sky, &ortho, "orthographic");
-        test_screen_bound(persp_sky, &persp, "perspective");
-        test_screen_bound(ortho_sky, &ortho, "orthographic");
-        test_environment(persp_sky, 1);
-        test_environment(persp_const, 0);
-        test_opaque(persp_sky);
-        test_droplet_layer(persp_sky);
+    GLuint persp = build_harness(harness, 0, 1), ortho = build_harness(harness, 1, 1);
+    if (persp && ortho) {
+        dr_camera pc = test_camera(0), oc = test_camera(1);
+        test_camera_ray(persp, &pc, "perspective");
+        test_camera_ray(ortho, &oc, "orthographic");
+        test_sphere_front(persp);
+        test_droplet_lod(persp, &pc, "perspective");
+        test_droplet_lod(ortho, &oc, "orthographic");
+        test_screen_bound(persp, &pc, "perspective");
+        test_screen_bound(ortho, &oc, "orthographic");
     }
-    glDeleteProgram(persp_sky);
-    glDeleteProgram(ortho_sky);
-    glDeleteProgram(persp_const);
+    glDeleteProgram(persp);
+    glDeleteProgram(ortho);
     free(harness);
     gl_context_destroy(ctx);
     return th_finish("gl_pipeline_functions");

@@ -101,9 +101,10 @@ bool pl_may_reach_next_layer(vec4 s, uint id)
                 continue; // its own fragment: done here
             vec3 origin, dir;
             dr_camera_ray(pl_image_point(vec2(q) + 0.5), origin, dir);
-            float t;
-            if (!dr_sphere_front_t(origin, dir, s.xyz, s.w, t))
+            drk_sphere_hit hit = drk_sphere_front_hit(origin, dir, s.xyz, s.w);
+            if (!hit.met)
                 continue;
+            float t = hit.t;
             // The far side: t_far = 2 (closest approach) − t_near.
             float t_far = 2.0 * dot(s.xyz - origin, dir) - t;
             vec2 pixel;

@@ -8,7 +8,7 @@
 // PL_EXACT_NORMAL the outer normal where that ray enters the sphere.
 //
 // PL_IMPOSTOR: the fragment belongs to the impostor quad (impostor.geom);
-// it is covered when the ray meets the sphere (dr_sphere_front_t, as the
+// it is covered when the ray meets the sphere (drk_sphere_front_hit, as the
 // oracle) at a view depth within [near, far] — and, with the view-axis
 // hemisphere silhouette (PL_POLE_AXIS), on the pole's side — and writes
 // that hit's window depth, which is never nearer than the quad
@@ -39,9 +39,10 @@ void main()
     float radius = pl_sphere.w;
 #endif
 #if PL_IMPOSTOR
-    float t;
-    if (!dr_sphere_front_t(origin, dir, pl_sphere.xyz, radius, t))
+    drk_sphere_hit front = drk_sphere_front_hit(origin, dir, pl_sphere.xyz, radius);
+    if (!front.met)
         discard;
+    float t = front.t;
     vec3 hit = (origin - pl_sphere.xyz) + t * dir; // offset from the centre
     vec3 point = origin + t * dir;
     float depth = pl_view_depth(point);
@@ -71,8 +72,9 @@ void main()
 #if PL_IMPOSTOR
     vec3 normal = normalize(hit);
 #elif PL_EXACT_NORMAL
-    float t;
-    bool met = dr_sphere_front_t(origin, dir, pl_sphere.xyz, radius, t);
+    drk_sphere_hit front = drk_sphere_front_hit(origin, dir, pl_sphere.xyz, radius);
+    bool met = front.met;
+    float t = front.t;
     // A fragment of the inscribed polygon always meets the sphere, up to
     // rounding at the rim: there the closest approach stands in.
     vec3 f = origin - pl_sphere.xyz;

@@ -9,19 +9,18 @@ flat in uint vs_id[];
 patch out vec4 tc_sphere;
 patch out uint tc_id;
 patch out vec3 tc_pole; // toward the eye, or −view axis with PL_POLE_AXIS
-patch out vec3 tc_tx;   // dr_hemisphere_frame of the pole
+patch out vec3 tc_tx;   // drk_hemisphere_frame of the pole
 patch out vec3 tc_ty;
-patch out float tc_q;   // dr_cap_offset's q: R/d toward the eye, 0 for the hemisphere
+patch out float tc_q;   // drk_cap_offset's q: R/d toward the eye, 0 for the hemisphere
 void main()
 {
     tc_sphere = vs_sphere[0];
     tc_id = vs_id[0];
     vec3 pole = pl_pole(vs_sphere[0].xyz);
-    vec3 tx, ty;
-    dr_hemisphere_frame(pole, tx, ty);
+    drk_frame frame = drk_hemisphere_frame(pole);
     tc_pole = pole;
-    tc_tx = tx;
-    tc_ty = ty;
+    tc_tx = frame.tx;
+    tc_ty = frame.ty;
 #if PL_CAMERA_ORTHO || PL_POLE_AXIS
     tc_q = 0.0; // the hemisphere: orthographic, or the view-axis pole's literal reading
 #else

@@ -1,7 +1,7 @@
 // droplet.tese — the visible cap (docs/model.md §3): the tessellated unit
-// square mapped by dr_cap_offset — the part of the sphere the eye sees, up
+// square mapped by drk_cap_offset — the part of the sphere the eye sees, up
 // to the tangent circle, with the quad's grid undistorted as the eye sees
-// it (q = 0: the paper's hemisphere, dr_hemisphere_offset) — oriented by
+// it (q = 0: the paper's hemisphere, drk_hemisphere_offset) — oriented by
 // the hemisphere frame the TCS computed once per patch (pole toward the
 // eye, or −view axis with PL_POLE_AXIS). Triangles wind counter-clockwise
 // seen from the pole; with the view-axis pole the hemisphere folds away
@@ -19,7 +19,7 @@ flat out vec4 pl_sphere;  // centre, radius
 flat out uint pl_id;      // index in the scene's droplet array
 void main()
 {
-    vec3 h = dr_cap_offset(gl_TessCoord.xy, tc_sphere.w, tc_q);
+    vec3 h = drk_cap_offset(gl_TessCoord.x, gl_TessCoord.y, tc_sphere.w, tc_q);
     vec3 offset = h.x * tc_tx + h.y * tc_ty + h.z * tc_pole;
     pl_offset = offset;
     pl_sphere = tc_sphere;

@@ -43,7 +43,8 @@ void main()
     float depth = clamp(z - s.w, u_near, u_far);
     // The viewport's half extent in the tangent plane.
     vec2 half_view = 1.0 / u_proj_scale;
-    dr_screen_bound_t b = dr_sphere_screen_bound(s);
+    drk_screen_bound b = dr_sphere_screen_bound(s);
+    vec2 axis = vec2(b.axis_x, b.axis_y);
     float reach = max(max(abs(b.rho_min), abs(b.rho_max)), b.tau);
     if (!b.bounded || !(reach < 64.0 * max(half_view.x, half_view.y))) {
         // The whole viewport, at the near plane (window depth 0).
@@ -59,11 +60,11 @@ void main()
 #else
     float pad = (reach + 1.0 + magnitude / depth) * (1.0 / 65536.0);
 #endif
-    vec2 across = vec2(-b.axis.y, b.axis.x);
+    vec2 across = vec2(-axis.y, axis.x);
     for (int k = 0; k < 4; k++) {
         float rho = (k & 1) != 0 ? b.rho_max + pad : b.rho_min - pad;
         float sigma = (k & 2) != 0 ? b.tau + pad : -(b.tau + pad);
-        vec2 t = rho * b.axis + sigma * across; // tangent-plane point
+        vec2 t = rho * axis + sigma * across; // tangent-plane point
 #if PL_CAMERA_ORTHO
         vec3 world = u_eye + t.x * u_cam_side + t.y * u_cam_up + depth * u_cam_forward;
 #else

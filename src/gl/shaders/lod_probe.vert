@@ -8,7 +8,7 @@ flat out int probe_level;
 flat out int probe_bound_holds;
 void main()
 {
-    dr_lod_t lod = dr_droplet_lod(a_sphere);
+    drk_lod lod = dr_droplet_lod(a_sphere);
     probe_level = lod.level;
     probe_bound_holds = lod.bound_holds ? 1 : 0;
 }

@@ -1,6 +1,7 @@
 // pipeline.glsl — what every stage of the droplet pipeline shares: the
-// camera (docs/model.md §1, §11: the model's exact rays), the sphere front
-// hit of a view ray, the hemisphere pole and the droplet LOD level. The
+// camera (docs/model.md §1, §11: the model's exact rays), the hemisphere
+// pole, the droplet LOD level and the sphere screen bound (the sphere front
+// hit of a view ray is the kernel drk_sphere_front_hit). The
 // permutations (PL_*, src/gl/pipeline_permutations.h) default to 0 in the
 // generated tables.glsl.
 
@@ -54,29 +55,6 @@ float pl_view_depth(vec3 p)
     return dot(p - u_eye, u_cam_forward);
 }
 
-// **Sphere front hit** (docs/model.md §4; C: dr_sphere_front_t in
-// src/trace/sphere.c): the entering intersection of the ray origin + t·dir
-// (dir unit) with the sphere (centre, radius). True with *t when the origin
-// is strictly outside and the line enters the sphere at t ≥ 0; false for a
-// miss, a sphere behind, or an origin inside or on the sphere. With
-// f = origin − centre, b = f·dir: Δ = r² − |f − b·dir|² (no cancellation of
-// two huge squares), t = c / (−b + sqrt(Δ)), c = |f|² − r².
-bool dr_sphere_front_t(vec3 origin, vec3 dir, vec3 centre, float radius, out float t)
-{
-    t = -1.0;
-    vec3 f = origin - centre;
-    float b = dot(f, dir);
-    float c = dot(f, f) - radius * radius;
-    if (!(c > 0.0) || !(b < 0.0))
-        return false;
-    vec3 v = f - b * dir;
-    float delta = radius * radius - dot(v, v);
-    if (!(delta >= 0.0))
-        return false;
-    t = c / (-b + sqrt(delta));
-    return true;
-}
-
 // The hemisphere pole of a droplet (docs/model.md §3).
 vec3 pl_pole(vec3 centre)
 {
@@ -95,14 +73,13 @@ uniform int u_lod_cap;    // GL_MAX_TESS_GEN_LEVEL
 // this pass's camera — d the eye's distance to the outline, the tangent
 // length sqrt(|E − C|² − R²) (1 orthographic), the projection's scale —
 // with Δp and the cap.
-dr_lod_t dr_droplet_lod(vec4 s)
+drk_lod dr_droplet_lod(vec4 s)
 {
 #if PL_CAMERA_ORTHO
     float d = 1.0;
     bool ortho = true;
 #else
-    float centre = length(s.xyz - u_eye);
-    float d = sqrt(max((centre - s.w) * (centre + s.w), 0.0));
+    float d = drk_lod_outline_distance(length(s.xyz - u_eye), s.w);
     bool ortho = false;
 #endif
     return dr_lod_compute(s.w, d, u_viewport, u_proj_scale, u_lod_dp, ortho, u_lod_cap);
@@ -120,42 +97,11 @@ float pl_window_depth(vec3 p, out vec2 pixel, out bool in_front)
 }
 
 // **Sphere screen bound** (docs/model.md §12; C: dr_sphere_screen_bound in
-// src/scene/sphere_bound.c): the smallest rectangle of the camera's tangent
-// plane — (x/z, y/z) of the view coordinates in perspective, (x, y)
-// orthographic — holding the projection of sphere s: ρ along `axis` (the
-// direction of the centre's (x, y)) in [rho_min, rho_max], |σ| ≤ tau across
-// it. bounded = false when the sphere reaches the eye plane (perspective
-// z ≤ R): the projection is unbounded there.
-struct dr_screen_bound_t {
-    bool bounded;
-    vec2 axis;
-    float rho_min, rho_max, tau;
-};
-
-dr_screen_bound_t dr_sphere_screen_bound(vec4 s)
+// src/scene/sphere_bound.c): sphere s in this pass's view coordinates, and
+// the kernel (src/optics/kernels/sphere.h).
+drk_screen_bound dr_sphere_screen_bound(vec4 s)
 {
-    dr_screen_bound_t b;
     vec3 rel = s.xyz - u_eye;
-    float x = dot(rel, u_cam_side), y = dot(rel, u_cam_up), z = dot(rel, u_cam_forward);
-    float h = length(vec2(x, y));
-    b.axis = h > 0.0 ? vec2(x, y) / h : vec2(1.0, 0.0);
-#if PL_CAMERA_ORTHO
-    b.bounded = true;
-    b.rho_min = h - s.w;
-    b.rho_max = h + s.w;
-    b.tau = s.w;
-#else
-    float g = (z - s.w) * (z + s.w);
-    b.bounded = z > s.w && g > 0.0;
-    b.rho_min = 0.0;
-    b.rho_max = 0.0;
-    b.tau = 0.0;
-    if (b.bounded) {
-        float big = h * z + s.w * sqrt(h * h + g);
-        b.rho_max = big / g;
-        b.rho_min = (h - s.w) * (h + s.w) / big;
-        b.tau = s.w / sqrt(g);
-    }
-#endif
-    return b;
+    return drk_sphere_screen_bound(dot(rel, u_cam_side), dot(rel, u_cam_up),
+                                   dot(rel, u_cam_forward), s.w, PL_CAMERA_ORTHO != 0);
 }
