@@ -208,7 +208,7 @@ DRK_FN drk_entry_paths drk_entry_solve(drk_real n, drk_vec3 light, drk_vec3 norm
             /* One path per entry normal (the axial path at m = L, a root at
              * the shared end of two pieces). */
             bool known = false;
-            for (int i = 0; i < r.count; i++) {
+            for (int i = 0; i < r.count && !known; i++) {
                 drk_vec3 d = v3_sub(r.paths[i].entry_normal, p.entry_normal);
                 if (v3_dot(d, d) <= DRK_ENTRY_SAME_PATH_SQ)
                     known = true;

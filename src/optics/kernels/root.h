@@ -113,9 +113,13 @@ DRK_FN drk_root drk_root_take_g(drk_root s, drk_real gt)
         s.b = s.t;
         s.gb = gt;
     }
-    drk_real width = drk_max(drk_max(drk_abs(s.a), drk_abs(s.b)), s.scale);
-    bool collapsed = drk_abs(s.b - s.a) <= 4.0 * DRK_EPSILON * width || s.b == s.a;
-    if (!(s.steps < s.max_steps) || gt == 0.0 || (s.converge && collapsed))
+    if (!(s.steps < s.max_steps) || gt == 0.0)
+        return drk_root_stop(s);
+    /* Collapsed to 4 ulp of max(|a|, |b|, scale), written as three tests
+     * (no call of fmax in C). */
+    drk_real w = drk_abs(s.b - s.a), ulps = 4.0 * DRK_EPSILON;
+    if (s.converge && (w <= ulps * drk_abs(s.a) || w <= ulps * drk_abs(s.b) ||
+                       w <= ulps * s.scale || s.b == s.a))
         return drk_root_stop(s);
     s.state = DRK_ROOT_WANTS_STEP;
     return s;
@@ -124,9 +128,9 @@ DRK_FN drk_root drk_root_take_g(drk_root s, drk_real gt)
 /* The Newton step at s.t: the next point is s.t − newton_step. */
 DRK_FN drk_root drk_root_take_step(drk_root s, drk_real newton_step)
 {
-    /* A step of a few ulp: converged to the precision of g. */
-    drk_real tolerance = 2.0 * DRK_EPSILON * drk_max(drk_abs(s.t), s.scale);
-    if (s.converge && drk_abs(newton_step) <= tolerance)
+    /* A step of 2 ulp of max(|t|, scale): converged to the precision of g. */
+    drk_real size = drk_abs(newton_step), ulps = 2.0 * DRK_EPSILON;
+    if (s.converge && (size <= ulps * drk_abs(s.t) || size <= ulps * s.scale))
         return drk_root_stop(s);
     drk_real next = s.t - newton_step;
     if (!drk_root_inside(s, next)) {
