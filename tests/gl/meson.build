@@ -3,10 +3,9 @@
 # exits 77 and meson reports SKIP, or, with DROPREF_REQUIRE_GL=1 (.ci/run),
 # exits 1 and fails. Any failure after the probe is a failure. The golden
 # suite (dropref validate) has no skip: a case it cannot render fails.
-foreach name : ['optics_surface', 'optics_entry', 'optics_lod', 'images', 'culling', 'environment',
-                'outline']
+foreach name : ['optics', 'entry', 'lod', 'images', 'culling', 'environment', 'outline']
   exe = executable('test_gl_' + name, 'test_gl_' + name + '.c',
-    include_directories : [inc, test_inc],
+    include_directories : [inc, test_inc, include_directories('../../src/optics')],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
     dependencies : [dropref_dep, libm])
   test('gl_' + name, exe, suite : 'gl', timeout : 120,
@@ -15,15 +14,14 @@ endforeach
 
 # The pipeline's named formulas in GLSL against their C functions, in a
 # compute shader: the geometry (camera ray, sphere front hit, droplet LOD
-# level, screen bound) and the shading (sky radiance and environment
-# lookup, opaque shading, droplet layer) apart.
-foreach part : ['geometry', 'shading']
-  exe = executable('test_gl_pipeline_functions_' + part,
-    'test_gl_pipeline_functions_' + part + '.c',
+# level, sphere screen bound) and the shading (sky radiance, environment
+# lookup, opaque shading, droplet layer).
+foreach name : ['functions', 'shading']
+  exe = executable('test_gl_pipeline_' + name, 'test_gl_pipeline_' + name + '.c',
     include_directories : [inc, test_inc, include_directories('../../src/trace')],
     c_args : ['-DDROPREF_GL_TEST_DIR="' + meson.current_source_dir() + '"'],
     dependencies : [dropref_dep, libm])
-  test('gl_pipeline_functions_' + part, exe, suite : 'gl', timeout : 120)
+  test('gl_pipeline_' + name, exe, suite : 'gl', timeout : 120)
 endforeach
 
 # Peeling's early stop, the image size limit, the term sums at spp > 1 and

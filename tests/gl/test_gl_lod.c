@@ -1,69 +1,20 @@
-/* test_gl_optics_lod.c — the GLSL of the droplet's tessellation against the
- * C oracle (gl_optics_program.h): the hemisphere parametrisation, its
- * inverse and frame, the visible cap's parametrisation, and the LOD formula
- * with its levels (equal away from a level boundary, where a float α may
- * land on the other side). */
-#include "gl_optics_program.h"
+/* test_gl_lod.c — the LOD sector formula of docs/model.md §2 (the kernels
+ * of src/optics/kernels/lod.h and dr_lod_compute of optics.glsl), the
+ * outer-ring sector, the bound-keeping level and the float inverse
+ * trigonometry of common.glsl, in a compute shader
+ * (tests/gl/optics_harness.comp) against the C oracle. Levels must agree
+ * except within a stated band around their decision boundaries.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
-/* ---- hemisphere --------------------------------------------------------- */
-
-static void test_hemisphere(GLuint program)
-{
-    printf("hemisphere parametrisation, inverse and frame; visible cap parametrisation\n");
-    th_rng rng = th_rng_seeded(41);
-    batch b = {0};
-    for (int i = 0; i <= 100; i++)
-        for (int j = 0; j <= 100; j++) {
-            float *r = batch_add(&b);
-            r[0] = fl(i / 100.0);
-            r[1] = fl(j / 100.0);
-            r[2] = fl(0.5 + 2.0 * th_uniform(&rng));
-            dr_vec3 pole = random_unit(&rng);
-            if (i == 0 && j < 4) { /* the frame's special poles: ±z, −0 */
-                static const double pz[4] = {1.0, -1.0, 1e-30, -1e-30};
-                pole = unit(j < 2 ? 0.0 : 1.0, 0.0, pz[j]);
-            }
-            put_vec(r + 3, pole);
-            /* q = R/d of the visible cap: 0 (the hemisphere) and 1e-6 … 0.98 */
-            r[6] = (i + j) % 7 == 0 ? 0.0f : fl(0.98 * pow(th_uniform(&rng), 3.0) + 1e-6);
-        }
-    if (!run_batch(program, FN_HEMISPHERE, &b)) {
-        th_check(0, "hemisphere harness run failed");
-        return;
-    }
-    STAT(off, "hemisphere offset / radius");
-    STAT(fr, "hemisphere frame tx, ty");
-    STAT(uv, "hemisphere uv (inverse)");
-    STAT(cap, "visible cap offset / radius");
-    for (int i = 0; i < b.count; i++) {
-        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
-        double radius = in[2];
-        dr_vec3 o = dr_hemisphere_offset(in[0], in[1], radius), tx, ty;
-        float scaled[3] = {fl(dbl(out[0]) / radius), fl(dbl(out[1]) / radius),
-                           fl(dbl(out[2]) / radius)};
-        dr_vec3 o_unit = {o.x / radius, o.y / radius, o.z / radius};
-        check_vec(&off, scaled, o_unit, "hemisphere", i);
-        dr_vec3 c = dr_cap_offset(in[0], in[1], radius, in[6]);
-        float cap_scaled[3] = {fl(dbl(out[11]) / radius), fl(dbl(out[12]) / radius),
-                               fl(dbl(out[13]) / radius)};
-        dr_vec3 c_unit = {c.x / radius, c.y / radius, c.z / radius};
-        check_vec(&cap, cap_scaled, c_unit, "visible cap", i);
-        dr_hemisphere_frame(vec_of(in + 3), &tx, &ty);
-        check_vec(&fr, out + 3, tx, "frame tx", i);
-        check_vec(&fr, out + 6, ty, "frame ty", i);
-        double u, v;
-        dr_hemisphere_uv(o, radius, &u, &v);
-        stat_check(&uv, out[9], u, 0, "u=%.9g v=%.9g", dbl(in[0]), dbl(in[1]));
-        stat_check(&uv, out[10], v, 0, "u=%.9g v=%.9g", dbl(in[0]), dbl(in[1]));
-    }
-    stat_report(&off, 1e-6, 0.0);
-    /* the hemisphere's bound: (q + w)/(1 + q w) and sqrt((1 − q)(1 + q)) add
-     * a few float ulps to its */
-    stat_report(&cap, 1e-6, 0.0);
-    stat_report(&fr, 1e-6, 0.0);
-    stat_report(&uv, 1e-5, 0.0);
-    batch_free(&b);
-}
+#include "dropref/dr_optics.h"
+#include "gl_context.h"
+#include "harness.h"
+#include "optics_harness.h"
 
 /* ---- level of detail ---------------------------------------------------- */
 
@@ -79,7 +30,7 @@ static int near_level_boundary(double alpha, int level)
 
 static void test_lod(GLuint program)
 {
-    printf("LOD (dr_lod_compute): R, d, viewport, projection, dp sweeps; perspective and ortho\n");
+    printf("LOD (dr_lod_compute on kernels drk_lod_*): R, d, viewport, projection, dp sweeps; perspective and ortho\n");
     batch b = {0};
     static const int viewports[][2] = {{1280, 720}, {64, 48}, {1, 1}};
     static const double dps[] = {0.25, 0.5, 1.0, 2.0};
@@ -199,9 +150,14 @@ static void test_lod(GLuint program)
     batch_free(&lv);
 }
 
-
 int main(void)
 {
-    static const gl_optics_part parts[] = {test_hemisphere, test_lod};
-    return gl_optics_main("gl_optics_lod", parts, sizeof parts / sizeof parts[0]);
+    gl_context *ctx = gtu_context_or_skip("gl_lod", 4, 3, 0);
+    GLuint program = optics_harness_program();
+    if (program) {
+        test_lod(program);
+    }
+    glDeleteProgram(program);
+    gl_context_destroy(ctx);
+    return th_finish("gl_lod");
 }

@@ -1,8 +1,21 @@
-/* test_gl_pipeline_functions_shading.c — the GLSL of the pipeline's shading
- * against its C functions (gl_pipeline_functions.h): the environment lookup
- * (the sky and a constant colour), the opaque surfaces' shading and the
- * droplet layer's terms. */
-#include "gl_pipeline_functions.h"
+/* test_gl_pipeline_shading.c — the GLSL of the pipeline's shading
+ * (docs/model.md §8–§10: sky radiance, environment lookup, opaque shading,
+ * the droplet layer through the optics kernels), run in a compute shader
+ * (tests/gl/pipeline_harness.comp) on dense sweeps of inputs, against the
+ * C functions of the same name. As in test_gl_pipeline_functions.c the
+ * inputs are rounded to float first; where a formula is sensitive to its
+ * inputs (the terminator, TIR, the caustic), each value is held to its
+ * float rounding plus the allowance: how far the C result moves when the
+ * inputs move by a few float ulps.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "opaque_shading.h"
+#include "pipeline_harness.h"
 
 /* ---- environment, opaque shading, droplet layer ------------------------------- */
 
@@ -191,11 +204,11 @@ static void test_droplet_layer(GLuint program)
 
 int main(void)
 {
-    gl_context *ctx = gtu_context_or_skip("gl_pipeline_functions_shading", 4, 3, 0);
-    char *harness = gtu_read_text(DROPREF_GL_TEST_DIR "/pipeline_harness.comp");
-    if (!th_check(harness != NULL, "the harness shader could not be read")) {
+    gl_context *ctx = gtu_context_or_skip("gl_pipeline_shading", 4, 3, 0);
+    char *harness = pipeline_harness_text();
+    if (!harness) {
         gl_context_destroy(ctx);
-        return th_finish("gl_pipeline_functions_shading");
+        return th_finish("gl_pipeline_shading");
     }
     GLuint persp_sky = build_harness(harness, 0, 1), persp_const = build_harness(harness, 0, 0);
     if (persp_sky && persp_const) {
@@ -208,5 +221,5 @@ int main(void)
     glDeleteProgram(persp_const);
     free(harness);
     gl_context_destroy(ctx);
-    return th_finish("gl_pipeline_functions_shading");
+    return th_finish("gl_pipeline_shading");
 }

@@ -1,25 +1,13 @@
-/* gl_pipeline_functions.h — what the pipeline-function tests
- * (test_gl_pipeline_functions_*.c) share: the GLSL of the pipeline's named
- * formulas (docs/model.md §3–§12) runs in a compute shader
- * (tests/gl/pipeline_harness.comp, picked by its FN_ id) on dense sweeps of
- * inputs, against the C function of the same name; here are the scene every
- * harness run shares, its uniforms and the harness build.
- *
- * The inputs are rounded to float first and the C side is evaluated in
- * double on exactly those values, so a difference is the float port's own.
- * Where a formula is sensitive to its inputs (the terminator, TIR, the
- * caustic), each value is held to its float rounding plus the allowance:
- * how far the C result moves when the inputs move by a few float ulps.
- * Every quantity prints its largest difference, where it occurs, and the
- * bound it is held to.
- */
-#ifndef DROPREF_TEST_GL_PIPELINE_FUNCTIONS_H
-#define DROPREF_TEST_GL_PIPELINE_FUNCTIONS_H
+/* pipeline_harness.h — what the tests of the pipeline's GLSL share
+ * (test_gl_pipeline_functions.c, test_gl_pipeline_shading.c): the functions
+ * of pipeline_harness.comp, the scene every run shares (a liquid, a light,
+ * a sky, two cameras), the uniforms as the pipeline sets them, and the
+ * harness built with its permutations. */
+#ifndef DROPREF_PIPELINE_HARNESS_H
+#define DROPREF_PIPELINE_HARNESS_H
 
 #include <float.h>
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "dropref/dr_camera.h"
@@ -27,16 +15,14 @@
 #include "droplet_layer.h"
 #include "gl_harness.h"
 #include "gl_shader.h"
-#include "gl_shader_sources.h"
 #include "gl_test_util.h"
 #include "harness.h"
-#include "opaque_shading.h"
 #include "render_env.h"
-#include "sphere.h"
 
 #ifndef DROPREF_GL_TEST_DIR
 #define DROPREF_GL_TEST_DIR "."
 #endif
+
 
 /* float's machine epsilon, in double. */
 #define FEPS ((double)FLT_EPSILON)
@@ -46,15 +32,11 @@ enum {
     FN_SCREEN_BOUND
 };
 
-/* Each test uses most of these, none all of them. */
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-
 /* The scene every harness run shares: a liquid, a light, a sky and the two
  * cameras. */
 static const dr_liquid liquid = {1.33, {0.6, 0.2, 0.08}, {0.1, 0.12, 0.15}, 0.25, 0.9};
 
-static dr_light test_light(void)
+static inline dr_light test_light(void)
 {
     dr_light l;
     l.direction = unit(-0.3, -0.8, -0.5);
@@ -62,7 +44,7 @@ static dr_light test_light(void)
     return l;
 }
 
-static dr_sky test_sky(void)
+static inline dr_sky test_sky(void)
 {
     dr_sky s;
     memset(&s, 0, sizeof s);
@@ -76,7 +58,7 @@ static dr_sky test_sky(void)
     return s;
 }
 
-static dr_camera test_camera(int ortho)
+static inline dr_camera test_camera(int ortho)
 {
     dr_camera c;
     memset(&c, 0, sizeof c);
@@ -94,25 +76,25 @@ static dr_camera test_camera(int ortho)
 }
 
 /* The single-precision values the pipeline's uniforms hold. */
-static dr_vec3 fl3(dr_vec3 v)
+static inline dr_vec3 fl3(dr_vec3 v)
 {
     dr_vec3 r = {fl(v.x), fl(v.y), fl(v.z)};
     return r;
 }
 
-static void set3(GLuint p, const char *name, dr_vec3 v)
+static inline void set3(GLuint p, const char *name, dr_vec3 v)
 {
     glUniform3f(glGetUniformLocation(p, name), fl(v.x), fl(v.y), fl(v.z));
 }
 
-static void set_rgb3(GLuint p, const char *name, dr_rgb v)
+static inline void set_rgb3(GLuint p, const char *name, dr_rgb v)
 {
     glUniform3f(glGetUniformLocation(p, name), fl(v.r), fl(v.g), fl(v.b));
 }
 
 /* The uniforms of pipeline.glsl, environment.glsl and droplet_layer.glsl, as
  * src/gl/pipeline_uniforms.c sets them. */
-static void set_scene_uniforms(GLuint p, const dr_camera *cam, double lod_dp, int lod_cap)
+static inline void set_scene_uniforms(GLuint p, const dr_camera *cam, double lod_dp, int lod_cap)
 {
     double view[16], proj[16];
     dr_camera_view_matrix(cam, view);
@@ -152,14 +134,14 @@ static void set_scene_uniforms(GLuint p, const dr_camera *cam, double lod_dp, in
 
 /* The C side's camera, environment and light with every value rounded to
  * the float the uniform holds, so that the comparison measures the GLSL. */
-static dr_camera float_camera(const dr_camera *c)
+static inline dr_camera float_camera(const dr_camera *c)
 {
     dr_camera r = *c;
     r.position = fl3(c->position);
     return r;
 }
 
-static render_env float_env(int sky)
+static inline render_env float_env(int sky)
 {
     render_env e;
     memset(&e, 0, sizeof e);
@@ -170,21 +152,15 @@ static render_env float_env(int sky)
     return e;
 }
 
-static GLuint build_harness(const char *text, int ortho, int sky)
+static inline GLuint build_harness(const char *text, int ortho, int sky)
 {
-    static const char *const libraries[] = {"tables.glsl", "common.glsl", "optics.glsl",
-                                            "pipeline.glsl", "environment.glsl",
-                                            "opaque_shading.glsl", "droplet_layer.glsl"};
-    gl_stage_source stage = {0};
-    stage.stage = GL_COMPUTE_SHADER;
-    stage.name = "pipeline_harness.comp";
-    for (size_t k = 0; k < sizeof libraries / sizeof libraries[0]; k++) {
-        stage.parts[k].name = libraries[k];
-        stage.parts[k].text = gl_shader_source_find(libraries[k]);
-    }
-    stage.parts[7].name = "pipeline_harness.comp";
-    stage.parts[7].text = text;
-    stage.part_count = 8;
+    /* The core parts and the libraries the harness names (@libraries). */
+    gl_stage_source stage;
+    dr_error err = {0};
+    if (!th_check(gl_stage_from_text(GL_COMPUTE_SHADER, "pipeline_harness.comp", text, &stage,
+                                     &err) == DR_OK,
+                  "assembling the pipeline harness: %s", err.message))
+        return 0;
     const char *defines[16];
     int n = 0;
 #define EFFECT_ON(NAME, key, bit) defines[n++] = "DR_EFFECT_" #NAME;
@@ -194,12 +170,18 @@ static GLuint build_harness(const char *text, int ortho, int sky)
         defines[n++] = "PL_CAMERA_ORTHO";
     defines[n++] = sky ? "PL_ENV=3" : "PL_ENV=0";
     GLuint program = 0;
-    dr_error err = {0};
     th_check(gl_program_build(&stage, 1, defines, n, &program, &err) == DR_OK,
              "building the pipeline harness (ortho %d, sky %d): %s", ortho, sky, err.message);
     return program;
 }
 
-#pragma GCC diagnostic pop
+/* The harness of pipeline_harness.comp read from the test directory, or
+ * NULL (a failed check). */
+static inline char *pipeline_harness_text(void)
+{
+    char *text = gtu_read_text(DROPREF_GL_TEST_DIR "/pipeline_harness.comp");
+    th_check(text != NULL, "the harness shader could not be read");
+    return text;
+}
 
 #endif

@@ -1,9 +1,23 @@
-/* test_gl_optics_entry.c — the GLSL entry-point solve against the C oracle
- * (gl_optics_program.h): the paths and their count, away from the ends of
- * the monotonic pieces where a float rounding may add or drop a path
- * (counted and reported), the K-step solve, and the pieces: the quartic f,
- * the residual g, the turning point and the deviation. */
-#include "gl_optics_program.h"
+/* test_gl_entry.c — the entry solve of docs/model.md §6 and its pieces
+ * (the kernels of src/optics/kernels/entry.h) and the bracketed Newton
+ * iteration they run on (kernels/root.h), in a compute shader
+ * (tests/gl/optics_harness.comp) against the C oracle, which runs the same
+ * kernels in double. As in test_gl_optics.c the inputs are rounded to float
+ * first; path counts must agree except within a stated band around the
+ * ends of the monotonic pieces, where a float rounding may move a root
+ * across an end.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dropref/dr_optics.h"
+#include "gl_context.h"
+#include "harness.h"
+#include "optics_harness.h"
+#include "root_solve.h"
 
 /* ---- the entry solve ---------------------------------------------------- */
 
@@ -37,7 +51,7 @@ static void test_entry(GLuint program)
      * count may differ: float rounds g by a few 1e-7, the root's position
      * by sqrt of that near the caustic. */
     const double band_tol = 2e-5;
-    printf("entry solve (dr_entry_solve): n in {1.0001 .. 4}, xi from -0.02 to pi/2, "
+    printf("entry solve (kernel drk_entry_solve, C dr_entry_solve): n in {1.0001 .. 4}, xi from -0.02 to pi/2, "
            "m = L, K in {exact, 0, 1, 2, 4}\n");
     th_rng rng = th_rng_seeded(23);
     batch b = {0};
@@ -195,7 +209,7 @@ static void test_entry(GLuint program)
 
 static void test_entry_pieces(GLuint program)
 {
-    printf("entry quartic f, residual g, turning point, deviation\n");
+    printf("entry quartic f, residual g, turning point, deviation (kernels drk_entry_*)\n");
     batch b = {0};
     for (int ni = 0; ni < INDEX_COUNT; ni++)
         for (int ci = -20; ci <= 20; ci++)
@@ -234,9 +248,131 @@ static void test_entry_pieces(GLuint program)
     batch_free(&b);
 }
 
+/* ---- the root finder ---------------------------------------------------- */
+
+/* The harness's test functions (optics_harness.comp root_g), in double. */
+typedef struct root_case {
+    int f;
+    double k;
+} root_case;
+
+static double root_case_g(void *user, double t, double *slope)
+{
+    const root_case *c = user;
+    double u = t - c->k;
+    *slope = c->f == 0 ? 3.0 * t * t : 3.0 * u * u + 1e-3;
+    return c->f == 0 ? t * t * t - c->k : u * u * u + 1e-3 * u;
+}
+
+static void test_root(GLuint program)
+{
+    printf("bracketed Newton (kernels/root.h): t^3 - k on [0, 2], (t - k)^3 + 1e-3 (t - k) on "
+           "[-1, 1]; converged with and without g', and 3 fixed steps\n");
+    batch b = {0};
+    enum { CASES = 2000 };
+    /* mode 0: converge, Newton (32 steps at most, as the entry solve in
+     * float); 1: converge, secant and bisection only (200); 2: 3 steps. */
+    static const int mode_steps[3] = {32, 200, 3};
+    for (int i = 0; i < CASES; i++)
+        for (int mode = 0; mode < 3; mode++) {
+            float *r = batch_add(&b);
+            int f = i % 2;
+            double u = (i / 2 + 0.5) / (CASES / 2);
+            r[0] = (float)f;
+            /* t³ − k: k in [0.01, 7.9]; the flat one: k in ±[0.01, 0.8]. */
+            double k = f == 0 ? 0.01 + 7.89 * u
+                              : u < 0.5 ? -0.8 + 1.58 * u : 0.01 + 1.58 * (u - 0.5);
+            r[1] = fl(k);
+            r[2] = f == 0 ? 0.0f : -1.0f;
+            r[3] = f == 0 ? 2.0f : 1.0f;
+            r[4] = (float)mode_steps[mode];
+            r[5] = mode < 2 ? 1.0f : 0.0f;
+            r[6] = mode != 1 ? 1.0f : 0.0f;
+        }
+    if (!run_batch(program, FN_ROOT, &b)) {
+        th_check(0, "root harness run failed");
+        return;
+    }
+    const double feps = FLT_EPSILON;
+    double worst[2] = {0.0, 0.0};
+    int most_steps[2] = {0, 0};
+    long fixed_cases = 0, fixed_compared = 0, fixed_steps_mismatch = 0, fixed_outside = 0;
+    long capped = 0;
+    STAT(fixed, "3 Newton steps, float against double");
+    for (int i = 0; i < b.count; i++) {
+        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
+        root_case c = {(int)in[0], in[1]};
+        int mode = i % 3;
+        double root = c.f == 0 ? cbrt(c.k) : c.k;
+        if (mode < 2) {
+            /* g in float: t³ − k to 2 ulp of max(t³, k) over g' = 3t²; the
+             * flat one exactly at its root (u = t − k is exact there); and
+             * the stop, 2 ulp of t, plus t's own ulp. */
+            double eval = c.f == 0 ? 2.0 * feps * c.k / (3.0 * root * root) : 0.0;
+            double bound = eval + 4.0 * feps * fabs(root);
+            double err = fabs(dbl(out[0]) - root);
+            worst[mode] = fmax(worst[mode], err / bound);
+            if (out[2] > most_steps[mode])
+                most_steps[mode] = (int)out[2];
+            capped += (int)out[2] >= mode_steps[mode];
+            if (err > bound)
+                printf("  f%d k=%.9g mode %d: t %.9g root %.17g error %.3g > bound %.3g\n", c.f,
+                       c.k, mode, dbl(out[0]), root, err, bound);
+        } else {
+            double s, a = in[2], bb = in[3];
+            drk_root_result want = drk_root_solve(root_case_g, &c, a, root_case_g(&c, a, &s), bb,
+                                                  root_case_g(&c, bb, &s), 3, 0, 0.0);
+            /* Three steps from the secant point are not converged: the
+             * double iteration for k ± 2 float ulps is the allowance. */
+            double allow = 0.0;
+            for (int dk = -1; dk <= 1; dk += 2) {
+                root_case m = {c.f, c.k + dk * two_ulp * fmax(fabs(c.k), 1e-3)};
+                drk_root_result r2 = drk_root_solve(root_case_g, &m, a, root_case_g(&m, a, &s), bb,
+                                                    root_case_g(&m, bb, &s), 3, 0, 0.0);
+                allow = fmax(allow, fabs(r2.t - want.t));
+            }
+            /* A float iterate that reaches float precision within the
+             * three steps stands on an end of its bracket, and its next
+             * Newton step, too small to move it, counts as leaving the
+             * bracket: the fallback moves it (the paper's iteration keeps
+             * no 2-ulp stop). Where float and double fell back alike, both
+             * ran the same steps. */
+            fixed_cases++;
+            if ((int)out[3] == want.fallbacks) {
+                fixed_compared++;
+                stat_check_allow(&fixed, out[0], want.t, allow, "f%d k=%.9g", c.f, c.k);
+                /* Fewer only where float's g reached 0 exactly. */
+                fixed_steps_mismatch += (int)out[2] != want.steps && out[1] != 0.0f;
+            }
+            fixed_outside += !(out[0] > in[2] && out[0] < in[3]);
+        }
+    }
+    th_measure_le("root, Newton: error / bound", worst[0], 1.0);
+    th_measure_le("root, secant and bisection: error / bound", worst[1], 1.0);
+    printf("  most steps: Newton %d (limit 32), secant and bisection %d (limit 200)\n",
+           most_steps[0], most_steps[1]);
+    th_measure_le("root: converged searches that ran into the step limit", (double)capped, 0.0);
+    printf("  3 steps: %ld of %ld searches with the same fallbacks in float and double\n",
+           fixed_compared, fixed_cases);
+    th_measure_le("root, 3 steps: share of searches whose fallbacks differ",
+                  1.0 - (double)fixed_compared / (double)(fixed_cases ? fixed_cases : 1), 0.01);
+    stat_report_allow(&fixed, 1e-5);
+    th_measure_le("root, 3 steps: step counts differing from the double iteration",
+                  (double)fixed_steps_mismatch, 0.0);
+    th_measure_le("root, 3 steps: iterates off the open bracket", (double)fixed_outside, 0.0);
+    batch_free(&b);
+}
 
 int main(void)
 {
-    static const gl_optics_part parts[] = {test_entry, test_entry_pieces};
-    return gl_optics_main("gl_optics_entry", parts, sizeof parts / sizeof parts[0]);
+    gl_context *ctx = gtu_context_or_skip("gl_entry", 4, 3, 0);
+    GLuint program = optics_harness_program();
+    if (program) {
+        test_entry(program);
+        test_entry_pieces(program);
+        test_root(program);
+    }
+    glDeleteProgram(program);
+    gl_context_destroy(ctx);
+    return th_finish("gl_entry");
 }

@@ -1,14 +1,35 @@
-/* test_gl_optics_surface.c — the GLSL of the surface optics against the C
- * oracle (gl_optics_program.h): unpolarised Fresnel from either side with
- * its TIR flag, Snell refraction and the view chord, and the shading: Table
- * 1, the diffuse and specular lobes, Bouguer–Beer. */
-#include "gl_optics_program.h"
+/* test_gl_optics.c — the optics kernels of Fresnel, Snell, the view chord,
+ * shading and the hemisphere (src/optics/kernels) and their GLSL
+ * completions (optics.glsl), run in a compute shader
+ * (tests/gl/optics_harness.comp) on dense sweeps of inputs, against the C
+ * oracle (dr_optics.h), which runs the same kernels in double. The entry
+ * solve and the root finder are test_gl_entry.c's, the LOD test_gl_lod.c's.
+ *
+ * The inputs are rounded to float first; the oracle is evaluated in double
+ * on exactly those float values, so the measured differences are the
+ * float evaluation's own. For every quantity the test prints the largest
+ * absolute and relative difference and the input where it occurs, and
+ * holds it to a threshold stated below. Discrete outcomes (TIR) must agree
+ * except within a stated band around their decision boundaries, where a
+ * float rounding may legitimately flip them; those cases are counted and
+ * reported.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dropref/dr_optics.h"
+#include "gl_context.h"
+#include "harness.h"
+#include "optics_harness.h"
 
 /* ---- Fresnel ------------------------------------------------------------ */
 
 static void test_fresnel(GLuint program)
 {
-    printf("Fresnel (dr_fresnel_unpolarized): n in {1.0001 .. 4}, both sides, cos_i in [0,1]\n");
+    printf("Fresnel (kernel drk_fresnel_unpolarized): n in {1.0001 .. 4}, both sides, cos_i in [0,1]\n");
     batch b = {0};
     for (int ni = 0; ni < INDEX_COUNT; ni++)
         for (int side = 0; side <= 1; side++) {
@@ -89,12 +110,12 @@ static void test_fresnel(GLuint program)
     batch_free(&b);
 }
 
-
 /* ---- Snell and the view chord ------------------------------------------ */
 
 static void test_refraction(GLuint program)
 {
-    printf("Snell (dr_refract) and the view chord (dr_view_refract)\n");
+    printf("Snell (kernel drk_refract) and the view chord (dr_view_refract on "
+           "drk_view_chord_enter)\n");
     th_rng rng = th_rng_seeded(11);
     batch sn = {0}, vc = {0};
     for (int ni = 0; ni < INDEX_COUNT; ni++) {
@@ -200,12 +221,12 @@ static void test_refraction(GLuint program)
     batch_free(&vc);
 }
 
-
 /* ---- shading ------------------------------------------------------------ */
 
 static void test_shading(GLuint program)
 {
-    printf("Table 1, diffuse and specular lobes, Bouguer-Beer\n");
+    printf("Table 1, diffuse and specular lobes, Bouguer-Beer (kernels drk_table1, "
+           "drk_diffuse_lobe, drk_specular_lobe, drk_beer)\n");
     th_rng rng = th_rng_seeded(37);
     batch tb = {0}, lb = {0};
     for (int s = 0; s <= 1; s++)
@@ -274,9 +295,78 @@ static void test_shading(GLuint program)
     batch_free(&lb);
 }
 
+/* ---- hemisphere --------------------------------------------------------- */
+
+static void test_hemisphere(GLuint program)
+{
+    printf("hemisphere parametrisation, inverse and frame; visible cap parametrisation "
+           "(kernels drk_hemisphere_*, drk_cap_offset)\n");
+    th_rng rng = th_rng_seeded(41);
+    batch b = {0};
+    for (int i = 0; i <= 100; i++)
+        for (int j = 0; j <= 100; j++) {
+            float *r = batch_add(&b);
+            r[0] = fl(i / 100.0);
+            r[1] = fl(j / 100.0);
+            r[2] = fl(0.5 + 2.0 * th_uniform(&rng));
+            dr_vec3 pole = random_unit(&rng);
+            if (i == 0 && j < 4) { /* the frame's special poles: ±z, −0 */
+                static const double pz[4] = {1.0, -1.0, 1e-30, -1e-30};
+                pole = unit(j < 2 ? 0.0 : 1.0, 0.0, pz[j]);
+            }
+            put_vec(r + 3, pole);
+            /* q = R/d of the visible cap: 0 (the hemisphere) and 1e-6 … 0.98 */
+            r[6] = (i + j) % 7 == 0 ? 0.0f : fl(0.98 * pow(th_uniform(&rng), 3.0) + 1e-6);
+        }
+    if (!run_batch(program, FN_HEMISPHERE, &b)) {
+        th_check(0, "hemisphere harness run failed");
+        return;
+    }
+    STAT(off, "hemisphere offset / radius");
+    STAT(fr, "hemisphere frame tx, ty");
+    STAT(uv, "hemisphere uv (inverse)");
+    STAT(cap, "visible cap offset / radius");
+    for (int i = 0; i < b.count; i++) {
+        const float *in = rec_in(&b, i), *out = rec_out(&b, i);
+        double radius = in[2];
+        dr_vec3 o = dr_hemisphere_offset(in[0], in[1], radius), tx, ty;
+        float scaled[3] = {fl(dbl(out[0]) / radius), fl(dbl(out[1]) / radius),
+                           fl(dbl(out[2]) / radius)};
+        dr_vec3 o_unit = {o.x / radius, o.y / radius, o.z / radius};
+        check_vec(&off, scaled, o_unit, "hemisphere", i);
+        dr_vec3 c = dr_cap_offset(in[0], in[1], radius, in[6]);
+        float cap_scaled[3] = {fl(dbl(out[11]) / radius), fl(dbl(out[12]) / radius),
+                               fl(dbl(out[13]) / radius)};
+        dr_vec3 c_unit = {c.x / radius, c.y / radius, c.z / radius};
+        check_vec(&cap, cap_scaled, c_unit, "visible cap", i);
+        dr_hemisphere_frame(vec_of(in + 3), &tx, &ty);
+        check_vec(&fr, out + 3, tx, "frame tx", i);
+        check_vec(&fr, out + 6, ty, "frame ty", i);
+        double u, v;
+        dr_hemisphere_uv(o, radius, &u, &v);
+        stat_check(&uv, out[9], u, 0, "u=%.9g v=%.9g", dbl(in[0]), dbl(in[1]));
+        stat_check(&uv, out[10], v, 0, "u=%.9g v=%.9g", dbl(in[0]), dbl(in[1]));
+    }
+    stat_report(&off, 1e-6, 0.0);
+    /* the hemisphere's bound: (q + w)/(1 + q w) and sqrt((1 − q)(1 + q)) add
+     * a few float ulps to its */
+    stat_report(&cap, 1e-6, 0.0);
+    stat_report(&fr, 1e-6, 0.0);
+    stat_report(&uv, 1e-5, 0.0);
+    batch_free(&b);
+}
 
 int main(void)
 {
-    static const gl_optics_part parts[] = {test_fresnel, test_refraction, test_shading};
-    return gl_optics_main("gl_optics_surface", parts, sizeof parts / sizeof parts[0]);
+    gl_context *ctx = gtu_context_or_skip("gl_optics", 4, 3, 0);
+    GLuint program = optics_harness_program();
+    if (program) {
+        test_fresnel(program);
+        test_refraction(program);
+        test_shading(program);
+        test_hemisphere(program);
+    }
+    glDeleteProgram(program);
+    gl_context_destroy(ctx);
+    return th_finish("gl_optics");
 }

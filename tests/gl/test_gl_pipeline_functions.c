@@ -1,9 +1,26 @@
-/* test_gl_pipeline_functions_geometry.c — the GLSL of the pipeline's
- * geometry against its C functions (gl_pipeline_functions.h): the camera
- * ray (perspective and orthographic), the sphere's front hit, the droplet's
- * LOD level (equal away from a level boundary) and the sphere's screen
- * bound, for both cameras. */
-#include "gl_pipeline_functions.h"
+/* test_gl_pipeline_functions.c — the GLSL of the pipeline's geometry
+ * (docs/model.md §3–§12: camera ray, sphere front hit, droplet LOD level,
+ * sphere screen bound), run in a compute shader
+ * (tests/gl/pipeline_harness.comp) on dense sweeps of inputs, against the
+ * C function of the same formula (the sphere front hit and the screen bound
+ * are one kernel of src/optics/kernels in both). The shading functions are
+ * test_gl_pipeline_shading.c's.
+ *
+ * The inputs are rounded to float first and the C side is evaluated in
+ * double on exactly those values, so a difference is the float evaluation's
+ * own. Where a formula is sensitive to its inputs, each value is held to
+ * its float rounding plus the allowance: how far the C result moves when
+ * the inputs move by a few float ulps. Every quantity prints its largest
+ * difference, where it occurs, and the bound it is held to.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pipeline_harness.h"
+#include "sphere.h"
 
 /* ---- camera ray and sphere front hit -------------------------------------- */
 
@@ -306,26 +323,26 @@ static void test_screen_bound(GLuint program, const dr_camera *cam, const char *
 
 int main(void)
 {
-    gl_context *ctx = gtu_context_or_skip("gl_pipeline_functions_geometry", 4, 3, 0);
-    char *harness = gtu_read_text(DROPREF_GL_TEST_DIR "/pipeline_harness.comp");
-    if (!th_check(harness != NULL, "the harness shader could not be read")) {
+    gl_context *ctx = gtu_context_or_skip("gl_pipeline_functions", 4, 3, 0);
+    char *harness = pipeline_harness_text();
+    if (!harness) {
         gl_context_destroy(ctx);
-        return th_finish("gl_pipeline_functions_geometry");
+        return th_finish("gl_pipeline_functions");
     }
-    GLuint persp_sky = build_harness(harness, 0, 1), ortho_sky = build_harness(harness, 1, 1);
-    if (persp_sky && ortho_sky) {
-        dr_camera persp = test_camera(0), ortho = test_camera(1);
-        test_camera_ray(persp_sky, &persp, "perspective");
-        test_camera_ray(ortho_sky, &ortho, "orthographic");
-        test_sphere_front(persp_sky);
-        test_droplet_lod(persp_sky, &persp, "perspective");
-        test_droplet_lod(ortho_sky, &ortho, "orthographic");
-        test_screen_bound(persp_sky, &persp, "perspective");
-        test_screen_bound(ortho_sky, &ortho, "orthographic");
+    GLuint persp = build_harness(harness, 0, 1), ortho = build_harness(harness, 1, 1);
+    if (persp && ortho) {
+        dr_camera pc = test_camera(0), oc = test_camera(1);
+        test_camera_ray(persp, &pc, "perspective");
+        test_camera_ray(ortho, &oc, "orthographic");
+        test_sphere_front(persp);
+        test_droplet_lod(persp, &pc, "perspective");
+        test_droplet_lod(ortho, &oc, "orthographic");
+        test_screen_bound(persp, &pc, "perspective");
+        test_screen_bound(ortho, &oc, "orthographic");
     }
-    glDeleteProgram(persp_sky);
-    glDeleteProgram(ortho_sky);
+    glDeleteProgram(persp);
+    glDeleteProgram(ortho);
     free(harness);
     gl_context_destroy(ctx);
-    return th_finish("gl_pipeline_functions_geometry");
+    return th_finish("gl_pipeline_functions");
 }
