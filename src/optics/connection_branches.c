@@ -23,6 +23,7 @@
 #include <math.h>
 
 #include "connection_internal.h"
+#include "root_solve.h"
 #include "vec3.h"
 
 static const double pi = 3.14159265358979323846264338327950288;
@@ -32,32 +33,25 @@ static const double two_pi = 6.28318530717958647692528676655900577;
 /* f(x) and f'(x) of a function solve() finds a root of. */
 typedef double (*solve_fn)(const void *ctx, double x, double *slope);
 
-/* The root of f in [a, b], f(a) and f(b) nonzero and of opposite signs:
- * Newton steps kept inside the shrinking bracket (bisection when a step
- * leaves it), to a step of 2 ulp of 1 (x is an angle in [−π/2, π/2]; a
- * relative test would never end at x ≈ 0). */
+typedef struct solve_call {
+    solve_fn f;
+    const void *ctx;
+} solve_call;
+
+static double solve_eval(void *user, double x, double *slope)
+{
+    const solve_call *c = user;
+    return c->f(c->ctx, x, slope);
+}
+
+/* The root of f in [a, b], f(a) and f(b) nonzero and of opposite signs: the
+ * one bracketed safeguarded Newton iteration (root_solve.h, the entry
+ * solve's), to a step of 2 ulp of 1 (scale 1: x is an angle in
+ * [−π/2, π/2], and a relative test would never end at x ≈ 0). */
 static double solve(double a, double b, double fa, double fb, solve_fn f, const void *ctx)
 {
-    double t = a + (b - a) * (fa / (fa - fb));
-    if (!(t > a && t < b))
-        t = 0.5 * (a + b);
-    for (int it = 0; it < 200; it++) {
-        double slope, ft = f(ctx, t, &slope);
-        if (ft == 0.0)
-            return t;
-        if ((ft < 0.0) == (fa < 0.0))
-            a = t, fa = ft;
-        else
-            b = t;
-        double next = slope != 0.0 ? t - ft / slope : 0.5 * (a + b);
-        if (!(next > a && next < b))
-            next = 0.5 * (a + b);
-        int done = fabs(next - t) <= 2.0 * DBL_EPSILON || b - a <= 4.0 * DBL_EPSILON;
-        t = next;
-        if (done)
-            break;
-    }
-    return t;
+    solve_call c = {f, ctx};
+    return drk_root_solve(solve_eval, &c, a, fa, b, fb, 200, 1, 1.0).t;
 }
 
 /* β_x(φ) = asin(sin φ / x) with its first and second derivatives, x ≥ 1
