@@ -38,3 +38,13 @@ test_cli_frames = executable('test_cli_frames', 'test_cli_frames.c',
 test('cli_frames', test_cli_frames,
   args : [dropref_exe, mpi_dep.found() ? 'mpi' : 'no-mpi'],
   suite : 'cli', timeout : 60)
+
+# The registry on the command line: `dropref backends --json`, the render
+# flags made from it, `render --stats` (argv: dropref, the source root).
+test_cli_backends = executable('test_cli_backends', 'test_cli_backends.c',
+  include_directories : [inc, test_inc],
+  dependencies : [dropref_dep, dependency('jansson')])
+test('cli_backends', test_cli_backends,
+  args : [dropref_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 60,
+  workdir : meson.current_build_dir())
