@@ -4,7 +4,7 @@
  *  - model (the default): the reference. Every pixel is computed as
  *    docs/model.md defines, in double precision, independently of every
  *    other pixel: the image bits are the same for any thread count.
- *  - gl: the method itself on OpenGL 4, headless (dr_gl.h, docs/model.md
+ *  - gl: the method itself on OpenGL 4, headless (src/gl, docs/model.md
  *    §12), in float: the paper's tessellated caps or ray-cast impostors.
  *  - physical: what physics says — droplets as exact dielectric spheres,
  *    path traced with exact sun connections (dr_physical.h, docs/model.md

@@ -143,7 +143,8 @@ typedef enum dr_scene_pole {
     DR_SCENE_POLE_VIEW_AXIS = 1 /* hemisphere pole along -view axis */
 } dr_scene_pole;
 
-/* What the GL backend rasterises for a droplet (dr_gl.h dr_gl_geometry). */
+/* What the GL backend rasterises for a droplet (its option "geometry",
+ * dr_backend.h). */
 typedef enum dr_scene_gl_geometry {
     DR_SCENE_GL_TESSELLATION = 0, /* the paper's tessellated visible cap */
     DR_SCENE_GL_IMPOSTOR = 1      /* a ray-cast sphere impostor */

@@ -12,13 +12,18 @@
  *     }
  *     dr_suite_destroy(suite);
  *
- * Backends (a case names two, [test, reference]):
- *   "gl"               the GL path (dr_gl.h), hemisphere silhouette,
- *                      interpolated normals as the paper;
+ * Backends (a case names two, [test, reference]): a backend spec,
+ * "NAME" or "NAME:key=value,...", a registered backend (dr_backend.h) with
+ * its options and silhouette=exact|hemisphere, or one of the named
+ * variants, each a spec (docs/suite.md "Backends"):
+ *   "gl"               the GL path, tessellated hemispheres, interpolated
+ *                      normals as the paper;
  *   "gl-exact-normal"  the GL path with the per-fragment sphere normal;
- *   "model"            the oracle (dr_render.h) with the hemisphere
- *                      silhouette, what the GL path approximates;
- *   "model-exact"      the oracle with the exact sphere outline.
+ *   "gl-impostor"      the GL path drawing ray-cast impostors;
+ *   "model"            the oracle with the hemisphere silhouette, what the
+ *                      GL path approximates;
+ *   "model-exact"      the oracle with the exact sphere outline;
+ *   "physical"         path-traced physics.
  */
 #ifndef DROPREF_DR_SUITE_H
 #define DROPREF_DR_SUITE_H
@@ -35,8 +40,7 @@
 extern "C" {
 #endif
 
-/* The backends a suite may name, in the order listed above; NULL out of
- * range. */
+/* The named variants, in the order listed above; NULL out of range. */
 size_t dr_suite_backend_count(void);
 const char *dr_suite_backend_name(size_t index);
 
