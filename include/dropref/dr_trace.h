@@ -11,7 +11,8 @@
  *
  * Queries take a dr_ray in double precision and keep every per-ray state on
  * the caller's stack, so one tracer may be queried from any number of
- * threads at once. A tracer is immutable after dr_tracer_create.
+ * threads at once. A tracer is immutable after dr_tracer_create but for
+ * the count of refused queries (dr_tracer_check_rays).
  *
  * The droplet query is a depth-peeling query: one traversal returns the
  * nearest max_layers droplet FRONT hits along the ray, sorted, which is what
@@ -84,9 +85,21 @@ typedef struct dr_tracer_stats {
     size_t droplet_count;
     size_t mesh_count;
     size_t triangle_count;
+    unsigned long long refused_queries; /* see dr_tracer_check_rays */
 } dr_tracer_stats;
 
 void dr_tracer_get_stats(const dr_tracer *tracer, dr_tracer_stats *stats);
+
+/* Every query below first maps its ray (or point) into Embree's float frame
+ * and checks it against Embree's valid range (dr_geometry_limits.h); one
+ * that falls outside (an origin far away or not finite, a direction that is
+ * not unit) is not handed to Embree, whose assertion would abort the
+ * process: the query answers "no hit" and the tracer counts it. Rays within
+ * the geometry rule's world never are. DR_OK when no query was refused;
+ * otherwise DR_ERR_INVALID saying how many were and which query, origin and
+ * direction (or point and radius) the first one had. Call it once the
+ * queries are done (the renderers do, after their rows). */
+dr_status dr_tracer_check_rays(const dr_tracer *tracer, dr_error *err);
 
 /* A ray in double precision: points origin + t·dir for t in [tmin, tmax].
  * dir must be unit length (normalised in double); tmin ≥ 0; tmax may be

@@ -59,8 +59,8 @@ dr_status dr_droplet_check(const dr_droplet *d, dr_droplet_part *part, dr_error 
         format_double(extent, a);
         format_double(DR_COORDINATE_MAX, b);
         return dr_error_set(err, DR_ERR_INVALID,
-                            "|centre| + radius = %s exceeds %s (the tracer's float bounding "
-                            "boxes)",
+                            "|centre| + radius = %s exceeds %s (Embree's float range, "
+                            "dr_geometry_limits.h)",
                             a, b);
     }
     return DR_OK;

@@ -126,6 +126,8 @@ dr_status model_backend_render(const render_plan *plan, dr_render_result **out, 
 
     double start = base_clock_seconds();
     st = render_rows_run(plan, s->camera.height, render_row, &job, err);
+    if (st == DR_OK)
+        st = render_tracer_check(plan, tracer, "model", err);
     double seconds = base_clock_seconds() - start;
 
     dr_tracer_stats ts;

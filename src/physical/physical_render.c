@@ -338,6 +338,8 @@ dr_status physical_backend_render(const render_plan *plan_in, const dr_physical_
                 pm.span = 1.0 - pm.done;
         }
         st = render_rows_run(&plan, s->camera.height, render_row, &job, err);
+        if (st == DR_OK)
+            st = render_tracer_check(&plan, tracer, "physical", err);
         if (st != DR_OK)
             break;
         done = job.k1;

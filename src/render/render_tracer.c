@@ -28,3 +28,12 @@ dr_status render_tracer_build(const render_plan *plan, dr_tracer **tracer, dr_er
         dr_error_prefix(err, "%s", s->name);
     return st;
 }
+
+dr_status render_tracer_check(const render_plan *plan, const dr_tracer *tracer,
+                              const char *backend, dr_error *err)
+{
+    dr_status st = dr_tracer_check_rays(tracer, err);
+    if (st != DR_OK)
+        dr_error_prefix(err, "%s: %s backend", plan->scene->name, backend);
+    return st;
+}

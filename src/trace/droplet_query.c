@@ -204,13 +204,18 @@ void dr_droplet_occluded(const struct RTCOccludedFunctionNArguments *args)
     }
 }
 
-/* Fills the query and Embree's float ray; 0 when the ray cannot hit. */
+/* Fills the query and Embree's float ray; 0 when the ray cannot hit or is
+ * refused (outside Embree's range: counted under `query`'s name). */
 static int query_begin(const dr_tracer *tracer, const dr_ray *ray,
-                       const dr_silhouette *sil, dr_droplet_query *q,
+                       const dr_silhouette *sil, const char *query, dr_droplet_query *q,
                        struct RTCRay *float_ray)
 {
-    if (tracer->droplets.count == 0 ||
-        !dr_frame_ray(&tracer->droplets.frame, ray, float_ray, &q->shift))
+    if (tracer->droplets.count == 0)
+        return 0;
+    dr_frame_ray_result fr = dr_frame_ray(&tracer->droplets.frame, ray, float_ray, &q->shift);
+    if (fr == DR_FRAME_RAY_OUT_OF_RANGE)
+        dr_trace_refuse_ray(tracer, query, ray);
+    if (fr != DR_FRAME_RAY_READY)
         return 0;
     rtcInitIntersectContext(&q->base);
     q->origin = ray->origin;
@@ -236,7 +241,7 @@ int dr_tracer_droplet_layers(const dr_tracer *tracer, const dr_ray *ray,
 {
     dr_droplet_query q = {0};
     struct RTCRayHit rayhit;
-    if (max_layers <= 0 || !query_begin(tracer, ray, sil, &q, &rayhit.ray))
+    if (max_layers <= 0 || !query_begin(tracer, ray, sil, "droplet layers", &q, &rayhit.ray))
         return 0;
     q.capacity = max_layers;
     q.hits = hits;
@@ -252,7 +257,7 @@ int dr_tracer_droplet_occluded(const dr_tracer *tracer, const dr_ray *ray,
 {
     dr_droplet_query q = {0};
     struct RTCRay float_ray;
-    if (!query_begin(tracer, ray, sil, &q, &float_ray))
+    if (!query_begin(tracer, ray, sil, "droplet occlusion", &q, &float_ray))
         return 0;
     rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
     return float_ray.tfar == -INFINITY;
@@ -263,7 +268,7 @@ int dr_tracer_droplet_nearest(const dr_tracer *tracer, const dr_ray *ray, uint32
 {
     dr_droplet_query q = {0};
     struct RTCRayHit rayhit;
-    if (!query_begin(tracer, ray, NULL, &q, &rayhit.ray))
+    if (!query_begin(tracer, ray, NULL, "nearest droplet", &q, &rayhit.ray))
         return 0;
     q.exclude = exclude;
     q.capacity = 1;
@@ -279,7 +284,7 @@ int dr_tracer_droplet_blocked(const dr_tracer *tracer, const dr_ray *ray, uint32
 {
     dr_droplet_query q = {0};
     struct RTCRay float_ray;
-    if (!query_begin(tracer, ray, NULL, &q, &float_ray))
+    if (!query_begin(tracer, ray, NULL, "droplet shadow", &q, &float_ray))
         return 0;
     q.exclude = exclude;
     rtcOccluded1(tracer->droplet_scene, &q.base, &float_ray);
@@ -341,6 +346,13 @@ size_t dr_tracer_droplets_near(const dr_tracer *tracer, dr_vec3 point, double sc
                             1e-6 * (fabs(point.x - set->frame.offset.x) +
                                     fabs(point.y - set->frame.offset.y) +
                                     fabs(point.z - set->frame.offset.z)));
+    /* PointQueryK<1>::valid() (dr_geometry_limits.h); a radius of +inf
+     * stays within it (it only widens the search). */
+    if (!dr_embree_in_range(pq.x) || !dr_embree_in_range(pq.y) || !dr_embree_in_range(pq.z) ||
+        !(pq.radius >= 0.0f)) {
+        dr_trace_refuse_point(tracer, point, scale * max_radius);
+        return 0;
+    }
     struct RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
     rtcPointQuery(tracer->droplet_scene, &pq, &context, near_callback, &q);

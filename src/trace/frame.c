@@ -4,6 +4,8 @@
 #include <float.h>
 #include <math.h>
 
+#include "dropref/dr_geometry_limits.h"
+
 dr_box dr_box_empty(void)
 {
     dr_box box = {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
@@ -28,7 +30,7 @@ dr_frame dr_frame_from_box(dr_box box)
         return frame;
     }
     /* Half the difference, not (hi + lo)/2 alone, to stay finite for any
-     * box the create-time checks allow (|coordinates| ≤ 1e30). */
+     * box the create-time checks allow (|coordinates| ≤ DR_COORDINATE_MAX). */
     frame.offset.x = box.lo.x + 0.5 * (box.hi.x - box.lo.x);
     frame.offset.y = box.lo.y + 0.5 * (box.hi.y - box.lo.y);
     frame.offset.z = box.lo.z + 0.5 * (box.hi.z - box.lo.z);
@@ -108,18 +110,35 @@ static int clip_slab(double o, double d, double lo, double hi, double *t0,
     return *t0 <= *t1;
 }
 
-int dr_frame_ray(const dr_frame *frame, const dr_ray *ray, struct RTCRay *out,
-                 double *shift)
+int dr_embree_in_range(float x)
+{
+    /* Embree compares in float against FLT_LARGE = 1.844E18f, the float
+     * nearest 1.844e18, which is what the cast below gives too. */
+    return fabsf(x) <= (float)DR_EMBREE_FLT_LARGE;
+}
+
+/* RayK<1>::valid() of Embree 3.13 (dr_geometry_limits.h), plus the
+ * tnear ≥ 0 that rtcIntersect1 and rtcOccluded1 assert beside it. */
+static int embree_accepts(const struct RTCRay *r)
+{
+    return dr_embree_in_range(r->org_x) && dr_embree_in_range(r->org_y) &&
+           dr_embree_in_range(r->org_z) && dr_embree_in_range(r->dir_x) &&
+           dr_embree_in_range(r->dir_y) && dr_embree_in_range(r->dir_z) && r->tnear >= 0.0f &&
+           !isnan(r->tfar);
+}
+
+dr_frame_ray_result dr_frame_ray(const dr_frame *frame, const dr_ray *ray, struct RTCRay *out,
+                                 double *shift)
 {
     if (frame->empty)
-        return 0;
+        return DR_FRAME_RAY_MISSES;
     double t0 = ray->tmin, t1 = ray->tmax;
     if (!(t0 <= t1))
-        return 0;
+        return DR_FRAME_RAY_MISSES;
     if (!clip_slab(ray->origin.x, ray->dir.x, frame->lo.x, frame->hi.x, &t0, &t1) ||
         !clip_slab(ray->origin.y, ray->dir.y, frame->lo.y, frame->hi.y, &t0, &t1) ||
         !clip_slab(ray->origin.z, ray->dir.z, frame->lo.z, frame->hi.z, &t0, &t1))
-        return 0;
+        return DR_FRAME_RAY_MISSES;
     /* Start one pad early and end one pad late: a hit the exact ray has
      * just inside [tmin, tmax] may sit just outside it for the float ray.
      * Whatever the float ray finds beyond the exact segment, the double
@@ -138,5 +157,5 @@ int dr_frame_ray(const dr_frame *frame, const dr_ray *ray, struct RTCRay *out,
     out->mask = 0xFFFFFFFFu;
     out->id = 0;
     out->flags = 0;
-    return 1;
+    return embree_accepts(out) ? DR_FRAME_RAY_READY : DR_FRAME_RAY_OUT_OF_RANGE;
 }

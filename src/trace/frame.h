@@ -13,6 +13,13 @@
  * Then the float ray deviates from the exact one by less than ~2^-21·E inside
  * the box, and every primitive box is padded by pad = 2^-18·E: the float ray
  * always passes through the box of a primitive that the exact ray hits.
+ *
+ * The same two steps keep Embree's coordinates within its valid range
+ * (DR_EMBREE_FLT_LARGE, dr_geometry_limits.h): a box within the geometry
+ * rule has every Embree coordinate below E + pad ≤ DR_COORDINATE_MAX·(1 +
+ * 2^-18), and a float ray starts on the padded box. A ray that still falls
+ * outside it (a caller's origin far away or not finite, a direction that is
+ * not unit) is refused before Embree sees it, never handed over.
  */
 #ifndef DROPREF_TRACE_FRAME_H
 #define DROPREF_TRACE_FRAME_H
@@ -50,11 +57,23 @@ struct RTCBounds dr_frame_bounds(const dr_frame *frame, dr_vec3 lo, dr_vec3 hi);
 /* A world point to Embree's coordinates, rounded to nearest. */
 void dr_frame_point(const dr_frame *frame, dr_vec3 p, float out[3]);
 
-/* Sets up Embree's float ray for the exact ray. Returns 0 when the exact
- * segment [tmin, tmax] misses the padded box (nothing can be hit). On
- * success *shift is the world ray parameter at which the float ray starts:
- * a float-ray distance s' corresponds to the world parameter shift + s'. */
-int dr_frame_ray(const dr_frame *frame, const dr_ray *ray, struct RTCRay *out,
-                 double *shift);
+/* What dr_frame_ray made of an exact ray. */
+typedef enum dr_frame_ray_result {
+    DR_FRAME_RAY_MISSES = 0, /* the segment misses the padded box: no hit */
+    DR_FRAME_RAY_READY = 1,  /* *out is a ray Embree accepts */
+    /* the float ray would leave Embree's valid range (RayK<1>::valid(),
+     * dr_geometry_limits.h): it must not be traced */
+    DR_FRAME_RAY_OUT_OF_RANGE = -1
+} dr_frame_ray_result;
+
+/* Sets up Embree's float ray for the exact ray. On DR_FRAME_RAY_READY
+ * *shift is the world ray parameter at which the float ray starts: a
+ * float-ray distance s' corresponds to the world parameter shift + s'. */
+dr_frame_ray_result dr_frame_ray(const dr_frame *frame, const dr_ray *ray, struct RTCRay *out,
+                                 double *shift);
+
+/* 1 when |x| ≤ DR_EMBREE_FLT_LARGE as Embree compares it (in float); 0 for
+ * anything larger, infinite or NaN. */
+int dr_embree_in_range(float x);
 
 #endif

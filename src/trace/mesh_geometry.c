@@ -186,7 +186,10 @@ int dr_tracer_intersect_opaque(const dr_tracer *tracer, const dr_ray *ray,
 {
     struct RTCRayHit rayhit;
     double shift;
-    if (!dr_frame_ray(&tracer->meshes.frame, ray, &rayhit.ray, &shift))
+    dr_frame_ray_result fr = dr_frame_ray(&tracer->meshes.frame, ray, &rayhit.ray, &shift);
+    if (fr == DR_FRAME_RAY_OUT_OF_RANGE)
+        dr_trace_refuse_ray(tracer, "mesh", ray);
+    if (fr != DR_FRAME_RAY_READY)
         return 0;
     float far = rayhit.ray.tfar;
     /* A float hit whose refined t falls just below tmin is skipped and the

@@ -96,6 +96,9 @@ dr_status dr_tracer_create(const dr_tracer_desc *desc, dr_tracer **out, dr_error
     atomic_init(&tracer->log.bytes, 0);
     atomic_init(&tracer->log.peak_bytes, 0);
     atomic_flag_clear(&tracer->log.error_claimed);
+    atomic_init(&tracer->refusals.count, 0ull);
+    atomic_flag_clear(&tracer->refusals.claimed);
+    atomic_init(&tracer->refusals.recorded, 0);
     dr_status status = create_tracer(tracer, desc, err);
     if (status != DR_OK) {
         dr_tracer_destroy(tracer);
@@ -131,4 +134,6 @@ void dr_tracer_get_stats(const dr_tracer *tracer, dr_tracer_stats *stats)
     stats->droplet_count = tracer->droplets.count;
     stats->mesh_count = tracer->meshes.count;
     stats->triangle_count = tracer->meshes.triangle_count;
+    dr_refusal_log *refusals = (dr_refusal_log *)(uintptr_t)&tracer->refusals;
+    stats->refused_queries = atomic_load(&refusals->count);
 }

@@ -48,6 +48,20 @@ typedef struct dr_embree_log {
     char error_message[256];
 } dr_embree_log;
 
+/* The queries refused because their float ray or point query would leave
+ * Embree's valid range (dr_geometry_limits.h), for dr_tracer_check_rays.
+ * Queries run concurrently on a const tracer, hence the atomics: the first
+ * refusal claims the record, fills it and then sets `recorded`. */
+typedef struct dr_refusal_log {
+    atomic_ullong count;
+    atomic_flag claimed;
+    atomic_int recorded;
+    const char *query; /* "droplet layers", "point query", ... */
+    dr_vec3 origin;    /* the exact ray's origin, or the query point */
+    dr_vec3 dir;       /* the exact ray's direction (rays only) */
+    double radius;     /* the query radius (point queries only) */
+} dr_refusal_log;
+
 struct dr_tracer {
     RTCDevice device;
     RTCScene droplet_scene;
@@ -55,8 +69,14 @@ struct dr_tracer {
     dr_droplet_set droplets;
     dr_mesh_set meshes;
     dr_embree_log log;
+    dr_refusal_log refusals;
     double build_seconds;
 };
+
+/* Counts a query refused before Embree saw it (see dr_refusal_log); the
+ * first one is kept for the message. */
+void dr_trace_refuse_ray(const dr_tracer *tracer, const char *query, const dr_ray *ray);
+void dr_trace_refuse_point(const dr_tracer *tracer, dr_vec3 point, double radius);
 
 /* Checks and copies the droplets, builds their frame and attaches the user
  * geometry (geomID 0) to tracer->droplet_scene (not yet committed). */

@@ -20,3 +20,11 @@ test('trace_memory_choices', executable('test_trace_memory_choices', 'test_memor
     include_directories : [inc, test_inc],
     dependencies : [trace_dep, libm]),
   suite : 'trace', timeout : 120)
+
+# Embree's valid float range (dr_geometry_limits.h) through the tracer's
+# frame (an internal header, hence src/trace), the tracer, the loader and the
+# model and physical backends; the reference is a brute-force double solve.
+test('trace_embree_range', executable('test_trace_embree_range', 'test_embree_range.c',
+    include_directories : [inc, test_inc, include_directories('../../src/trace')],
+    dependencies : [dropref_dep, trace_dep, libm]),
+  suite : 'trace', timeout : 120)

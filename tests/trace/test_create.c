@@ -47,7 +47,7 @@ static void check_invalid_droplets(void)
         {9, {{0, 0, 0}, 1e-200}, "radius 1e-200",
          "radius 1e-200 is below 1e-150 (its square underflows double precision)"},
         {11, {{0, 0, 1e31}, 1.0}, "centre beyond float range",
-         "|centre| + radius = 1e+31 exceeds 1e+30"},
+         "|centre| + radius = 1e+31 exceeds 1e+18"},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         dr_droplet saved = drops[cases[c].index];

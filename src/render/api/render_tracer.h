@@ -12,4 +12,10 @@
  * dr_tracer_create, the message prefixed with the scene's name. */
 dr_status render_tracer_build(const render_plan *plan, dr_tracer **tracer, dr_error *err);
 
+/* After a backend's rows: DR_OK when the tracer traced every query it was
+ * asked, else dr_tracer_check_rays's error prefixed with the scene's name
+ * and `backend` (an image with untraced rays is not an image of the scene). */
+dr_status render_tracer_check(const render_plan *plan, const dr_tracer *tracer,
+                              const char *backend, dr_error *err);
+
 #endif
