@@ -33,6 +33,7 @@ fuzz_targets = {
   'env_hdr' : {'sources' : files('fuzz_env_image.c'), 'c_args' : ['-DFUZZ_IMAGE_EXT="hdr"']},
   'env_png' : {'sources' : files('fuzz_env_image.c'), 'c_args' : ['-DFUZZ_IMAGE_EXT="png"']},
   'suite' : {'sources' : files('fuzz_suite.c'), 'c_args' : [], 'dependencies' : [validate_dep]},
+  'vof' : {'sources' : files('fuzz_vof.c'), 'c_args' : []},
 }
 
 fuzz_common_deps = [dropref_dep, libm]
@@ -56,14 +57,3 @@ foreach name, t : fuzz_targets
       dependencies : deps)
   endif
 endforeach
-
-# The VoF readers' target (OpenFOAM and VTK files from memory, both droplet
-# rules) defines libFuzzer's entry point itself: its corpus,
-# tests/corpus/vof/, is replayed through the same entry point by
-# tests/vof's vof_corpus test, so only the fuzzer is built here.
-if get_option('fuzz')
-  executable('fuzz_vof', 'fuzz_vof.c',
-    link_args : ['-fsanitize=fuzzer'],
-    include_directories : fuzz_common_inc,
-    dependencies : fuzz_common_deps)
-endif

@@ -93,11 +93,13 @@ static void check_one(const char *what, const unsigned char *data, size_t size, 
         problem = "the message does not name the input's place";
     else if (needle && needle[0] && !strstr(out.err.message, needle))
         problem = "the message lacks the expected text";
-    if (out.status == DR_OK && out.scene) {
+    if (out.status == DR_OK) {
         if (render)
             t->accepted++;
         else
             t->prefixes_accepted++;
+    }
+    if (out.status == DR_OK && out.scene) {
         int rendered = 0;
         dr_error err;
         dr_error_clear(&err);
@@ -217,8 +219,8 @@ int main(int argc, char **argv)
     }
     if (d)
         closedir(d);
-    printf("corpus %s: %zu inputs (%zu accepted, %zu of them rendered with every channel "
-           "finite) and %zu truncated prefixes (%zu accepted) replayed; %zu failed\n",
+    printf("corpus %s: %zu inputs (%zu accepted, %zu of them scenes rendered with every "
+           "channel finite) and %zu truncated prefixes (%zu accepted) replayed; %zu failed\n",
            fuzz_target_name, t.inputs, t.accepted, t.rendered, t.prefixes, t.prefixes_accepted,
            t.failed);
     return t.failed ? 1 : 0;

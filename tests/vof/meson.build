@@ -1,20 +1,12 @@
 # Tests of the vof layer: ground truth from the tests' own writers, the
-# OpenFOAM 1912 fixtures in data/, bad input, and the replay of the fuzz
-# corpus (tests/corpus/vof). Self-contained: nothing here needs OpenFOAM.
+# OpenFOAM 1912 fixtures in data/ and bad input (the fuzz corpus,
+# tests/corpus/vof, is replayed by tests/fuzz's corpus_vof with the other
+# targets' corpora). Self-contained: nothing here needs OpenFOAM.
 zlib_test_dep = dependency('zlib')
 test_vof_truth = executable('test_vof_truth', 'test_vof_truth.c',
   include_directories : [inc, test_inc],
   dependencies : [vof_dep, zlib_test_dep, libm])
 test('vof_truth', test_vof_truth, suite : 'vof', timeout : 120)
-
-# The fuzz corpus, replayed through the same entry point as the libFuzzer
-# target tests/fuzz/fuzz_vof.c (which the shared fuzz build can pick up).
-test_vof_corpus = executable('test_vof_corpus', 'test_vof_corpus.c',
-  include_directories : [inc, test_inc],
-  dependencies : [vof_dep])
-test('vof_corpus', test_vof_corpus,
-  args : [meson.project_source_root() / 'tests/corpus/vof'],
-  suite : 'vof', timeout : 60)
 
 # The OpenFOAM 1912 fixtures (data/regenerate made them).
 test_vof_fixtures = executable('test_vof_fixtures', 'test_vof_fixtures.c',
