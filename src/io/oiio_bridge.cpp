@@ -13,9 +13,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <new>
 #include <string>
-#include <vector>
 
 namespace {
 
@@ -129,23 +129,29 @@ dr_status read_linear(const char *path, size_t max_bytes, dr_float_image *out,
                             path, spec.width, spec.height, channels,
                             (double)pixels * (double)floats * sizeof(float),
                             max_bytes);
-    std::vector<float> all(pixels * (size_t)channels);
+    // The buffers are left uninitialised (new T[], not a std::vector): a
+    // read that succeeds writes every element, and one that fails is
+    // thrown away. Zeroing them would cost the whole declared size even for
+    // a file that ends after its header (216 MB for a 53-byte HDR that
+    // declares 3000x3000 pixels); uninitialised, only the pages the reader
+    // reaches are touched.
+    std::unique_ptr<float[]> all(new float[pixels * (size_t)channels]);
     // Scanline files are read in their own format and converted here:
     // read_image stages every read through a 64 MiB buffer, whatever the
     // image's size. (Tiled files, and channels of different formats, go
     // through read_image.)
     bool ok;
     if (spec.channelformats.empty() && spec.tile_width == 0) {
-        std::vector<unsigned char> native(pixels * (size_t)channels *
-                                          spec.format.size());
+        std::unique_ptr<unsigned char[]> native(
+            new unsigned char[pixels * (size_t)channels * spec.format.size()]);
         ok = in->read_native_scanlines(0, 0, spec.y, spec.y + spec.height, spec.z,
-                                       0, channels, native.data()) &&
-             OIIO::convert_image(channels, spec.width, spec.height, 1, native.data(),
+                                       0, channels, native.get()) &&
+             OIIO::convert_image(channels, spec.width, spec.height, 1, native.get(),
                                  spec.format, OIIO::AutoStride, OIIO::AutoStride,
-                                 OIIO::AutoStride, all.data(), OIIO::TypeDesc::FLOAT,
+                                 OIIO::AutoStride, all.get(), OIIO::TypeDesc::FLOAT,
                                  OIIO::AutoStride, OIIO::AutoStride, OIIO::AutoStride);
     } else {
-        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data());
+        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.get());
     }
     if (!ok)
         return dr_error_set(err, DR_ERR_PARSE, "%s: reading pixels failed: %s",

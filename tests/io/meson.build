@@ -3,6 +3,7 @@ io_tests = [
   'test_exr_roundtrip',
   'test_exr_errors',
   'test_png_linear',
+  'test_image_declared_size',
 ]
 # the ZIP chunk compressor's own parts (src/io/exr_zip.h, private)
 exe = executable('test_exr_zip', 'test_exr_zip.c',
@@ -10,11 +11,14 @@ exe = executable('test_exr_zip', 'test_exr_zip.c',
   dependencies : [io_dep])
 test('test_exr_zip', exe, suite : 'io', timeout : 60)
 
+# test_image_declared_size measures which pages a failed read touches:
+# meson's MALLOC_PERTURB_ would make glibc write every allocation.
 foreach name : io_tests
   exe = executable(name, name + '.c',
     include_directories : [inc, test_inc],
     dependencies : [io_dep])
-  test(name, exe, suite : 'io', timeout : 60)
+  test(name, exe, suite : 'io', timeout : 60,
+    env : name == 'test_image_declared_size' ? ['MALLOC_PERTURB_=0'] : [])
 endforeach
 
 # Cross-check against OpenImageIO's own command-line tool when it is
