@@ -13,6 +13,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "exr_header_sizes.h"
 #include "oiio_module.h"
 
 /* Where the module may be: DROPREF_OIIO_MODULE (environment) first, then the
@@ -78,8 +79,12 @@ static dr_status read_plain_exr(const char *path, size_t max_bytes, dr_float_ima
     dr_exr_image *img = NULL;
     dr_error why;
     dr_status st = dr_exr_read_bounded(path, max_bytes, &img, &why);
-    if (st == DR_ERR_UNSUPPORTED)
-        return st; /* tiled, multi-part...: OpenImageIO decides */
+    if (st == DR_ERR_UNSUPPORTED) {
+        /* Tiled, multi-part, subsampled...: OpenImageIO decides, once the
+         * header's declared sizes are known to fit (exr_header_sizes.h). */
+        st = dr_exr_check_header_sizes(path, err);
+        return st == DR_OK ? DR_ERR_UNSUPPORTED : st;
+    }
     if (st != DR_OK) {
         if (err)
             *err = why;

@@ -10,6 +10,11 @@ exe = executable('test_exr_zip', 'test_exr_zip.c',
   include_directories : [inc, test_inc, include_directories('../../src/io')],
   dependencies : [io_dep])
 test('test_exr_zip', exe, suite : 'io', timeout : 60)
+# the header walk in front of OpenImageIO's EXR reader (private too)
+exe = executable('test_exr_header_sizes', 'test_exr_header_sizes.c',
+  include_directories : [inc, test_inc, include_directories('../../src/io')],
+  dependencies : [io_dep])
+test('test_exr_header_sizes', exe, suite : 'io', timeout : 60)
 
 # test_image_declared_size measures which pages a failed read touches:
 # meson's MALLOC_PERTURB_ would make glibc write every allocation.
