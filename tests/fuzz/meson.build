@@ -10,7 +10,8 @@
 #
 # Adding a target:
 #   1. write tests/fuzz/fuzz_NAME.c (see fuzz_mesh.c for a file named by a
-#      scene, fuzz_suite.c for a file read by the library directly);
+#      scene, fuzz_suite.c for a file read by the library directly,
+#      fuzz_vof.c for bytes the library reads from memory);
 #   2. add a row to fuzz_targets below: its sources, c_args, dependencies
 #      and include directories beyond the common ones;
 #   3. create tests/corpus/NAME/ with seed inputs and a MANIFEST giving
