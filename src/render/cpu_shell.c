@@ -178,6 +178,10 @@ static dr_status run_pixels(shell_job *job, const cpu_rounds *rounds, cpu_outcom
         double t0 = base_clock_seconds();
         st = render_rows_run(plan, s->camera.height, shell_row, job,
                              plan->progress ? report : NULL, &sp, err);
+        /* A ray Embree could not have traced was refused, not traced: an
+         * image with such a pixel is not an image of the scene. */
+        if (st == DR_OK)
+            st = render_tracer_check(plan, job->tracer, plan->backend->info.name, err);
         if (st != DR_OK)
             return st;
         last_round = base_clock_seconds() - t0;
