@@ -7,7 +7,8 @@
 #include <stdlib.h>
 
 /* The shortest %g form that reads back to v, so a message never shows a
- * rounded value that would itself pass the check. */
+ * rounded value that would itself pass the check. Called only on the way to
+ * a refusal: a droplet that passes costs comparisons only. */
 static void format_double(double v, char buf[32])
 {
     snprintf(buf, 32, "%.15g", v);
@@ -35,13 +36,14 @@ dr_status dr_droplet_check(const dr_droplet *d, dr_droplet_part *part, dr_error 
                                 e);
         }
     }
-    format_double(d->radius, a);
     if (!isfinite(d->radius) || !(d->radius > 0.0)) {
         set_part(part, DR_DROPLET_RADIUS);
+        format_double(d->radius, a);
         return dr_error_set(err, DR_ERR_INVALID, "radius %s is not a finite positive number", a);
     }
     if (d->radius < DR_RADIUS_MIN) {
         set_part(part, DR_DROPLET_RADIUS);
+        format_double(d->radius, a);
         format_double(DR_RADIUS_MIN, b);
         return dr_error_set(err, DR_ERR_INVALID,
                             "radius %s is below %s (its square underflows double precision)", a,
