@@ -2,8 +2,9 @@
 #   base     — status codes and error messages (libc only)
 #   optics   — the analytic formulas of docs/model.md (libm only)
 #   vof      — VoF fields from CFD output and the droplet rules (zlib, libm)
-#   scene    — JSON scenes, droplet sources, meshes (jansson, assimp)
-#   io       — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
+#   io       — files written atomically; images: OpenEXR (Core C API) and
+#              OpenImageIO (C++ bridge)
+#   scene    — JSON scenes, droplet sources and files, meshes (jansson, assimp)
 #   trace    — Embree scene: droplets as double-precision user geometry
 #   render   — the render set-up every backend shares (plan, result, sampler,
 #              environment lookup, layer stack, threaded rows)
@@ -20,8 +21,8 @@
 subdir('base')
 subdir('optics')
 subdir('vof')
-subdir('scene')
 subdir('io')
+subdir('scene')
 subdir('trace')
 subdir('render')
 subdir('model')

@@ -14,6 +14,7 @@
 
 #include "dropref/dr_camera.h"
 #include "dropref/dr_error.h"
+#include "dropref/dr_progress.h"
 #include "dropref/dr_tables.h"
 #include "dropref/dr_types.h"
 
@@ -211,6 +212,11 @@ typedef struct dr_scene_load_desc {
      * frame-dependent key is an error naming that key. */
     int has_frame;
     int64_t frame;
+    /* The load's long steps (dr_progress.h): each droplet file read
+     * (DR_PROGRESS_DROPLET_FILE), then the hash and bounds
+     * (DR_PROGRESS_SCENE_HASH). May be NULL. */
+    dr_progress_fn progress;
+    void *progress_user;
 } dr_scene_load_desc;
 
 #define DR_SCENE_DEFAULT_MAX_DROPLETS ((size_t)100000000)

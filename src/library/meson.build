@@ -6,6 +6,7 @@ public_headers = files(
   '../../include/dropref/dr_atomic_file.h',
   '../../include/dropref/dr_camera.h',
   '../../include/dropref/dr_compare.h',
+  '../../include/dropref/dr_droplet_file.h',
   '../../include/dropref/dr_error.h',
   '../../include/dropref/dr_frames.h',
   '../../include/dropref/dr_geometry_limits.h',
@@ -15,6 +16,7 @@ public_headers = files(
   '../../include/dropref/dr_optics.h',
   '../../include/dropref/dr_output_path.h',
   '../../include/dropref/dr_physical.h',
+  '../../include/dropref/dr_progress.h',
   '../../include/dropref/dr_render.h',
   '../../include/dropref/dr_report.h',
   '../../include/dropref/dr_scene.h',
@@ -33,7 +35,7 @@ version_script = custom_target('dropref_version_script',
   command : [python3, symbols_script, '--out', '@OUTPUT@', '@INPUT@'],
   depend_files : symbols_script)
 
-dropref_layers = [base_lib, optics_lib, vof_lib, scene_lib, io_lib, trace_lib, render_lib, model_lib,
+dropref_layers = [base_lib, optics_lib, vof_lib, io_lib, scene_lib, trace_lib, render_lib, model_lib,
                   compare_lib, gl_lib, backends_lib, validate_lib]
 dropref_lib = both_libraries('dropref',
   link_whole : dropref_layers,

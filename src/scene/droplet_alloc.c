@@ -5,6 +5,8 @@
 
 #include <stdlib.h>
 
+#include "base_memory.h"
+
 dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_droplet **out)
 {
     *out = NULL;
@@ -17,7 +19,7 @@ dr_status sc_alloc_droplets(sc_ctx *ctx, const sc_path *path, size_t n, dr_dropl
     dr_status s = sc_reserve(ctx, path, n, sizeof(dr_droplet), "droplets");
     if (s)
         return s;
-    if (!(*out = malloc(n * sizeof **out)))
+    if (!(*out = base_malloc_filled_later(n * sizeof **out)))
         return sc_fail(ctx, DR_ERR_NOMEM, path, "out of memory for %zu droplets", n);
     return DR_OK;
 }

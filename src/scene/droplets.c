@@ -84,8 +84,8 @@ static dr_status parse_file(sc_ctx *ctx, const json_t *v, const sc_path *path,
         return s;
     }
     free(name);
-    s = format == 0 ? sc_droplets_csv(ctx, &where, full, out, count)
-                    : sc_droplets_f32(ctx, &where, full, out, count);
+    s = sc_droplets_file(ctx, &where, full,
+                         format == 0 ? DR_DROPLET_FORMAT_CSV : DR_DROPLET_FORMAT_F32, out, count);
     free(full);
     return s;
 }

@@ -2,6 +2,7 @@
  * hash is the same on every machine. */
 #include "scene_internal.h"
 
+#include <stddef.h>
 #include <string.h>
 
 uint64_t sc_fnv1a(uint64_t h, const void *bytes, size_t n)
@@ -35,6 +36,28 @@ uint64_t sc_fnv1a_double(uint64_t h, double v)
     uint64_t u;
     memcpy(&u, &v, sizeof u);
     return fnv_u64_le(h, u);
+}
+
+/* The droplets' doubles x, y, z, r in order, each as 8 little-endian bytes:
+ * on a little-endian machine those are the array's own bytes, hashed in
+ * one loop (the scene's largest input, 32 bytes a droplet). */
+uint64_t sc_fnv1a_droplets(uint64_t h, const dr_droplet *d, size_t n)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    _Static_assert(sizeof(dr_droplet) == 4 * sizeof(double) &&
+                       offsetof(dr_droplet, center) == 0 &&
+                       offsetof(dr_droplet, radius) == 3 * sizeof(double),
+                   "dr_droplet is x, y, z, r without padding");
+    return sc_fnv1a(h, d, n * sizeof *d);
+#else
+    for (size_t i = 0; i < n; i++) {
+        h = sc_fnv1a_double(h, d[i].center.x);
+        h = sc_fnv1a_double(h, d[i].center.y);
+        h = sc_fnv1a_double(h, d[i].center.z);
+        h = sc_fnv1a_double(h, d[i].radius);
+    }
+    return h;
+#endif
 }
 
 uint64_t sc_fnv1a_float(uint64_t h, float v)

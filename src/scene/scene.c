@@ -3,6 +3,7 @@
  * section, then fill dr_scene_data and the hash. */
 #include "scene_internal.h"
 
+#include "base_progress.h"
 #include "dropref/dr_frames.h"
 
 #include <errno.h>
@@ -62,44 +63,59 @@ static dr_status check_format(sc_ctx *ctx, const json_t *root, const sc_path *ro
                    DR_SCENE_FORMAT);
 }
 
-static uint64_t hash_scene(const char *text, size_t len, const dr_scene *sc)
+/* Droplets per block of the hash-and-bounds pass: about a millisecond of
+ * hashing between two looks at the clock. */
+enum { HASH_BLOCK = 1 << 16 };
+
+/* The box of the spheres and the largest radius, with comparisons (every
+ * value is finite, checked at load) so the loop costs nothing beside the
+ * hash of the same block. */
+static void add_bounds(const dr_droplet *d, size_t n, dr_vec3 *lo, dr_vec3 *hi, double *rmax)
 {
-    uint64_t h = sc_fnv1a(SC_FNV1A_OFFSET, text, len);
-    for (size_t i = 0; i < sc->data.droplet_count; i++) {
-        const dr_droplet *d = &sc->droplets[i];
-        h = sc_fnv1a_double(h, d->center.x);
-        h = sc_fnv1a_double(h, d->center.y);
-        h = sc_fnv1a_double(h, d->center.z);
-        h = sc_fnv1a_double(h, d->radius);
+    for (size_t i = 0; i < n; i++) {
+        const dr_droplet *p = &d[i];
+        double r = p->radius;
+        double ax = p->center.x - r, ay = p->center.y - r, az = p->center.z - r;
+        double bx = p->center.x + r, by = p->center.y + r, bz = p->center.z + r;
+        lo->x = ax < lo->x ? ax : lo->x;
+        lo->y = ay < lo->y ? ay : lo->y;
+        lo->z = az < lo->z ? az : lo->z;
+        hi->x = bx > hi->x ? bx : hi->x;
+        hi->y = by > hi->y ? by : hi->y;
+        hi->z = bz > hi->z ? bz : hi->z;
+        *rmax = r > *rmax ? r : *rmax;
     }
-    for (size_t k = 0; k < sc->data.object_count; k++) {
+}
+
+/* The hash (dr_scene_data.hash: the text, every droplet, every mesh) and
+ * the droplets' bounds, in one pass over the droplets. */
+static void hash_and_bound(const char *text, size_t len, dr_scene *sc, const sc_ctx *ctx)
+{
+    dr_scene_data *d = &sc->data;
+    base_progress pr;
+    base_progress_begin(&pr, ctx->progress, ctx->progress_user, DR_PROGRESS_SCENE_HASH,
+                        "hashing %zu droplets of %s", d->droplet_count, ctx->file);
+    dr_vec3 lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY};
+    double rmax = 0.0;
+    uint64_t h = sc_fnv1a(SC_FNV1A_OFFSET, text, len);
+    for (size_t first = 0; first < d->droplet_count; first += HASH_BLOCK) {
+        size_t k = d->droplet_count - first < HASH_BLOCK ? d->droplet_count - first : HASH_BLOCK;
+        h = sc_fnv1a_droplets(h, sc->droplets + first, k);
+        add_bounds(sc->droplets + first, k, &lo, &hi, &rmax);
+        base_progress_update(&pr, (double)(first + k) / (double)d->droplet_count);
+    }
+    for (size_t k = 0; k < d->object_count; k++) {
         const dr_mesh *m = &sc->objects[k].mesh;
         for (size_t i = 0; i < 3 * m->vertex_count; i++)
             h = sc_fnv1a_float(h, m->positions[i]);
         for (size_t i = 0; i < 3 * m->triangle_count; i++)
             h = sc_fnv1a_u32(h, m->indices[i]);
     }
-    return h;
-}
-
-static void droplet_bounds(dr_scene_data *d)
-{
-    dr_vec3 lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY};
-    double rmax = 0.0;
-    for (size_t i = 0; i < d->droplet_count; i++) {
-        const dr_droplet *p = &d->droplets[i];
-        double r = p->radius;
-        lo.x = fmin(lo.x, p->center.x - r);
-        lo.y = fmin(lo.y, p->center.y - r);
-        lo.z = fmin(lo.z, p->center.z - r);
-        hi.x = fmax(hi.x, p->center.x + r);
-        hi.y = fmax(hi.y, p->center.y + r);
-        hi.z = fmax(hi.z, p->center.z + r);
-        rmax = fmax(rmax, r);
-    }
+    base_progress_end(&pr, 1);
     d->droplet_bounds_min = lo;
     d->droplet_bounds_max = hi;
     d->droplet_radius_max = rmax;
+    d->hash = h;
 }
 
 static dr_status build_sections(sc_ctx *ctx, const json_t *root, dr_scene *sc)
@@ -166,6 +182,10 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
                                                            : DR_SCENE_DEFAULT_MAX_MEMORY;
     ctx.max_pixel_layers = desc && desc->max_pixel_layers ? desc->max_pixel_layers
                                                            : DR_SCENE_DEFAULT_MAX_PIXEL_LAYERS;
+    if (desc) {
+        ctx.progress = desc->progress;
+        ctx.progress_user = desc->progress_user;
+    }
     if (desc && desc->has_frame) {
         if (desc->frame < 0 || desc->frame > DR_FRAME_MAX)
             return dr_error_set(err, DR_ERR_INVALID,
@@ -208,8 +228,7 @@ static dr_status build(const char *text, size_t len, const char *name, const cha
     sc->data.frame_dependent = ctx.frame_uses > 0;
     sc->data.max_memory_bytes = ctx.max_memory_bytes;
     sc->data.memory_bytes = ctx.memory_used;
-    droplet_bounds(&sc->data);
-    sc->data.hash = hash_scene(text, len, sc);
+    hash_and_bound(text, len, sc, &ctx);
     snprintf(sc->data.hash_hex, sizeof sc->data.hash_hex, "%016llx",
              (unsigned long long)sc->data.hash);
     *out = sc;

@@ -4,6 +4,7 @@
 
 #include <jansson.h>
 
+#include "dropref/dr_droplet_file.h"
 #include "dropref/dr_scene.h"
 
 /* Everything one load needs to report errors and enforce limits. */
@@ -20,6 +21,8 @@ typedef struct sc_ctx {
     size_t frame_uses;  /* keys that depended on it (frames.c) */
     char **inputs;      /* every file read so far (malloc'ed copies) */
     size_t input_count, input_capacity;
+    dr_progress_fn progress; /* dr_scene_load_desc.progress (may be NULL) */
+    void *progress_user;
 } sc_ctx;
 
 
@@ -154,10 +157,11 @@ dr_status sc_mesh_import(sc_ctx *ctx, const sc_path *path, const char *file, dr_
 /* *out is a malloc'ed array of *count droplets. */
 dr_status sc_parse_droplets(sc_ctx *ctx, const json_t *v, const sc_path *path,
                             dr_droplet **out, size_t *count);
-dr_status sc_droplets_csv(sc_ctx *ctx, const sc_path *path, const char *file,
-                          dr_droplet **out, size_t *count);
-dr_status sc_droplets_f32(sc_ctx *ctx, const sc_path *path, const char *file,
-                          dr_droplet **out, size_t *count);
+/* A droplet file (dr_droplet_file.h) as a scene reads it: the limits of
+ * sc_alloc_droplets, the reader's messages after the scene's and path's
+ * (droplet_files.c). */
+dr_status sc_droplets_file(sc_ctx *ctx, const sc_path *path, const char *file,
+                           dr_droplet_format format, dr_droplet **out, size_t *count);
 dr_status sc_droplets_splash(sc_ctx *ctx, const json_t *v, const sc_path *path,
                              dr_droplet **out, size_t *count);
 /* {"vof": PATH, ...}: droplets extracted from a VoF field (droplets_vof.c). */
@@ -190,5 +194,7 @@ uint64_t sc_fnv1a(uint64_t h, const void *bytes, size_t n);
 uint64_t sc_fnv1a_double(uint64_t h, double v);
 uint64_t sc_fnv1a_float(uint64_t h, float v);
 uint64_t sc_fnv1a_u32(uint64_t h, uint32_t v);
+/* sc_fnv1a_double of every droplet's x, y, z, r in turn. */
+uint64_t sc_fnv1a_droplets(uint64_t h, const dr_droplet *d, size_t n);
 
 #endif
