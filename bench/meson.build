@@ -4,6 +4,7 @@ subdir('optics')
 subdir('trace')
 subdir('gl')
 subdir('vof')
+subdir('load')
 if mpi_dep.found()
   subdir('scale')
 endif
