@@ -1,17 +1,16 @@
 /* cli_extract.c — `dropref extract INPUT -o OUT.csv|OUT.f32 [...]`: reads a
  * VoF field (OpenFOAM case directory or VTK file), applies a droplet rule
  * (docs/vof.md), prints counts and size histograms, and writes the droplets
- * in the formats a scene's droplet file source reads (docs/scene.md). */
-#include <errno.h>
+ * in the formats a scene's droplet file source reads (docs/scene.md), with
+ * the library's writer (dr_droplet_file.h). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cli.h"
 #include "cli_args.h"
-#include "dropref/dr_atomic_file.h"
+#include "dropref/dr_droplet_file.h"
 #include "dropref/dr_vof.h"
 
 #define COUNT(array) (sizeof(array) / sizeof((array)[0]))
@@ -74,85 +73,6 @@ static int takes_value(const char *word)
             strcmp(word, extract_options[i].name) == 0)
             return 1;
     return 0;
-}
-
-static dr_status write_all(int fd, const char *buf, size_t n, const char *path, dr_error *err)
-{
-    while (n) {
-        ssize_t w = write(fd, buf, n);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0)
-            return dr_error_set(err, DR_ERR_IO, "%s: write failed: %s", path, strerror(errno));
-        buf += w;
-        n -= (size_t)w;
-    }
-    return DR_OK;
-}
-
-static void put_le_float(unsigned char *p, float v)
-{
-    uint32_t u;
-    memcpy(&u, &v, sizeof u);
-    p[0] = (unsigned char)u;
-    p[1] = (unsigned char)(u >> 8);
-    p[2] = (unsigned char)(u >> 16);
-    p[3] = (unsigned char)(u >> 24);
-}
-
-/* CSV with 17 significant digits (reads back to the same doubles), or f32
- * records; every value checked to survive the conversion to float. */
-static dr_status write_droplets(const char *path, int f32, const dr_droplet *d, size_t n,
-                                dr_error *err)
-{
-    if (f32)
-        for (size_t i = 0; i < n; i++) {
-            float r = (float)d[i].radius, x = (float)d[i].center.x, y = (float)d[i].center.y,
-                  z = (float)d[i].center.z;
-            if (!(r > 0.0f) || !isfinite(r) || !isfinite(x) || !isfinite(y) || !isfinite(z))
-                return dr_error_set(err, DR_ERR_INVALID,
-                                    "%s: droplet %zu (r = %g) does not fit float32; write CSV",
-                                    path, i, d[i].radius);
-        }
-    dr_atomic_file f;
-    dr_status s = dr_atomic_begin(path, &f, err);
-    if (s)
-        return s;
-    enum { CHUNK = 1 << 16 };
-    char *buf = malloc(CHUNK + 256);
-    if (!buf) {
-        dr_atomic_abort(&f);
-        return dr_error_set(err, DR_ERR_NOMEM, "%s: out of memory", path);
-    }
-    size_t used = 0;
-    if (!f32)
-        used = (size_t)snprintf(buf, 64, "x,y,z,r\n");
-    for (size_t i = 0; i < n && !s; i++) {
-        if (f32) {
-            unsigned char *p = (unsigned char *)buf + used;
-            put_le_float(p, (float)d[i].center.x);
-            put_le_float(p + 4, (float)d[i].center.y);
-            put_le_float(p + 8, (float)d[i].center.z);
-            put_le_float(p + 12, (float)d[i].radius);
-            used += 16;
-        } else {
-            int w = snprintf(buf + used, 256, "%.17g,%.17g,%.17g,%.17g\n", d[i].center.x,
-                             d[i].center.y, d[i].center.z, d[i].radius);
-            used += w > 0 ? (size_t)w : 0;
-        }
-        if (used >= CHUNK) {
-            s = write_all(f.fd, buf, used, path, err);
-            used = 0;
-        }
-    }
-    if (!s && used)
-        s = write_all(f.fd, buf, used, path, err);
-    free(buf);
-    if (s) {
-        dr_atomic_abort(&f);
-        return s;
-    }
-    return dr_atomic_commit(&f, err);
 }
 
 static void print_report(const dr_vof_field_info *info, const dr_vof_extract_stats *st,
@@ -312,7 +232,8 @@ int cli_extract_run(int argc, char **argv)
         dr_vof_field_info info;
         dr_vof_field_get_info(field, &info);
         print_report(&info, &st, drops, n);
-        s = write_droplets(out_path, f32, drops, n, &err);
+        s = dr_droplets_write(out_path, f32 ? DR_DROPLET_FORMAT_F32 : DR_DROPLET_FORMAT_CSV,
+                              drops, n, &err);
     }
     if (s == DR_OK)
         printf("wrote %s: %zu droplets (%s)%s\n", out_path, n, f32 ? "f32" : "csv",

@@ -1,5 +1,5 @@
 /* test_cli_extract.c — `dropref extract` as a user runs it: on the OpenFOAM
- * 1912 fixtures of tests/vof/data, the droplets it writes (CSV to 17
+ * 1912 fixtures of tests/vof/data, the droplets it writes (CSV in shortest round-trip
  * digits, f32 records) are the library's own extraction (dr_vof_extract),
  * value for value; a scene reads the written file back; and every bad
  * command line or input gets its documented exit status (2 usage, 1 the
@@ -125,7 +125,7 @@ static void check_csv_and_f32(const char *data, const char *dir)
     }
     printf("extract %s: %zu droplets in the CSV, the library finds %zu\n", input, rows, n);
     th_check(rows == n && n > 0, "rows %zu, library %zu", rows, n);
-    th_measure_le("CSV droplets differing from dr_vof_extract (17 digits)", (double)differing, 0.0);
+    th_measure_le("CSV droplets differing from dr_vof_extract (bit for bit)", (double)differing, 0.0);
 
     rc = run("extract", input, "-o", f32, NULL);
     th_check(rc == 0, "extract -o f32: exit %d, stderr %s", rc, err_text);

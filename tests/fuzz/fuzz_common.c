@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "dropref/dr_droplet_file.h"
 #include "dropref/dr_image.h"
 #include "dropref/dr_render.h"
 
@@ -30,17 +31,15 @@ static void remove_dir(void)
 static void write_helpers(void)
 {
     char path[1024];
-    static const char csv[] = "x,y,z,r\n0,0,0,0.5\n0.3,0.2,0.6,0.2\n";
-    fuzz_write("d.csv", csv, sizeof csv - 1, path, sizeof path);
-    const float f32[8] = {0.0f, 0.0f, 0.0f, 0.5f, 0.3f, 0.2f, 0.6f, 0.2f};
-    unsigned char le[sizeof f32];
-    for (size_t i = 0; i < 8; i++) {
-        uint32_t u;
-        memcpy(&u, &f32[i], 4);
-        for (int b = 0; b < 4; b++)
-            le[4 * i + (size_t)b] = (unsigned char)(u >> (8 * b));
-    }
-    fuzz_write("d.f32", le, sizeof le, path, sizeof path);
+    /* Two droplets, as both droplet formats (the library's writer). */
+    static const dr_droplet drops[2] = {{{0.0, 0.0, 0.0}, 0.5}, {{0.3, 0.2, 0.6}, 0.2}};
+    dr_error err;
+    snprintf(path, sizeof path, "%s/d.csv", dir);
+    if (dr_droplets_write(path, DR_DROPLET_FORMAT_CSV, drops, 2, &err) != DR_OK)
+        fprintf(stderr, "fuzz: %s\n", err.message);
+    snprintf(path, sizeof path, "%s/d.f32", dir);
+    if (dr_droplets_write(path, DR_DROPLET_FORMAT_F32, drops, 2, &err) != DR_OK)
+        fprintf(stderr, "fuzz: %s\n", err.message);
     static const char obj[] = "v -1 -1 -1\nv 1 -1 -1\nv 0 1 -1\nf 1 2 3\n";
     fuzz_write("m.obj", obj, sizeof obj - 1, path, sizeof path);
     float texels[4 * 2];
@@ -53,7 +52,6 @@ static void write_helpers(void)
     d.channels = ch;
     d.channel_count = 3;
     snprintf(path, sizeof path, "%s/e.exr", dir);
-    dr_error err;
     if (dr_exr_write(path, &d, &err) != DR_OK)
         fprintf(stderr, "fuzz: %s\n", err.message);
 }

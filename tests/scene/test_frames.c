@@ -20,6 +20,7 @@
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
+#include "dropref/dr_droplet_file.h"
 #include "dropref/dr_frames.h"
 #include "dropref/dr_scene.h"
 #include "harness.h"
@@ -108,20 +109,29 @@ static void expect_error(const char *what, const char *json, const tu_dir *d, in
     dr_scene_destroy(scene);
 }
 
-/* Frame f's droplets: (f, k, -k, 0.1 + 0.01 k) for k < 2 + f. */
+/* Frame f's droplets: (f, k, -k, 0.1 + 0.01 k) for k < 2 + f, in float32,
+ * written by the library's writer (dr_droplet_file.h). */
 static int write_f32_frame(tu_dir *d, int frame)
 {
-    float rec[8][4];
+    dr_droplet rec[8];
     int n = 2 + frame;
     for (int k = 0; k < n; k++) {
-        rec[k][0] = (float)frame;
-        rec[k][1] = (float)k;
-        rec[k][2] = (float)-k;
-        rec[k][3] = 0.1f + 0.01f * (float)k;
+        rec[k].center.x = (double)(float)frame;
+        rec[k].center.y = (double)(float)k;
+        rec[k].center.z = (double)(float)-k;
+        rec[k].radius = (double)(0.1f + 0.01f * (float)k);
     }
-    char name[64];
+    char name[64], path[1024];
     snprintf(name, sizeof name, "drops.%04d.f32", frame);
-    return tu_write_file(d, name, rec, (size_t)n * sizeof rec[0]);
+    snprintf(path, sizeof path, "%s/%s", d->path, name);
+    dr_error err;
+    if (dr_droplets_write(path, DR_DROPLET_FORMAT_F32, rec, (size_t)n, &err) != DR_OK) {
+        printf("%s\n", err.message);
+        return 0;
+    }
+    if (d->count < TU_MAX_FILES) /* removed with the directory */
+        snprintf(d->names[d->count++], sizeof d->names[0], "%s", name);
+    return 1;
 }
 
 static void test_droplet_files(tu_dir *d)
