@@ -25,6 +25,7 @@
 #include <stdint.h>
 
 #include "dropref/dr_error.h"
+#include "dropref/dr_progress.h"
 #include "dropref/dr_scene.h"
 #include "dropref/dr_tables.h"
 
@@ -141,6 +142,10 @@ typedef struct dr_render_desc {
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);
     void *progress_user;
+    /* The steps before the pixels (dr_progress.h): the tracer's BVH builds
+     * of the CPU backends. From the calling thread; may be NULL. */
+    dr_progress_fn build_progress;
+    void *build_progress_user;
     const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
     const dr_physical_options *physical; /* DR_BACKEND_PHYSICAL: NULL = the defaults */
     /* NULL: every row, in this process. Else only the tiles it hands out

@@ -24,6 +24,7 @@
 #include <stdint.h>
 
 #include "dropref/dr_error.h"
+#include "dropref/dr_progress.h"
 #include "dropref/dr_types.h"
 
 #ifdef __cplusplus
@@ -59,6 +60,12 @@ typedef struct dr_tracer_desc {
      * index per droplet; Embree's BVH divided by about this): 1..16, 0 =
      * DR_TRACE_DEFAULT_CLUSTER. No query result depends on it. */
     int cluster;
+    /* The build's two steps (dr_progress.h): DR_PROGRESS_DROPLET_BVH (the
+     * droplets checked, copied and Embree's BVH built), then
+     * DR_PROGRESS_MESH_BVH. Called from the thread that called
+     * dr_tracer_create; may be NULL. */
+    dr_progress_fn progress;
+    void *progress_user;
 } dr_tracer_desc;
 
 enum { DR_TRACE_DEFAULT_CLUSTER = 1, DR_TRACE_MAX_CLUSTER = 16 };

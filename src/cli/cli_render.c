@@ -12,6 +12,7 @@
 #include "cli_args.h"
 #include "cli_dist.h"
 #include "cli_frames.h"
+#include "cli_progress.h"
 #include "cli_signals.h"
 #include "dropref/dr_output_path.h"
 #include "dropref/dr_gl.h"
@@ -117,7 +118,10 @@ static void print_render_help(FILE *out)
           "opaque_direct, opaque_indirect), which sum to beauty. Files are\n"
           "written to a temporary name and\n"
           "renamed, so an interrupted run leaves no half image. A progress bar\n"
-          "shows on a terminal; a summary is printed at the end.\n"
+          "shows on a terminal; a summary is printed at the end. Reading the\n"
+          "droplets and building the BVH show their progress on stderr when\n"
+          "they take more than a second (a bar on a terminal, else one line\n"
+          "per step).\n"
           "\n"
           "A time series (docs/scene.md \"Frames\") renders one image per frame:\n"
           "--frames A:B, or --frame-index-from-env VAR for one frame of a job\n"
@@ -240,12 +244,14 @@ static void rewrite_short_output(int argc, char **argv)
 
 /* frame >= 0: the scene's frame of a time series (docs/scene.md "Frames"). */
 static dr_status load_scene(const cli_args *args, const char *scene_path, int64_t frame,
-                            dr_scene **scene, dr_error *err)
+                            cli_progress *steps, dr_scene **scene, dr_error *err)
 {
     if (!cli_args_given(args, "--demo")) {
         dr_scene_load_desc load = {0};
         load.has_frame = frame >= 0;
         load.frame = frame >= 0 ? frame : 0;
+        load.progress = steps ? cli_progress_step : NULL;
+        load.progress_user = steps;
         return dr_scene_load(scene_path, &load, scene, err);
     }
     dr_scene_demo_desc demo = {0};
@@ -385,8 +391,12 @@ static int render_frame(render_run *run, int64_t frame)
     dr_error err;
     dr_error_clear(&err);
     dr_scene *scene = NULL;
+    /* The long steps of the load and of the BVH builds, on rank 0's stderr. */
+    cli_progress steps;
+    cli_progress_init(&steps, "dropref render");
     double t0 = now_seconds();
-    dr_status st = load_scene(run->args, run->scene_path, frame, &scene, &err);
+    dr_status st = load_scene(run->args, run->scene_path, frame, root ? &steps : NULL, &scene,
+                              &err);
     run->times.scene = now_seconds() - t0;
     if (st == DR_ERR_INVALID && demo && strncmp(err.message, "--", 2) == 0)
         return usage_error(err.message); /* the same on every rank */
@@ -415,10 +425,13 @@ static int render_frame(render_run *run, int64_t frame)
     dr_render_result *result = NULL;
     if (st == DR_OK) {
         run->desc.scene = scene;
+        run->desc.build_progress = root ? cli_progress_step : NULL;
+        run->desc.build_progress_user = &steps;
         void (*progress)(void *, double) = root && isatty(STDERR_FILENO) ? progress_bar : NULL;
         t0 = now_seconds();
         st = cli_dist_render(run->dist, &run->desc, run->tile_rows, progress, &result, &err);
         run->times.render = now_seconds() - t0;
+        run->desc.build_progress = NULL; /* steps lives in this frame only */
         t0 = now_seconds();
         if (st == DR_OK && root)
             st = write_outputs(run, result, out_path, preview, &err);

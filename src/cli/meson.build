@@ -12,6 +12,7 @@ cli_sources = files(
   'cli_validate.c',
   'cli_extract.c',
   'cli_frames.c',
+  'cli_progress.c',
 )
 cli_deps = [dropref_dep, validate_dep, dependency('jansson')]
 # `dropref render` over MPI ranks (cli_dist.h): the MPI layer when it is

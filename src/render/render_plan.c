@@ -176,6 +176,8 @@ dr_status render_plan_make(const dr_render_desc *desc, render_plan *out, dr_erro
     p.tracer_memory = d.tracer_memory;
     p.progress = d.progress;
     p.progress_user = d.progress_user;
+    p.build_progress = d.build_progress;
+    p.build_progress_user = d.build_progress_user;
     p.tiles = d.tiles;
     *out = p;
     return DR_OK;

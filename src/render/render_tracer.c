@@ -22,6 +22,8 @@ dr_status render_tracer_build(const render_plan *plan, dr_tracer **tracer, dr_er
     td.mesh_count = s->object_count;
     td.borrow_droplets = 1;
     td.cluster = plan->tracer_memory == DR_TRACER_MEMORY_SMALL ? 4 : 1;
+    td.progress = plan->build_progress;
+    td.progress_user = plan->build_progress_user;
     dr_status st = dr_tracer_create(&td, tracer, err);
     free(meshes); /* the tracer keeps its own copy */
     if (st != DR_OK)

@@ -12,9 +12,10 @@ trace_lib = static_library('dropref_trace',
   'mesh_geometry.c',
   'silhouette.c',
   'embree_status.c',
+  'scene_commit.c',
   'tracer.c',
   include_directories : [inc, base_inc],
-  dependencies : [embree, libm],
+  dependencies : [embree, libm, dependency('threads')],
   link_with : base_lib)
 trace_dep = declare_dependency(link_with : [trace_lib, base_lib],
   include_directories : inc, dependencies : [embree, libm])

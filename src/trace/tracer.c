@@ -6,7 +6,9 @@
 #include <string.h>
 
 #include "base_clock.h"
+#include "base_progress.h"
 #include "embree_status.h"
+#include "scene_commit.h"
 #include "tracer_internal.h"
 
 /* Embree reports every allocation (bytes > 0) and release (bytes < 0) here,
@@ -65,21 +67,34 @@ static dr_status create_tracer(dr_tracer *tracer, const dr_tracer_desc *desc,
     dr_status status = new_scene(tracer, desc, &tracer->droplet_scene, "droplet scene", err);
     if (status == DR_OK)
         status = new_scene(tracer, desc, &tracer->mesh_scene, "mesh scene", err);
-    if (status == DR_OK)
-        status = dr_trace_add_droplets(tracer, desc, err);
-    if (status == DR_OK)
-        status = dr_trace_add_meshes(tracer, desc, err);
     if (status != DR_OK)
         return status;
 
-    double start = base_clock_seconds();
-    rtcCommitScene(tracer->droplet_scene);
-    status = dr_trace_check_embree(tracer, "droplet BVH build", err);
+    /* Each scene's step: its checks and copies, then Embree's build. */
+    base_progress step;
+    base_progress_begin(&step, desc->progress, desc->progress_user, DR_PROGRESS_DROPLET_BVH,
+                        "building the BVH of %zu droplets", desc->droplet_count);
+    status = dr_trace_add_droplets(tracer, desc, err);
+    double build = 0.0, start = base_clock_seconds();
+    if (status == DR_OK) {
+        dr_trace_commit(tracer->droplet_scene, &step);
+        status = dr_trace_check_embree(tracer, "droplet BVH build", err);
+    }
+    build += base_clock_seconds() - start;
+    base_progress_end(&step, status == DR_OK);
     if (status != DR_OK)
         return status;
-    rtcCommitScene(tracer->mesh_scene);
-    status = dr_trace_check_embree(tracer, "mesh BVH build", err);
-    tracer->build_seconds = base_clock_seconds() - start;
+
+    base_progress_begin(&step, desc->progress, desc->progress_user, DR_PROGRESS_MESH_BVH,
+                        "building the BVH of %zu meshes", desc->mesh_count);
+    status = dr_trace_add_meshes(tracer, desc, err);
+    start = base_clock_seconds();
+    if (status == DR_OK) {
+        dr_trace_commit(tracer->mesh_scene, &step);
+        status = dr_trace_check_embree(tracer, "mesh BVH build", err);
+    }
+    tracer->build_seconds = build + (base_clock_seconds() - start);
+    base_progress_end(&step, status == DR_OK);
     return status;
 }
 

@@ -34,3 +34,9 @@ test_cli_frames = executable('test_cli_frames', 'test_cli_frames.c',
 test('cli_frames', test_cli_frames,
   args : [dropref_exe, mpi_dep.found() ? 'mpi' : 'no-mpi'],
   suite : 'cli', timeout : 60)
+
+# What `dropref render` prints of the library's long steps (cli_progress.c).
+test_cli_progress = executable('test_cli_progress', 'test_cli_progress.c',
+  '../../src/cli/cli_progress.c',
+  include_directories : [inc, test_inc, include_directories('../../src/cli')])
+test('cli_progress', test_cli_progress, suite : 'cli', timeout : 30)

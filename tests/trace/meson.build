@@ -20,3 +20,9 @@ test('trace_memory_choices', executable('test_trace_memory_choices', 'test_memor
     include_directories : [inc, test_inc],
     dependencies : [trace_dep, libm]),
   suite : 'trace', timeout : 120)
+
+# The build's progress steps (dr_progress.h): order, thread, same answers.
+test('trace_progress', executable('test_trace_progress', 'test_progress.c',
+    include_directories : [inc, test_inc],
+    dependencies : [trace_dep, threads_trace, libm]),
+  suite : 'trace', timeout : 120)

@@ -36,6 +36,8 @@ typedef struct render_plan {
     dr_camera_rays rays;       /* the camera's ray set-up, done once */
     void (*progress)(void *user, double fraction);
     void *progress_user;
+    dr_progress_fn build_progress; /* dr_render_desc.build_progress */
+    void *build_progress_user;
     /* NULL: every row; else render_rows_run renders the tiles it hands out
      * (dr_tile_source, render_tiles.c). */
     const dr_tile_source *tiles;
