@@ -6,9 +6,9 @@
  * How to run (built with the project, never by `meson test`):
  *
  *     meson setup build-release --buildtype=release
- *     ninja -C build-release bench/load/bench_load src/cli/dropref
+ *     ninja -C build-release bench/load/bench_load
  *     build-release/bench/load/bench_load [--quick] [--sizes N,N,...]
- *         [--rounds R] [--dropref EXE] [--baseline EXE]
+ *         [--rounds R] [--baseline LIB]
  *
  * Sizes 10^6 and 10^7 droplets (--quick: 10^5 and 10^6), 3 rounds (--quick:
  * 1). It writes its own files to a new directory under $TMPDIR (removed at
@@ -20,12 +20,13 @@
  * so this is the parse, not the disk. MB/s are the file's bytes over the
  * best round's seconds, the rounds of one size interleaved.
  *
- * --dropref EXE and --baseline EXE: also run `EXE render SCENE -o OUT.exr`
- * on a 1×1 image of the same scene, side by side in the same rounds, and
- * take the "scene" seconds it prints (dr_scene_load as the CLI calls it):
- * the before/after of a change, each with its own build.
+ * --baseline LIB: the same scene loads, in the same rounds, by another
+ * build's shared library (dlopen'ed in the child: its dr_scene_load and
+ * dr_scene_destroy), e.g. /tmp/base/build-release/src/library/libdropref.so
+ * of the commit before a change: the before/after side by side.
  * Prints markdown.
  */
+#include <dlfcn.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -65,7 +66,7 @@ static double uniform(unsigned long long key)
 typedef struct options {
     size_t sizes[MAX_SIZES];
     int size_count, rounds;
-    const char *dropref, *baseline;
+    const char *baseline;
 } options;
 
 static int parse_options(int argc, char **argv, options *o)
@@ -96,8 +97,6 @@ static int parse_options(int argc, char **argv, options *o)
             o->rounds = atoi(argv[++i]);
             if (o->rounds < 1 || o->rounds > MAX_ROUNDS)
                 return 0;
-        } else if (strcmp(a, "--dropref") == 0 && v) {
-            o->dropref = argv[++i];
         } else if (strcmp(a, "--baseline") == 0 && v) {
             o->baseline = argv[++i];
         } else {
@@ -129,8 +128,7 @@ static double file_mb(const char *path)
     return stat(path, &st) == 0 ? (double)st.st_size / 1e6 : 0.0;
 }
 
-/* The scene file of one droplet file: a 1×1 image, so a render of it costs
- * the load and the BVH build. */
+/* The scene file of one droplet file. */
 static int write_scene(const char *path, const char *droplets, const char *format)
 {
     FILE *f = fopen(path, "w");
@@ -154,14 +152,46 @@ typedef struct sample {
     int ok;
 } sample;
 
-typedef enum job { JOB_READ, JOB_SCENE } job;
+typedef enum job { JOB_READ, JOB_SCENE, JOB_BASELINE_SCENE } job;
 
-static void child_run(job j, const char *file, dr_droplet_format format, int fd)
+typedef dr_status (*scene_load_fn)(const char *, const dr_scene_load_desc *, dr_scene **,
+                                   dr_error *);
+typedef void (*scene_destroy_fn)(dr_scene *);
+
+/* The baseline library's dr_scene_load on `file` (its own copy of the whole
+ * library, loaded privately beside this program's). */
+static int baseline_load(const char *lib, const char *file, double *seconds, dr_error *err)
+{
+    void *h = dlopen(lib, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        snprintf(err->message, sizeof err->message, "%s", dlerror());
+        return 0;
+    }
+    scene_load_fn load;
+    scene_destroy_fn destroy;
+    *(void **)&load = dlsym(h, "dr_scene_load");
+    *(void **)&destroy = dlsym(h, "dr_scene_destroy");
+    if (!load || !destroy) {
+        snprintf(err->message, sizeof err->message, "%s: no dr_scene_load", lib);
+        return 0;
+    }
+    dr_scene *s = NULL;
+    double t0 = now();
+    int ok = load(file, NULL, &s, err) == DR_OK; /* desc NULL: any version's defaults */
+    destroy(s);
+    *seconds = now() - t0;
+    return ok;
+}
+
+static void child_run(job j, const char *file, dr_droplet_format format, const char *lib,
+                      int fd)
 {
     dr_error err;
-    double t0 = now();
+    double t0 = now(), baseline_seconds = 0.0;
     int ok;
-    if (j == JOB_READ) {
+    if (j == JOB_BASELINE_SCENE) {
+        ok = baseline_load(lib, file, &baseline_seconds, &err);
+    } else if (j == JOB_READ) {
         dr_droplet *d = NULL;
         size_t n = 0;
         ok = dr_droplets_read(file, format, NULL, &d, &n, &err) == DR_OK;
@@ -171,7 +201,7 @@ static void child_run(job j, const char *file, dr_droplet_format format, int fd)
         ok = dr_scene_load(file, NULL, &s, &err) == DR_OK;
         dr_scene_destroy(s);
     }
-    sample r = {now() - t0, 0.0, ok};
+    sample r = {j == JOB_BASELINE_SCENE ? baseline_seconds : now() - t0, 0.0, ok};
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     r.peak_mib = (double)ru.ru_maxrss / 1024.0;
@@ -181,7 +211,7 @@ static void child_run(job j, const char *file, dr_droplet_format format, int fd)
     _exit(w == (ssize_t)sizeof r ? 0 : 1);
 }
 
-static sample measure(job j, const char *file, dr_droplet_format format)
+static sample measure(job j, const char *file, dr_droplet_format format, const char *lib)
 {
     sample r = {0.0, 0.0, 0};
     int fds[2];
@@ -191,7 +221,7 @@ static sample measure(job j, const char *file, dr_droplet_format format)
     pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
-        child_run(j, file, format, fds[1]);
+        child_run(j, file, format, lib, fds[1]);
     }
     close(fds[1]);
     if (pid > 0 && read(fds[0], &r, sizeof r) != (ssize_t)sizeof r)
@@ -202,24 +232,6 @@ static sample measure(job j, const char *file, dr_droplet_format format)
     return r;
 }
 
-/* `exe render scene -o out`: the "scene" seconds it prints, or -1. */
-static double cli_scene_seconds(const char *exe, const char *scene, const char *out)
-{
-    char cmd[8192];
-    snprintf(cmd, sizeof cmd, "'%s' render '%s' -o '%s' --threads 2 2>/dev/null", exe, scene, out);
-    FILE *p = popen(cmd, "r");
-    if (!p)
-        return -1.0;
-    char line[1024];
-    double s = -1.0;
-    while (fgets(line, sizeof line, p)) {
-        const char *at = strstr(line, "seconds: scene ");
-        if (at)
-            s = atof(at + strlen("seconds: scene "));
-    }
-    return pclose(p) == 0 ? s : -1.0;
-}
-
 static void keep_best(sample *best, sample s)
 {
     if (s.ok && (!best->ok || s.seconds < best->seconds))
@@ -228,16 +240,10 @@ static void keep_best(sample *best, sample s)
         best->peak_mib = s.peak_mib;
 }
 
-static void keep_min(double *best, double s)
-{
-    if (s >= 0.0 && (*best < 0.0 || s < *best))
-        *best = s;
-}
-
 static void bench_size(const options *o, const char *dir, size_t n)
 {
     static const dr_droplet_format formats[2] = {DR_DROPLET_FORMAT_F32, DR_DROPLET_FORMAT_CSV};
-    char file[2][4096], scene[2][4096], out[4096];
+    char file[2][4096], scene[2][4096];
     double mb[2], write_s[2];
     dr_droplet *d = make_droplets(n);
     if (!d) {
@@ -260,37 +266,28 @@ static void bench_size(const options *o, const char *dir, size_t n)
         mb[f] = file_mb(file[f]);
     }
     free(d);
-    snprintf(out, sizeof out, "%s/out.exr", dir);
-    sample read[2] = {{0}}, load[2] = {{0}};
-    double cli[2] = {-1.0, -1.0}, base[2] = {-1.0, -1.0};
+    sample read[2] = {{0}}, load[2] = {{0}}, base[2] = {{0}};
     for (int f = 0; f < 2; f++) /* into the page cache */
-        measure(JOB_READ, file[f], formats[f]);
+        measure(JOB_READ, file[f], formats[f], NULL);
     for (int r = 0; r < o->rounds; r++)
         for (int f = 0; f < 2; f++) {
-            keep_best(&read[f], measure(JOB_READ, file[f], formats[f]));
-            keep_best(&load[f], measure(JOB_SCENE, scene[f], formats[f]));
-            if (o->dropref)
-                keep_min(&cli[f], cli_scene_seconds(o->dropref, scene[f], out));
+            keep_best(&read[f], measure(JOB_READ, file[f], formats[f], NULL));
+            keep_best(&load[f], measure(JOB_SCENE, scene[f], formats[f], NULL));
             if (o->baseline)
-                keep_min(&base[f], cli_scene_seconds(o->baseline, scene[f], out));
+                keep_best(&base[f], measure(JOB_BASELINE_SCENE, scene[f], formats[f],
+                                            o->baseline));
         }
     for (int f = 0; f < 2; f++) {
-        printf("| %zu | %s | %.1f | %.3f (%.0f MB/s) | %.3f s, %.0f MB/s, %.0f MiB | %.3f s, %.0f "
-               "MB/s, %.0f MiB |",
+        printf("| %zu | %s | %.1f | %.3f s, %.0f MB/s | %.3f s, %.0f MB/s, %.0f MiB | %.3f s, "
+               "%.0f MB/s, %.0f MiB |",
                n, dr_droplet_format_name(formats[f]), mb[f], write_s[f], mb[f] / write_s[f],
                read[f].seconds, mb[f] / read[f].seconds, read[f].peak_mib, load[f].seconds,
                mb[f] / load[f].seconds, load[f].peak_mib);
-        if (o->dropref || o->baseline) {
-            if (cli[f] > 0)
-                printf(" %.3f s (%.0f MB/s) |", cli[f], mb[f] / cli[f]);
-            else
-                printf(" - |");
-            if (base[f] > 0)
-                printf(" %.3f s (%.0f MB/s) | %.1f× |", base[f], mb[f] / base[f],
-                       cli[f] > 0 ? base[f] / cli[f] : 0.0);
-            else
-                printf(" - | - |");
-        }
+        if (o->baseline && base[f].ok)
+            printf(" %.3f s, %.0f MB/s, %.0f MiB | %.1f× |", base[f].seconds,
+                   mb[f] / base[f].seconds, base[f].peak_mib, base[f].seconds / load[f].seconds);
+        else if (o->baseline)
+            printf(" failed | - |");
         printf("\n");
         fflush(stdout);
     }
@@ -298,15 +295,14 @@ static void bench_size(const options *o, const char *dir, size_t n)
         unlink(file[f]);
         unlink(scene[f]);
     }
-    unlink(out);
 }
 
 int main(int argc, char **argv)
 {
     options o;
     if (!parse_options(argc, argv, &o)) {
-        fprintf(stderr, "usage: %s [--quick] [--sizes N,N,...] [--rounds R] [--dropref EXE] "
-                        "[--baseline EXE]\n", argv[0]);
+        fprintf(stderr, "usage: %s [--quick] [--sizes N,N,...] [--rounds R] [--baseline LIB]\n",
+                argv[0]);
         return 2;
     }
     const char *tmp = getenv("TMPDIR");
@@ -318,9 +314,9 @@ int main(int argc, char **argv)
     }
     printf("Droplet files, best of %d round%s (page cache warm; peak = the child's max RSS)\n\n",
            o.rounds, o.rounds == 1 ? "" : "s");
-    printf("| droplets | format | MB | write s | dr_droplets_read | dr_scene_load |%s\n",
-           o.dropref || o.baseline ? " CLI scene (this) | CLI scene (baseline) | speed-up |" : "");
-    printf("|---|---|---|---|---|---|%s\n", o.dropref || o.baseline ? "---|---|---|" : "");
+    printf("| droplets | format | MB | dr_droplets_write | dr_droplets_read | dr_scene_load |%s\n",
+           o.baseline ? " dr_scene_load (baseline) | speed-up |" : "");
+    printf("|---|---|---|---|---|---|%s\n", o.baseline ? "---|---|" : "");
     for (int s = 0; s < o.size_count; s++)
         bench_size(&o, dir, o.sizes[s]);
     rmdir(dir);
