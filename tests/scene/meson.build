@@ -1,6 +1,6 @@
 # Tests of the scene layer. Each builds its own references (matrices from the
 # GL man pages, analytic torus/box geometry, hand-written files).
-foreach name : ['camera', 'parse', 'mesh', 'droplets', 'droplet_file', 'demo', 'light_radius']
+foreach name : ['camera', 'parse', 'mesh', 'droplets', 'droplet_file', 'droplet_read', 'demo', 'light_radius']
   exe = executable('test_scene_' + name, 'test_' + name + '.c',
     include_directories : [inc, test_inc],
     dependencies : [scene_dep, libm])
