@@ -142,15 +142,15 @@ typedef struct dr_render_desc {
      * fraction of rows done; may be NULL. */
     void (*progress)(void *user, double fraction);
     void *progress_user;
-    /* The steps before the pixels (dr_progress.h): the tracer's BVH builds
-     * of the CPU backends. From the calling thread; may be NULL. */
-    dr_progress_fn build_progress;
-    void *build_progress_user;
     const dr_gl_options *gl;       /* DR_BACKEND_GL: NULL = the defaults */
     const dr_physical_options *physical; /* DR_BACKEND_PHYSICAL: NULL = the defaults */
     /* NULL: every row, in this process. Else only the tiles it hands out
      * are rendered; the other pixels of the result stay zero. */
     const dr_tile_source *tiles;
+    /* The steps before the pixels (dr_progress.h): the tracer's BVH builds
+     * of the CPU backends. From the calling thread; may be NULL. */
+    dr_progress_fn build_progress;
+    void *build_progress_user;
 } dr_render_desc;
 
 typedef struct dr_render_result dr_render_result;
