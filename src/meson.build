@@ -2,10 +2,11 @@
 #   base     — status codes and error messages (libc only)
 #   optics   — the analytic formulas of docs/model.md (libm only)
 #   vof      — VoF fields from CFD output and the droplet rules (zlib, libm)
+#   io       — files written atomically; images: OpenEXR (Core C API) and
+#              OpenImageIO (C++ bridge)
 #   json     — strict JSON reading with located errors, for scenes and suites
 #              (jansson)
-#   scene    — JSON scenes, droplet sources, meshes (jansson, assimp)
-#   io       — images: OpenEXR (Core C API) and OpenImageIO (C++ bridge)
+#   scene    — JSON scenes, droplet sources and files, meshes (jansson, assimp)
 #   trace    — Embree scene: droplets as double-precision user geometry
 #   stats    — dr_stats: what a render cost and did, as data (JSON out)
 #   render   — the render set-up every backend shares (plan, result, sampler,
@@ -25,8 +26,8 @@ subdir('base')
 subdir('optics')
 subdir('vof')
 subdir('json')
-subdir('scene')
 subdir('io')
+subdir('scene')
 subdir('stats')
 subdir('trace')
 subdir('render')

@@ -14,6 +14,7 @@
 
 #include "dropref/dr_camera.h"
 #include "dropref/dr_error.h"
+#include "dropref/dr_progress.h"
 #include "dropref/dr_tables.h"
 #include "dropref/dr_types.h"
 
@@ -215,6 +216,11 @@ typedef struct dr_scene_load_desc {
     /* With has_frame, nonzero: a scene no key of which depends on the frame
      * is an error (every frame of the series would be the same image). */
     int require_frame_key;
+    /* The load's long steps (dr_progress.h): each droplet file read
+     * (DR_PROGRESS_DROPLET_FILE), then the hash and bounds
+     * (DR_PROGRESS_SCENE_HASH). May be NULL. */
+    dr_progress_fn progress;
+    void *progress_user;
 } dr_scene_load_desc;
 
 #define DR_SCENE_DEFAULT_MAX_DROPLETS ((size_t)100000000)

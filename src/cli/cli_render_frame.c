@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_frames.h"
+#include "cli_progress.h"
 #include "cli_render_report.h"
 #include "cli_render_run.h"
 #include "cli_signals.h"
@@ -20,8 +21,8 @@ static int usage_error(const char *message)
 }
 
 /* frame >= 0: the scene's frame of a time series (docs/scene.md "Frames"). */
-static dr_status load_scene(const render_run *run, int64_t frame, dr_scene **scene, int *usage,
-                            dr_error *err)
+static dr_status load_scene(const render_run *run, int64_t frame, cli_progress *steps,
+                            dr_scene **scene, int *usage, dr_error *err)
 {
     const cli_args *args = run->args;
     *usage = 0;
@@ -31,6 +32,8 @@ static dr_status load_scene(const render_run *run, int64_t frame, dr_scene **sce
         load.frame = frame >= 0 ? frame : 0;
         load.require_frame_key = frame >= 0;
         load.max_memory_bytes = run->max_memory;
+        load.progress = steps ? cli_progress_step : NULL;
+        load.progress_user = steps;
         return dr_scene_load(run->scene_path, &load, scene, err);
     }
     dr_scene_demo_desc demo = {0};
@@ -147,7 +150,9 @@ static int render_frame(render_run *run, int64_t frame)
     outputs out = {0};
     int usage = 0;
     double times[4] = {0}, t0 = cli_now_seconds();
-    dr_status st = load_scene(run, frame, &scene, &usage, &err);
+    cli_progress progress;
+    cli_progress_init(&progress, "dropref render");
+    dr_status st = load_scene(run, frame, root ? &progress : NULL, &scene, &usage, &err);
     times[0] = cli_now_seconds() - t0;
     dr_render_desc desc = run->desc;
     desc.scene = scene;
@@ -162,10 +167,9 @@ static int render_frame(render_run *run, int64_t frame)
         st = dr_stats_create(&stats, &err);
     st = cli_dist_agree(run->dist, st, &err);
     if (st == DR_OK) {
-        cli_progress progress = {0};
         desc.stats = stats;
         t0 = cli_now_seconds();
-        st = cli_dist_render(run->dist, &desc, run->tile_rows, root ? cli_progress_print : NULL,
+        st = cli_dist_render(run->dist, &desc, run->tile_rows, root ? cli_progress_step : NULL,
                              &progress, &result, &err);
         times[1] = cli_now_seconds() - t0;
         t0 = cli_now_seconds();

@@ -1,79 +1,12 @@
-/* cli_render_report.c — what `dropref render` tells the user: the progress
- * while it runs and the summary at the end, both from the library's data
- * (dr_progress, dr_stats), never from a backend's own structures. */
+/* cli_render_report.c — what `dropref render` tells the user at the end:
+ * the summary, from the library's data (dr_stats), never from a backend's
+ * own structures. */
 #include "cli_render_report.h"
 
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 static double num(const dr_stats *s, const char *key) { return dr_stats_number_or(s, key, 0.0); }
-
-static void bar(FILE *out, double fraction)
-{
-    int width = 30, filled = (int)(fraction * width + 0.5);
-    fputc('[', out);
-    for (int i = 0; i < width; i++)
-        fputc(i < filled ? '#' : '.', out);
-    fprintf(out, "] %5.1f%%", 100.0 * fraction);
-}
-
-/* One line of what is known: a bar with the time left for a fixed amount
- * of work; for rounds toward a noise target the round, the samples so far
- * and the noise against the target (the total is not known beforehand). */
-static void describe(FILE *out, const dr_progress *p, int tty)
-{
-    if (p->round > 0) {
-        fprintf(out, "round %d: %u spp + %u", p->round, p->spp, p->round_spp);
-        if (p->noise > 0.0)
-            fprintf(out, ", noise %.4g (target %.4g)", p->noise, p->target_noise);
-        if (p->last_round_seconds > 0.0)
-            fprintf(out, ", last round %.1f s", p->last_round_seconds);
-        if (p->done) {
-            fprintf(out, " — done: %u spp, noise %.4g, %.1f s", p->spp, p->noise, p->elapsed);
-            return;
-        }
-        fputs(tty ? "  " : "", out);
-        if (tty)
-            bar(out, p->fraction);
-        return;
-    }
-    fprintf(out, "%s ", p->stage ? p->stage : "work");
-    bar(out, p->fraction);
-    if (p->done)
-        fprintf(out, " in %.1f s", p->elapsed);
-    else if (p->fraction > 0.02 && p->elapsed > 0.5)
-        fprintf(out, ", about %.0f s left", p->elapsed * (1.0 - p->fraction) / p->fraction);
-}
-
-void cli_progress_print(void *user, const dr_progress *p)
-{
-    cli_progress *c = user;
-    int tty = isatty(STDERR_FILENO);
-    if (tty) {
-        fputs("\r", stderr);
-        describe(stderr, p, 1);
-        fputs("\033[K", stderr); /* clear what a longer line left */
-        if (p->done)
-            fputc('\n', stderr);
-        fflush(stderr);
-        return;
-    }
-    /* Not a terminal: one plain line per round, or per tenth of the work,
-     * and the last. */
-    int step = (int)(p->fraction * 10.0);
-    int changed = p->round > 0 ? p->round != c->last_round : step > c->last_step;
-    if (!changed && !p->done)
-        return;
-    if (p->done && c->done_printed)
-        return;
-    c->last_round = p->round;
-    c->last_step = step;
-    c->done_printed = p->done;
-    describe(stderr, p, 0);
-    fputc('\n', stderr);
-    fflush(stderr);
-}
 
 void cli_render_print_summary(const char *out_path, const dr_stats *s, FILE *out)
 {

@@ -131,11 +131,12 @@ static dr_status run_samples(const render_plan *plan, unsigned char *kept_mask, 
             pl_aux_layers(po, w, h, &acc->planes);
         stats->composite_ms += 1e3 * base_clock_seconds() - c0;
         if (plan->progress) {
-            dr_progress pr = {0};
-            pr.stage = "render";
+            dr_progress_event pr = {0};
+            pr.stage = DR_PROGRESS_PIXELS;
+            pr.what = "rendering the passes";
             pr.fraction = (double)(k + 1) / passes;
-            pr.done = k + 1 == passes;
-            pr.elapsed = base_clock_seconds() - started;
+            pr.last = k + 1 == passes;
+            pr.seconds = base_clock_seconds() - started;
             plan->progress(plan->progress_user, &pr);
         }
     }

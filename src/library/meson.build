@@ -7,6 +7,7 @@ public_headers = files(
   '../../include/dropref/dr_backend.h',
   '../../include/dropref/dr_camera.h',
   '../../include/dropref/dr_compare.h',
+  '../../include/dropref/dr_droplet_file.h',
   '../../include/dropref/dr_error.h',
   '../../include/dropref/dr_frames.h',
   '../../include/dropref/dr_geometry_limits.h',

@@ -203,11 +203,12 @@ static void report_progress(mt_ctx *c, int force)
     if (!force && t - c->last_progress < 0.1)
         return;
     c->last_progress = t;
-    dr_progress p = {0};
-    p.stage = "render";
+    dr_progress_event p = {0};
+    p.stage = DR_PROGRESS_PIXELS;
+    p.what = "rendering the tiles over the ranks";
     p.fraction = c->height ? (double)c->rows_done / c->height : 1.0;
-    p.done = force;
-    p.elapsed = t - c->started;
+    p.last = force;
+    p.seconds = t - c->started;
     c->td->progress(c->td->progress_user, &p);
 }
 

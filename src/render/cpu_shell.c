@@ -113,7 +113,7 @@ static double sums_relative_noise(const pixel_sums *acc, size_t pixels, uint32_t
 /* What the caller's progress callback hears. */
 typedef struct shell_progress {
     const render_plan *plan;
-    dr_progress state;
+    dr_progress_event state;
     double start;
 } shell_progress;
 
@@ -124,9 +124,9 @@ static void report(void *user, double fraction)
         return;
     if (fraction > sp->state.fraction)
         sp->state.fraction = fraction;
-    sp->state.elapsed = base_clock_seconds() - sp->start;
-    /* a round's end is not the stage's: that is told after the last round */
-    sp->state.done = sp->state.round == 0 && fraction >= 1.0;
+    sp->state.seconds = base_clock_seconds() - sp->start;
+    /* a round's end is not the step's: that is told after the last round */
+    sp->state.last = sp->state.round == 0 && fraction >= 1.0;
     sp->plan->progress(sp->plan->progress_user, &sp->state);
 }
 
@@ -154,7 +154,8 @@ static dr_status run_pixels(shell_job *job, const cpu_rounds *rounds, cpu_outcom
     size_t pixels = (size_t)s->camera.width * s->camera.height;
     int rounds_mode = rounds->target_noise > 0.0;
     shell_progress sp = {plan, {0}, base_clock_seconds()};
-    sp.state.stage = rounds_mode ? "round" : "render";
+    sp.state.stage = rounds_mode ? DR_PROGRESS_ROUND : DR_PROGRESS_PIXELS;
+    sp.state.what = rounds_mode ? "sampling toward the noise target" : "rendering the pixels";
     sp.state.target_noise = rounds->target_noise;
     uint32_t done = 0;
     double noise = 0.0, start = base_clock_seconds(), last_round = 0.0;
@@ -205,8 +206,8 @@ static dr_status run_pixels(shell_job *job, const cpu_rounds *rounds, cpu_outcom
             sp.state.noise = noise;
             sp.state.last_round_seconds = last_round;
             sp.state.fraction = 1.0;
-            sp.state.elapsed = base_clock_seconds() - sp.start;
-            sp.state.done = 1;
+            sp.state.seconds = base_clock_seconds() - sp.start;
+            sp.state.last = 1;
             plan->progress(plan->progress_user, &sp.state);
         }
     }

@@ -48,3 +48,9 @@ test('cli_backends', test_cli_backends,
   args : [dropref_exe, meson.project_source_root()],
   suite : 'cli', timeout : 60,
   workdir : meson.current_build_dir())
+
+# What `dropref render` prints of the library's long steps (cli_progress.c).
+test_cli_progress = executable('test_cli_progress', 'test_cli_progress.c',
+  '../../src/cli/cli_progress.c',
+  include_directories : [inc, test_inc, include_directories('../../src/cli')])
+test('cli_progress', test_cli_progress, suite : 'cli', timeout : 30)

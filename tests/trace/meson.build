@@ -28,3 +28,9 @@ test('trace_embree_range', executable('test_trace_embree_range', 'test_embree_ra
     include_directories : [inc, test_inc, include_directories('../../src/trace')],
     dependencies : [dropref_dep, trace_dep, libm]),
   suite : 'trace', timeout : 120)
+
+# The build's progress steps (dr_progress.h): order, thread, same answers.
+test('trace_progress', executable('test_trace_progress', 'test_progress.c',
+    include_directories : [inc, test_inc],
+    dependencies : [trace_dep, threads_trace, libm]),
+  suite : 'trace', timeout : 120)
