@@ -1,6 +1,6 @@
 """Backends side by side (time, error against the oracle and against
-physics), the scale from 10³ to 10⁷ droplets, and the tracer's memory
-choices.
+physics), the scale from 10³ droplets up (10⁷ in the full profile), and
+the tracer's memory choices.
 """
 import math
 
@@ -51,7 +51,17 @@ def backends_section(ctx):
     t = sec.table(Table("backends", ["variant", "what", "frame s", "render call s",
                                      "RMSE vs oracle", "interior mean |Δ| vs oracle",
                                      "RMSE vs physics", "mean |Δ| vs physics"]))
-    points = []
+    # two panels: the RMSE against the oracle and the mean |Δ| against
+    # physics are different metrics
+    fig = plots.Figure("Backends (labels): beauty error against frame time")
+    vs_oracle = fig.panel("frame s (median)", "beauty RMSE vs the oracle",
+                          title=f"against the oracle ({oracle.key})",
+                          zero_note="0: the oracle against itself").series(
+                              "variants", connect=False)
+    vs_physics = fig.panel("frame s (median)",
+                           f"beauty mean |Δ| vs physics (spp {p.physics_spp})",
+                           title=f"against physics ({physics.key})").series(
+                               "variants", connect=False)
     for v in variants(ctx):
         if v.key in missing:
             m = Missing(missing[v.key])
@@ -72,22 +82,21 @@ def backends_section(ctx):
             c = ctx.compare(f"backend-{v.key}", "backend-physics-ref",
                             f"backend-{v.key}-vs-physics", heatmap=v.key == oracle.key)
             e_phys, e_phys_mean = stat(c), stat(c, metric="mean_abs")
-            # the plot takes the mean |Δ|: the RMSE against physics is the glints'
-            points.append((v.key, frame.median, e_phys_mean, "against physics (mean |Δ|)",
-                           (frame.min, frame.max)))
         t.add(v.key, v.title, frame, call, e_oracle, e_int, e_phys, e_phys_mean)
-        points.append((v.key, frame.median, e_oracle, "against the oracle (RMSE)",
-                       (frame.min, frame.max)))
-    front = plots.error_vs_time(ctx.plot_path("backends"), "Backends: error vs frame time",
-                                points, ylabel="beauty error",
-                                zero_note="0: the oracle against itself",
-                                front_series="against the oracle (RMSE)")
+        vs_oracle.point(v.key, frame.median, e_oracle, (frame.min, frame.max),
+                        row=len(t.rows) - 1)
+        if not phys_why:
+            # the plot takes the mean |Δ|: the RMSE against physics is the glints'
+            vs_physics.point(v.key, frame.median, e_phys_mean, (frame.min, frame.max),
+                             row=len(t.rows) - 1)
+    if phys_why:
+        fig.panels.pop()
+    # ★: the front against the oracle (the table's first error column)
+    t.pareto = plots.draw(ctx.plot_path("backends"), fig).rows(panel=0)
     sec.plot(Plot(ctx.rel(ctx.plot_path("backends")),
-                  "Backends: error against the oracle (RMSE) and against physics (mean |Δ|, where "
-                  "built) vs time"))
-    t.pareto = {i for i, row in enumerate(t.rows)
-                if any(points[j][0] == row[0] and points[j][3] == "against the oracle (RMSE)"
-                       for j in front)}
+                  "Backends: beauty RMSE against the oracle (left) and mean |Δ| against physics "
+                  "(right, where built) against the frame time, each panel's Pareto front "
+                  "ringed"))
     for v in available:
         if v.key != oracle.key:
             sec.compare(Comparison(f"{v.key} against the oracle",
@@ -125,7 +134,7 @@ def _power(n):
 def scale_section(ctx):
     p = ctx.profile
     w, h = p.scale_size
-    sec = Section("scale", "Scale: 10³ … 10⁷ droplets",
+    sec = Section("scale", "Scale: droplet counts",
                   f"The built-in demo (`dropref render --demo --droplets N --width {w} "
                   f"--height {h} --spp 1`: a tyre's splash, docs/scene.md) with N droplets: "
                   f"the BVH build, the memory per droplet (Embree's peak over N — during the "
@@ -182,14 +191,26 @@ def scale_section(ctx):
             frame, per, bvh = series[key][n]
             sec.headline(f"Scale ({key}): {_power(n)} droplets: frame {g(frame)} s, BVH "
                          f"build {g(bvh)} s, {g(per)} bytes per droplet (Embree's peak + 32).")
-    plots.lines(ctx.plot_path("scale_frame"), "Frame time against droplet count", ns,
-                [(k, [s.get(n, (None,))[0] for n in ns]) for k, s in series.items()],
-                "droplets N", "frame s (median)")
+    # the title says the range this run measured, not the one planned
+    sec.title = (f"Scale: {plots.power(ns[0])} … {plots.power(ns[-1])} droplets" if ns else
+                 "Scale: no droplet count measured")
+    fig = plots.Figure("Frame time against droplet count")
+    panel = fig.panel("droplets N", "frame s (median)", x_ticks="data")
+    for key, s in series.items():
+        line = panel.series(key, front=False)
+        for n in sorted(s):
+            line.point(_power(n), n, s[n][0], annotate=False)
+    plots.draw(ctx.plot_path("scale_frame"), fig)
     sec.plot(Plot(ctx.rel(ctx.plot_path("scale_frame")), "Frame time per backend against N"))
-    plots.lines(ctx.plot_path("scale_memory"), "Memory per droplet against droplet count", ns,
-                [(k, [s.get(n, (None, None))[1] for n in ns]) for k, s in series.items()
-                 if k.startswith("model")],
-                "droplets N", "bytes per droplet", logy=False, hlines=[(64, "64 B")])
+    fig = plots.Figure("Memory per droplet against droplet count")
+    panel = fig.panel("droplets N", "bytes per droplet", x_ticks="data")
+    panel.hline(64, "64 B")
+    for key, s in series.items():
+        if key.startswith("model"):
+            line = panel.series(key, front=False)
+            for n in sorted(s):
+                line.point(_power(n), n, s[n][1], annotate=False)
+    plots.draw(ctx.plot_path("scale_memory"), fig)
     sec.plot(Plot(ctx.rel(ctx.plot_path("scale_memory")),
                   "Bytes per droplet (Embree's peak + 32 B of scene data) against N"))
     return sec
@@ -208,7 +229,12 @@ def memory_section(ctx):
     t = sec.table(Table("tracer_memory", ["N", "choice", "B/droplet", "B/droplet + scene 32",
                                           "build s", "Mrays/s K=1", "Mrays/s K=4",
                                           "speed K=1 / copy"]))
-    points, point_rows = [], []
+    largest = max((int(x["n"]) for x in rows if x["table"] == "memory"), default=0)
+    fig = plots.Figure(f"Tracer memory choices at {plots.power(largest)} droplets (labels): "
+                       "bytes against time per ray")
+    choices = fig.panel("µs per ray, K=1 (median)",
+                        "bytes per droplet (with the scene's 32)").series(
+                            f"N = {plots.power(largest)}", connect=False)
     base = {}
     for r in rows:
         if r["table"] != "memory":
@@ -223,13 +249,12 @@ def memory_section(ctx):
         borrowed = r["variant"].startswith("borrow")
         t.add(_power(n), r["variant"], b, b + 32 if borrowed else b, _f(r, "build_s"), k1, k4,
               k1.median / base[n])
-        if n == max(int(x["n"]) for x in rows if x["table"] == "memory"):
+        if n == largest:
             us = 1.0 / k1.median
-            point_rows.append(len(t.rows) - 1)
-            points.append((r["variant"].replace("borrow + ", "").replace("clusters of ", "×"),
-                           us, b + 32 if borrowed else b, _power(n),
-                           (1.0 / k1.max if k1.max > 0 else us, 1.0 / k1.min if k1.min > 0
-                            else us)))
+            choices.point(r["variant"].replace("borrow + ", "").replace("clusters of ", "×"),
+                          us, b + 32 if borrowed else b,
+                          (1.0 / k1.max if k1.max > 0 else us,
+                           1.0 / k1.min if k1.min > 0 else us), row=len(t.rows) - 1)
     big = [r for r in t.rows if r[0] == _power(max(int(x["n"]) for x in rows
                                                    if x["table"] == "memory"))]
     fast = next((r for r in big if r[1] == "borrow"), None)
@@ -239,11 +264,7 @@ def memory_section(ctx):
                      f"{g(small[3])} bytes per droplet with the scene's 32 (fast: "
                      f"{g(fast[3])}) and traces {g(small[5].median / fast[5].median)}× as fast "
                      f"(K=1).")
-    front = plots.error_vs_time(ctx.plot_path("tracer_memory"),
-                                "Tracer memory choices at the largest N: bytes vs time per ray",
-                                points, xlabel="µs per ray, K=1 (median)",
-                                ylabel="bytes per droplet (with the scene's 32)")
-    t.pareto = {point_rows[i] for i in front}
+    t.pareto = plots.draw(ctx.plot_path("tracer_memory"), fig).rows()
     sec.plot(Plot(ctx.rel(ctx.plot_path("tracer_memory")),
                   "Memory against ray time, Pareto front ringed (largest N)"))
     return sec

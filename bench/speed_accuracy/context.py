@@ -3,7 +3,6 @@ many), the folders, the dropref runner, and helpers to render, time and
 compare.
 """
 import os
-import re
 import shutil
 
 from . import scenes
@@ -12,7 +11,7 @@ from .runner import Dropref, repeated, timing
 
 class Profile:
     """How much a run measures. `full` is the report; `quick` is the same
-    report smaller (CI runs it, ≤ 5 minutes on 2 cores); `tiny` is the
+    report smaller (CI runs it, a few minutes on 2 cores); `tiny` is the
     smallest run that still fills every section (the page test)."""
 
     def __init__(self, name):
@@ -51,7 +50,7 @@ class Profile:
 
 
 class Context:
-    def __init__(self, source_root, build_dir, out_dir, profile, progress):
+    def __init__(self, source_root, build_dir, out_dir, profile, progress, loads):
         self.source_root = source_root
         self.build_dir = build_dir
         self.out = out_dir
@@ -65,6 +64,7 @@ class Context:
         self.dropref = Dropref(os.path.join(build_dir, "src", "cli", "dropref"), self.work,
                                progress)
         self.progress = progress
+        self.loads = loads  # progress.LoadLog: the load around every timing
         self._help = None
         self._cache = {}
 
@@ -119,7 +119,7 @@ class Context:
 
     def timed(self, jobs, label):
         """Runs each job profile.repeats times, interleaved (runner.repeated)."""
-        return repeated(self.dropref, jobs, self.profile.repeats, label)
+        return repeated(self.dropref, jobs, self.profile.repeats, label, self.loads)
 
     def render_once(self, scene_path, name, args=(), preview=True):
         self.progress(f"render {name}")

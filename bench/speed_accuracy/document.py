@@ -102,6 +102,8 @@ class Plot:
     def __init__(self, file, caption):
         self.file = file  # relative to the report folder
         self.caption = caption
+        # what it shows, as data (bench/speed_accuracy/plot_data.py)
+        self.data = os.path.splitext(file)[0] + ".json"
 
 
 class Comparison:
@@ -213,7 +215,8 @@ def write_markdown(path, title, preamble, sections):
                     lines.append("| " + " | ".join(cells) + " |")
                 lines.append("")
             elif isinstance(item, Plot):
-                lines += [f"![{item.caption}]({item.file})", "", f"*{item.caption}*", ""]
+                lines += [f"![{item.caption}]({item.file})", "",
+                          f"*{item.caption}* (data: [{item.data}]({item.data}))", ""]
             elif isinstance(item, Comparison):
                 lines += [f"**{item.title}** — reference: {item.reference_label} "
                           f"([{item.reference}]({item.reference})), test: {item.test_label} "
@@ -295,6 +298,7 @@ def write_html(path, title, preamble, sections, assets):
             elif isinstance(item, Plot):
                 body.append(f'<figure class="dr-plot"><img src="{e(item.file)}" '
                             f'alt="{e(item.caption)}"><figcaption>{_inline_html(item.caption)}'
+                            f' (data: <a href="{e(item.data)}">{e(item.data)}</a>)'
                             "</figcaption></figure>")
             elif isinstance(item, Comparison):
                 body.append(comparison_html(item))

@@ -1,6 +1,7 @@
-"""Fixed costs: what a one-droplet 640×480 render spends outside its pixel
-loop — process start-up, the scene, the set-up, writing the EXR (and the
-PNG preview) — measured as a ratio to the pixel loop.
+"""Fixed costs: what a one-droplet render (640×480; 64×48 in the tiny
+profile) spends outside its pixel loop — process start-up, the scene, the
+set-up, writing the EXR (and the PNG preview) — measured as a ratio to the
+pixel loop.
 """
 from .document import Missing, Section, Table, g
 from .runner import Dropref, Timing, read_stats, timing
@@ -9,7 +10,7 @@ from .runner import Dropref, Timing, read_stats, timing
 def fixed_section(ctx, baseline=None):
     p = ctx.profile
     w, h = p.fixed_size
-    sec = Section("fixed-costs", "Fixed costs: a one-droplet 640×480 render",
+    sec = Section("fixed-costs", f"Fixed costs: a one-droplet {w}×{h} render",
                   f"`dropref render --demo --droplets 1 --width {w} --height {h}` (the demo's "
                   f"ground, tyre and sky around one droplet, its 4 spp, every core), "
                   f"{p.fixed_repeats} runs each, interleaved. wall: the process as the shell "
@@ -26,10 +27,15 @@ def fixed_section(ctx, baseline=None):
     versions = {}
     tags = {(b, c): f"fixed-{i}-{j}" for i, (b, _) in enumerate(builds)
             for j, (c, _) in enumerate(configs)}
+    total = p.fixed_repeats * len(builds) * (1 + len(configs))
+    done = 0
     for r in range(p.fixed_repeats):
         for bname, d in builds:
-            ctx.progress(f"fixed costs round {r + 1}/{p.fixed_repeats}: {bname}")
-            _, _, wall, _ = d.run(["--version"])
+            done += 1
+            ctx.progress(f"fixed costs round {r + 1}/{p.fixed_repeats}: {bname}, start-up "
+                         f"(run {done} of {total})")
+            _, _, wall, _ = ctx.loads.around(f"fixed costs: {bname} --version",
+                                             lambda: d.run(["--version"]))
             versions.setdefault(bname, []).append(wall)
             for cname, extra in configs:
                 key = (bname, cname)
@@ -38,7 +44,11 @@ def fixed_section(ctx, baseline=None):
                         "-o", ctx.exr(tag)]
                 args += [ctx.image(tag) if a is None else a for a in extra]
                 args, stats_path = d.render_argv(args)
-                _, out, wall, rss = d.run(args)
+                done += 1
+                ctx.progress(f"fixed costs round {r + 1}/{p.fixed_repeats}: {bname}, {cname} "
+                             f"(run {done} of {total})")
+                _, out, wall, rss = ctx.loads.around(f"fixed costs: {bname}, {cname}",
+                                                     lambda: d.run(args))
                 s = read_stats(stats_path)
                 s["wall"] = wall
                 samples.setdefault(key, []).append(s)

@@ -71,7 +71,7 @@ def gl_renderer(ctx):
         return "no GL context: " + str(e).split(": ")[-1]
 
 
-def machine_section(ctx, started, load_before, load_after, duration_s, trace_header):
+def machine_section(ctx, started, load_before, load_after, duration_s, trace_header, loads):
     cores = os.cpu_count()
     usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else cores
     sec = Section("machine", "Machine")
@@ -89,5 +89,9 @@ def machine_section(ctx, started, load_before, load_after, duration_s, trace_hea
     t.add("started", started)
     t.add("load average before (1, 5, 15 min)", ", ".join(f"{x:.2f}" for x in load_before))
     t.add("load average after", ", ".join(f"{x:.2f}" for x in load_after))
+    n, over, peak = loads.loaded()
+    t.add("timings under load", f"{over} of {n} timings ran with the 1-minute load above the "
+          f"{loads.cores} cores (sampled before and after each; the highest: {peak:.2f})"
+          if n else "no timing ran")
     t.add("duration", f"{duration_s / 60:.1f} min ({ctx.dropref.commands} dropref commands)")
     return sec

@@ -110,7 +110,11 @@ def lod_section(ctx):
                                        "(at the cap)", "mean outline deviation (px)",
                                        "worst droplet (px)", "⅔ Δp", "edge px"],
                         caption="outline error against the bound Δp"))
-    points = []
+    fig = plots.Figure("Method: LOD Δp (labels) — outline deviation against GL frame time")
+    panel = fig.panel("GL frame s (median)", "outline deviation (px)")
+    worst_series = panel.series("worst droplet (mean over its outline)")
+    # the same Δp as the worst droplet's point above it: no label of its own
+    mean_series = panel.series("all droplets (mean)")
     for dp in p.lod_dp:
         path = ctx.scene(f"lod-{dp:g}", scenes.with_render(base, lod_dp=dp))
         s = ctx.render_once(path, f"lod-{dp:g}", ["--backend", "gl", "--spp", p.lod_spp],
@@ -127,20 +131,23 @@ def lod_section(ctx):
         levels = f"{s.get('gl_level_min', '?')}..{s.get('gl_level_max', '?')}"
         t.add(dp, tm, levels, s.get("gl_bound_broken", float("nan")), mean, worst,
               2.0 * dp / 3.0, edge)
-        points.append((f"Δp={dp:g}", tm.median, worst, "GL worst droplet", (tm.min, tm.max)))
-        points.append((f"{dp:g}", tm.median, mean, "GL mean", (tm.min, tm.max)))
-    front = plots.error_vs_time(ctx.plot_path("method_lod"),
-                                "Method: LOD Δp — outline deviation vs GL frame time", points,
-                                ylabel="outline deviation (px)", front_series="GL worst droplet")
-    t.pareto = {i // 2 for i in front}
+        worst_series.point(f"Δp={dp:g}", tm.median, worst, (tm.min, tm.max),
+                           row=len(t.rows) - 1)
+        mean_series.point(f"Δp={dp:g}", tm.median, mean, (tm.min, tm.max),
+                          row=len(t.rows) - 1, annotate=False)
+    t.pareto = plots.draw(ctx.plot_path("method_lod"), fig).rows(worst_series.name)
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_lod")),
                   "LOD Δp: measured outline deviation against frame time"))
-    plots.lines(ctx.plot_path("method_lod_bound"), "Outline deviation against its bound",
-                p.lod_dp, [("worst droplet (mean over its outline)", [r[5] for r in t.rows]),
-                           ("all droplets", [r[4] for r in t.rows]),
-                           ("⅔ Δp (mean allowed by the bound)", [r[6] for r in t.rows]),
-                           ("Δp (the bound on the maximum)", list(p.lod_dp))],
-                "Δp (px)", "px")
+    fig = plots.Figure("Outline deviation against its bound")
+    panel = fig.panel("Δp (px)", "outline deviation (px)", x_ticks="data")
+    for name, column in (("worst droplet (mean over its outline)", 5),
+                         ("all droplets (mean)", 4),
+                         ("⅔ Δp (the mean the bound allows)", 6),
+                         ("Δp (the bound on the maximum)", 0)):
+        series = panel.series(name, front=False)
+        for r in t.rows:
+            series.point(r[0], r[0], r[column], annotate=False)
+    plots.draw(ctx.plot_path("method_lod_bound"), fig)
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_lod_bound")),
                   "Measured outline deviation against Δp and ⅔ Δp"))
     held = [r for r in t.rows if r[5] <= r[6]]
@@ -182,8 +189,12 @@ def newton_section(ctx):
     ks = [str(k) for k in p.newton_list] + ["exact"]
     t = sec.table(Table("method_newton", ["backend", "K", "time s", "time / exact",
                                           "max |Δ| lit terms", "beauty RMSE"]))
-    points = []
+    fig = plots.Figure("Method: Newton steps K (labels) — error against time")
     for name, args, field in backends:
+        series = fig.panel("model render s (median)" if field == "render_s" else
+                           f"{name} frame s (median)", "max |Δ| in the lit term layers",
+                           title=name, zero_note="0: the exact solve (the reference)"
+                           ).series(name)
         jobs = [dict(key=k, scene=scene, out=ctx.exr(f"newton-{name}-{k}"),
                      args=args + ["--spp", "1", "--entry-iterations", k],
                      preview=ctx.image(f"newton-{name}-{k}") if k in ("1", "exact") else None)
@@ -196,7 +207,7 @@ def newton_section(ctx):
             tm = timing(runs[k], field)
             e = _term_error(c)
             t.add(name, k, tm, tm.median / exact, e, stat(c))
-            points.append((k, tm.median, e, name, (tm.min, tm.max)))
+            series.point(k, tm.median, e, (tm.min, tm.max), row=len(t.rows) - 1)
     if why:
         t.add("gl", Missing(why), None, None, None, None)
     for name, _, _ in backends:
@@ -206,11 +217,7 @@ def newton_section(ctx):
                      " (max |Δ| in the lit terms " +
                      ", ".join(f"{g(r[4])}" for r in rows) +
                      f"); K={rows[0][1]} takes {g(rows[0][3])}× the time of the exact solve.")
-    front = plots.error_vs_time(ctx.plot_path("method_newton"),
-                                "Method: Newton steps K (labels) — error vs time", points,
-                                ylabel="max |Δ| in the lit term layers",
-                                zero_note="0: the exact solve (the reference)")
-    t.pareto = set(front)
+    t.pareto = plots.draw(ctx.plot_path("method_newton"), fig).rows()
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_newton")),
                   "Newton steps: error in the refracted-light layers against time"))
     sec.compare(Comparison("model: 1 Newton step against the exact solve",
@@ -246,22 +253,22 @@ def normals_section(ctx):
     runs = ctx.timed(jobs, "normals")
     t = sec.table(Table("method_normals", ["normal", "GL frame s", "interior max |Δ|",
                                            "interior mean |Δ|", "edge px"]))
-    points = []
+    fig = plots.Figure("Method: normals (labels) — interior error against GL frame time")
+    series = fig.panel("GL frame s (median)", "interior mean |Δ| vs the oracle").series(
+        "GL", connect=False)
     for job, name in zip(jobs, ["normals-interp", "normals-exact"]):
         c = ctx.compare(name, "normals-ref", name + "-vs-ref", heatmap=name == "normals-interp")
         tm = timing(runs[job["key"]], "frame_s")
         e = stat(c, mask="interior", metric="mean_abs")
         t.add(job["key"], tm, stat(c, mask="interior", metric="max_abs"), e,
               c["silhouette"]["max_px"] if c.get("silhouette") else float("nan"))
-        points.append((job["key"].split(" ")[0], tm.median, e, "GL", (tm.min, tm.max)))
+        series.point(job["key"].split(" ")[0], tm.median, e, (tm.min, tm.max),
+                     row=len(t.rows) - 1)
     a, b = t.rows
     sec.headline(f"Normals (GL): interior error against the oracle max {g(a[2])} / mean "
                  f"{g(a[3])} with the paper's interpolated normals, {g(b[2])} / {g(b[3])} "
                  f"with --exact-normal, at {g(b[1].median / a[1].median)}× the frame time.")
-    front = plots.error_vs_time(ctx.plot_path("method_normals"),
-                                "Method: normals — interior error vs GL frame time", points,
-                                ylabel="interior mean |Δ| vs the oracle")
-    t.pareto = set(front)
+    t.pareto = plots.draw(ctx.plot_path("method_normals"), fig).rows("GL")
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_normals")), "Normals: error against time"))
     sec.compare(Comparison("GL with interpolated normals against the oracle",
                            ctx.rel(ctx.image("normals-ref")), ctx.rel(ctx.image("normals-interp")),
@@ -295,7 +302,10 @@ def culling_section(ctx):
     t = sec.table(Table("method_culling", ["variant", "GL frame s", "cull ms", "cascade ms",
                                            "draw ms", "kept after culling", "artefact pixels",
                                            "artefact %"]))
-    points = []
+    fig = plots.Figure("Method: culling (labels) — artefact pixels against GL frame time")
+    series = fig.panel("GL frame s (median)", "artefact pixels (%)",
+                       zero_note="0: the same image as culling nothing").series(
+                           "GL", connect=False)
     for i, (name, _) in enumerate(variants):
         c = ctx.compare(f"cull-{i}", "cull-3", f"cull-{i}-vs-none", heatmap=i == 0, fail=1e-6)
         over = c["layers"]["beauty"]["all"]["over_fail"]
@@ -304,17 +314,14 @@ def culling_section(ctx):
         tm = timing(r, "frame_s")
         t.add(name, tm, timing(r, "gl_cull_ms").median, timing(r, "gl_cascade_ms").median,
               timing(r, "gl_draw_ms").median, r[-1].get("gl_kept"), over, pct)
-        points.append((name.split(" (")[0], tm.median, pct, "GL", (tm.min, tm.max)))
+        series.point(name.split(" (")[0], tm.median, pct, (tm.min, tm.max),
+                     row=len(t.rows) - 1)
     base, none = t.rows[0], t.rows[3]
     sec.headline(f"Culling (GL): culling and cascade take the frame from "
                  f"{g(none[1].median)} s to {g(base[1].median)} s with {base[6]} artefact "
                  f"pixels ({g(base[7])}%); the cascade alone changes "
                  f"{t.rows[2][6]} pixels.")
-    front = plots.error_vs_time(ctx.plot_path("method_culling"),
-                                "Method: culling — artefact pixels vs GL frame time", points,
-                                ylabel="artefact pixels (%)",
-                                zero_note="0: the same image as culling nothing")
-    t.pareto = set(front)
+    t.pareto = plots.draw(ctx.plot_path("method_culling"), fig).rows("GL")
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_culling")), "Culling: artefacts against time"))
     sec.compare(Comparison("culling on against culling nothing",
                            ctx.rel(ctx.image("cull-3")), ctx.rel(ctx.image("cull-0")),
@@ -348,7 +355,9 @@ def peeling_section(ctx):
     runs = ctx.timed(jobs, "peeling")
     t = sec.table(Table("method_peeling", ["K", "GL frame s", "peels drawn", "draw ms",
                                            "beauty RMSE", "beauty max |Δ|"]))
-    points = []
+    fig = plots.Figure("Method: depth-peeling K (labels) — error against GL frame time")
+    series = fig.panel("GL frame s (median)",
+                       f"beauty RMSE vs K={p.layers_reference}").series("GL")
     for k in p.gl_layers_list:
         c = ctx.compare(f"peel-{k}", "peel-ref", f"peel-{k}-vs-ref",
                         heatmap=k == p.gl_layers_list[0])
@@ -356,13 +365,10 @@ def peeling_section(ctx):
         tm = timing(r, "frame_s")
         t.add(k, tm, r[-1].get("gl_peels"), timing(r, "gl_draw_ms").median, stat(c),
               stat(c, metric="max_abs"))
-        points.append((f"K={k}", tm.median, stat(c), "GL", (tm.min, tm.max)))
+        series.point(f"K={k}", tm.median, stat(c), (tm.min, tm.max), row=len(t.rows) - 1)
     sec.headline("Depth peeling (GL): beauty RMSE against K = %d: " % p.layers_reference +
                  ", ".join(f"{g(r[4])} at K={r[0]}" for r in t.rows) + ".")
-    front = plots.error_vs_time(ctx.plot_path("method_peeling"),
-                                "Method: depth-peeling K — error vs GL frame time", points,
-                                ylabel=f"beauty RMSE vs K={p.layers_reference}")
-    t.pareto = set(front)
+    t.pareto = plots.draw(ctx.plot_path("method_peeling"), fig).rows("GL")
     sec.plot(Plot(ctx.rel(ctx.plot_path("method_peeling")), "Peeling K: error against time"))
     k0 = p.gl_layers_list[0]
     sec.compare(Comparison(f"GL, K = {k0} against K = {p.layers_reference}",

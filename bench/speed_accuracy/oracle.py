@@ -22,12 +22,6 @@ def knobs_dict(ctx):
     return scenes.knobs_scene(p.knobs_size[0], p.knobs_size[1], p.knobs_droplets)
 
 
-def _mark(table, points, front):
-    """Stars the rows whose points are on the plot's Pareto front (one
-    point per row, in the table's order)."""
-    table.pareto = set(front)
-
-
 def spp_section(ctx):
     p = ctx.profile
     scene = knobs_scene(ctx)
@@ -46,17 +40,17 @@ def spp_section(ctx):
     t = sec.table(Table("oracle_spp", ["spp", "render s", "time / spp 1", "beauty RMSE",
                                        "beauty mean |Δ|", "RMSE × √spp"],
                         caption="error against the converged render; time median [min–max]"))
-    points = []
+    fig = plots.Figure("Oracle: samples per pixel (labels: spp)")
+    series = fig.panel("render s (median)", f"beauty RMSE vs spp {p.spp_reference}").series(
+        "model")
     base = timing(runs[p.spp_list[0]], "render_s").median
     for s in p.spp_list:
         c = ctx.compare(f"spp-{s}", "spp-ref", f"spp-{s}-vs-ref", heatmap=s == p.spp_list[0])
         tm = timing(runs[s], "render_s")
         e = stat(c)
         t.add(s, tm, tm.median / base, e, stat(c, metric="mean_abs"), e * s ** 0.5)
-        points.append((str(s), tm.median, e, "model", (tm.min, tm.max)))
-    front = plots.error_vs_time(ctx.plot_path("oracle_spp"), "Oracle: spp (labels) — "
-                                "beauty RMSE vs time", points, ylabel="beauty RMSE")
-    _mark(t, points, front)
+        series.point(s, tm.median, e, (tm.min, tm.max), row=len(t.rows) - 1)
+    t.pareto = plots.draw(ctx.plot_path("oracle_spp"), fig).rows("model")
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_spp")),
                   "Samples per pixel: error against time, Pareto front ringed"))
     s0, s1 = p.spp_list[0], p.spp_list[-1]
@@ -79,14 +73,16 @@ def trace_bench(ctx):
         exe = ctx.bench("trace", "bench_trace")
         ctx.progress("bench_trace " + " ".join(ctx.profile.trace_args))
         import subprocess
-        out = subprocess.run([exe, "--csv", path, "--repeats", str(ctx.profile.repeats)] +
-                             ctx.profile.trace_args, check=True, capture_output=True,
-                             text=True).stdout
+        out = ctx.loads.around("bench_trace", lambda: subprocess.run(
+            [exe, "--csv", path, "--repeats", str(ctx.profile.repeats)] +
+            ctx.profile.trace_args, check=True, capture_output=True, text=True).stdout)
         with open(path) as f:
             rows = list(csv.DictReader(f))
         first = out.splitlines()[0] if out else ""
         return rows, first
-    return ctx.cached("bench_trace", run)
+    result = ctx.cached("bench_trace", run)
+    ctx.loads.reuse("bench_trace")
+    return result
 
 
 def _f(row, key):
@@ -108,7 +104,12 @@ def intersection_section(ctx):
                         ["N", "variant", "Mrays/s (K=1)", "Embree B/droplet", "build s",
                          "hit error median (×r)", "hit error max (×r)", "disagreeing rays"],
                         caption="rates median [min–max] of the repeated passes"))
-    points = []
+    # one series per N: the two hits of one scene are what trade time for
+    # error (across N the scenes differ)
+    fig = plots.Figure("Hit position error against time per ray (labels: the hit)")
+    panel = fig.panel("µs per ray (median)", "median hit error (× r)",
+                      zero_note="0: dropref's double hit (the reference)")
+    series = {}
     for r in rows:
         if r["table"] != "native":
             continue
@@ -123,8 +124,10 @@ def intersection_section(ctx):
         us = 1.0 / rate.median if rate.median > 0 else float("nan")
         lo = 1.0 / rate.max if rate.max > 0 else us
         hi = 1.0 / rate.min if rate.min > 0 else us
-        points.append((f"10^{len(str(n)) - 1}", us, med,
-                       "Embree native (float)" if native else "dropref (double)", (lo, hi)))
+        if n not in series:
+            series[n] = panel.series(f"N = {plots.power(n)} droplets", connect=False)
+        series[n].point("Embree float" if native else "dropref double", us, med, (lo, hi),
+                        row=len(t.rows) - 1)
     natives = [r for r in rows if r["table"] == "native"]
     if natives:
         n = max(int(r["n"]) for r in natives)
@@ -137,15 +140,7 @@ def intersection_section(ctx):
                      f"{g(_f(e, 'native_pos_err_median_r'))} r (median) and "
                      f"{g(_f(e, 'native_pos_err_max_r'))} r (max) and "
                      f"{int(float(e['disagreeing'] or 0))} disagreeing rays.")
-    largest = max((p[0] for p in points), key=lambda label: int(label[3:]), default="")
-    front = plots.error_vs_time(ctx.plot_path("oracle_intersection"),
-                                "Hit position error vs time per ray (labels: N; Pareto front at "
-                                f"{largest})", points,
-                                xlabel="µs per ray (median)", ylabel="median hit error (× r)",
-                                zero_note="0: dropref's double hit (the reference)",
-                                front_among={i for i, p in enumerate(points)
-                                             if p[0] == largest})
-    _mark(t, points, front)
+    t.pareto = plots.draw(ctx.plot_path("oracle_intersection"), fig).rows()
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_intersection")),
                   "Float native spheres against the double user geometry"))
     return sec
@@ -174,9 +169,14 @@ def threads_section(ctx):
     last = t.rows[-1]
     sec.headline(f"Oracle threads: {last[0]} threads render {g(last[2])}× as fast as 1, "
                  f"bit-identical images (max |Δ| {g(max(r[3] for r in t.rows))}).")
-    plots.lines(ctx.plot_path("oracle_threads"), "Oracle: render time vs threads", counts,
-                [("render s (median)", [timing(runs[c], "render_s").median for c in counts])],
-                "threads", "render s", logx=True, logy=True)
+    fig = plots.Figure("Oracle: render time against threads")
+    panel = fig.panel("threads", "render s (median)", x_ticks="data")
+    measured = panel.series("measured", front=False)
+    ideal = panel.series("ideal: 1 thread's time / threads", front=False)
+    for c in counts:
+        measured.point(c, c, timing(runs[c], "render_s").median, annotate=False)
+        ideal.point(c, c, base / c, annotate=False)
+    plots.draw(ctx.plot_path("oracle_threads"), fig)
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_threads")), "Render time against threads"))
     return sec
 
@@ -200,17 +200,17 @@ def layers_section(ctx):
     runs = ctx.timed(jobs, "layers")
     t = sec.table(Table("oracle_layers", ["K", "render s", "time / K=1", "beauty RMSE",
                                           "beauty max |Δ|"]))
-    points = []
+    fig = plots.Figure("Oracle: layers K (labels)")
+    series = fig.panel("render s (median)",
+                       f"beauty RMSE vs K={p.layers_reference}").series("model")
     t1 = timing(runs[p.layers_list[0]], "render_s").median
     for k in p.layers_list:
         c = ctx.compare(f"layers-{k}", "layers-ref", f"layers-{k}-vs-ref",
                         heatmap=k == p.layers_list[0])
         tm = timing(runs[k], "render_s")
         t.add(k, tm, tm.median / t1, stat(c), stat(c, metric="max_abs"))
-        points.append((f"K={k}", tm.median, stat(c), "model", (tm.min, tm.max)))
-    front = plots.error_vs_time(ctx.plot_path("oracle_layers"), "Oracle: layers K", points,
-                                ylabel="beauty RMSE vs K=%d" % p.layers_reference)
-    _mark(t, points, front)
+        series.point(f"K={k}", tm.median, stat(c), (tm.min, tm.max), row=len(t.rows) - 1)
+    t.pareto = plots.draw(ctx.plot_path("oracle_layers"), fig).rows("model")
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_layers")),
                   "Layers K: error against time, Pareto front ringed"))
     k0 = p.layers_list[0]
@@ -254,7 +254,11 @@ def effects_section(ctx):
     t = sec.table(Table("oracle_effects", ["variant", "render s", "saving vs all on (s)",
                                            "time / all on", "beauty RMSE vs all on"]))
     all_on = timing(runs["all on"], "render_s")
-    points = []
+    # the variants are not a sequence: points without a line between them
+    fig = plots.Figure("Oracle: effects switched off (labels) — error against time")
+    series = fig.panel("render s (median)", "beauty RMSE vs all on",
+                       zero_note="0: all effects on (the reference)").series(
+                           "model", connect=False)
     for i, (name, _) in enumerate(variants):
         tm = timing(runs[name], "render_s")
         c = ctx.compare(f"effects-{i:02d}", "effects-00", f"effects-{i:02d}-vs-all",
@@ -262,12 +266,9 @@ def effects_section(ctx):
         e = stat(c)
         t.add(name, tm, all_on.median - tm.median, tm.median / all_on.median, e)
         if i < len(variants) - 1:
-            points.append((name.replace(" off", ""), tm.median, e, "model", (tm.min, tm.max)))
-    front = plots.error_vs_time(ctx.plot_path("oracle_effects"),
-                                "Oracle: effects off (labels) — error vs time", points,
-                                ylabel="beauty RMSE vs all on",
-                                zero_note="0: all effects on (the reference)")
-    _mark(t, points, front)
+            series.point(name.replace(" off", ""), tm.median, e, (tm.min, tm.max),
+                         row=len(t.rows) - 1)
+    t.pareto = plots.draw(ctx.plot_path("oracle_effects"), fig).rows("model")
     sec.plot(Plot(ctx.rel(ctx.plot_path("oracle_effects")),
                   "Effects switched off one at a time: error against time"))
     last = len(variants) - 2

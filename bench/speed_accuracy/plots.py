@@ -1,122 +1,364 @@
 """The report's plots, drawn with matplotlib (Debian's python3-matplotlib,
-no display: the Agg backend): error against time on log–log axes with the
-Pareto front marked, and a few plain line plots.
+no display: the Agg backend) from their data files (plot_data): for
+plots/NAME.png the data is plots/NAME.json and what matplotlib drew,
+axes and text boxes, plots/NAME.axes.json (plot_record), which
+tests/report/check_plots.py holds to the data.
+
+How a plot reads: one metric per axis (a figure of several metrics has a
+panel each); each axis linear unless its values span more than 2× (then
+log, zeros drawn on a dotted floor line); each series' Pareto front
+ringed and joined by a dashed staircase; the min–max range of the
+repeated runs drawn thin and light under the points; point labels placed
+where they touch nothing (plot_layout.place), numbered with a key beside
+the legend when they do not all fit; the legend outside the panels.
 """
 import math
 import os
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter  # noqa: E402
+
+from . import plot_data, plot_layout, plot_record  # noqa: E402
+from .plot_data import Figure  # noqa: E402,F401  (the callers' way in)
+
+COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+          "#bcbd22"]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
+FONT = 7
+PANEL_W, PANEL_H, SIDE_W = 5.4, 4.2, 2.5  # inches: a panel, the legend column
 
 
-def _save(fig, path):
-    """Writes the figure to a temporary name and renames it."""
-    fig.savefig(path + ".tmp", format="png")
+def power(n):
+    """A power of ten as a plot or a title writes it: 10³."""
+    if n <= 0:
+        return str(n)
+    return "10" + str(int(round(math.log10(n)))).translate(plot_layout.SUPERSCRIPT)
+
+
+def paths(png):
+    """The data file and the axes record of a plot."""
+    stem = os.path.splitext(png)[0]
+    return stem + ".json", stem + ".axes.json"
+
+
+class Fronts:
+    """The table rows on each series' Pareto front, as drawn."""
+
+    def __init__(self, data):
+        self.by_panel = [{s["name"]: {p["row"] for p in s["points"]
+                                      if p["on_front"] and p["row"] is not None}
+                          for s in panel["series"]} for panel in data["panels"]]
+
+    def rows(self, series=None, panel=None):
+        """The rows on the fronts of the named series (every series when
+        None) of one panel (every panel when None)."""
+        out = set()
+        for i, fronts in enumerate(self.by_panel):
+            if panel in (None, i):
+                for name, rows in fronts.items():
+                    if series in (None, name):
+                        out |= rows
+        return out
+
+
+def draw(png, figure):
+    """Writes the figure's data file, draws the PNG from it (through a
+    temporary name) and records its axes. Returns the Fronts."""
+    data_path, axes_path = paths(png)
+    plot_data.write(data_path, figure)
+    data = plot_data.read(data_path)
+    fig = render(data)
+    fig.savefig(png + ".tmp", format="png")
+    plot_record.write(axes_path, fig)
     plt.close(fig)
-    os.replace(path + ".tmp", path)
+    os.replace(png + ".tmp", png)
+    return Fronts(data)
 
 
-def _finish(fig, ax, path, title, xlabel, ylabel):
-    """The labels, grid and legend every plot of the report has; then saves it."""
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", lw=0.3, alpha=0.5)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    _save(fig, path)
+def _drawn(p, floor):
+    """Where a point goes: zeros on the floor line of a log axis."""
+    return p["x"], (floor if floor is not None and p["y"] == 0 else p["y"])
 
 
-def pareto_front(points):
-    """Indices of the points no other point beats on both time and error
-    (less or equal on both, less on one), fastest first."""
-    front = []
-    for i, (t, e) in enumerate(points):
-        if not (math.isfinite(t) and math.isfinite(e)):
-            continue
-        dominated = False
-        for j, (t2, e2) in enumerate(points):
-            if j == i or not (math.isfinite(t2) and math.isfinite(e2)):
+def _ok(p):
+    return math.isfinite(p["x"]) and math.isfinite(p["y"])
+
+
+def _axis_values(panel):
+    xs, ys = [], []
+    for s in panel["series"]:
+        for p in s["points"]:
+            if _ok(p):
+                xs += [p["x"]] + [v for v in (p["x_min"], p["x_max"]) if math.isfinite(v)]
+                ys.append(p["y"])
+    ys += [h["y"] for h in panel["hlines"]]
+    return xs, ys
+
+
+def _set_ticks(axis, lo, hi, scale, data_ticks=None, integer=False, floor=None):
+    """The ticks and their labels; on a log axis with zeros, the floor
+    line's tick reads "0" and no other tick sits within 2× above it."""
+    if data_ticks:
+        ticks = sorted(t for t in set(data_ticks) if lo <= t <= hi)
+    elif scale == "log":
+        ticks = plot_layout.log_ticks(lo, hi)
+    else:
+        ticks = plot_layout.linear_ticks(lo, hi, integer)
+    if floor is not None:
+        ticks = [t for t in ticks if t >= 2 * floor]
+    texts = {t: plot_layout.number_text(t, powers=scale == "log" and
+                                        plot_layout.decades_only(ticks))
+             for t in ticks}
+    if floor is not None:
+        ticks = [floor] + ticks
+        texts[floor] = "0"
+    axis.set_major_locator(FixedLocator(ticks))
+    axis.set_major_formatter(FuncFormatter(lambda v, pos: texts.get(v, "")))
+    axis.set_minor_formatter(NullFormatter())
+    return texts
+
+
+def _thin_ticks(fig, axis, texts):
+    """Drops every other tick label (the ticks stay) until no two labels
+    of the axis touch."""
+    renderer = fig.canvas.get_renderer()
+    for _ in range(4):
+        fig.canvas.draw()
+        labels = sorted(((t.get_loc(), t.label1) for t in axis.get_major_ticks()
+                         if t.label1.get_text()), key=lambda x: x[0])
+        boxes = [plot_layout.box_of(lab, renderer) for _, lab in labels]
+        if not any(plot_layout.overlap(a, b, 2.0) for a, b in zip(boxes, boxes[1:])):
+            return
+        keep = {loc for k, (loc, _) in enumerate(labels) if k % 2 == 0}
+        for v in list(texts):
+            if v not in keep:
+                texts[v] = ""
+
+
+def _panel_axes(ax, panel):
+    """Scales, limits and ticks of one panel; returns the zero floor (or
+    None) and the tick texts per axis."""
+    xs, ys = _axis_values(panel)
+    xscale = plot_layout.choose_scale(xs)
+    yscale = plot_layout.choose_scale(ys, zero_floor=True)
+    floor = None
+    if yscale == "log" and any(v == 0 for v in ys):
+        floor = plot_layout.zero_floor(ys)
+        ys = [v if v > 0 else floor for v in ys]
+    ax.set_xscale(xscale)
+    ax.set_yscale(yscale)
+    xlim = plot_layout.limits(xs, xscale)
+    ylim = plot_layout.limits(ys, yscale)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    data_x = [p["x"] for s in panel["series"] for p in s["points"] if _ok(p)] \
+        if panel["x_ticks"] == "data" else None
+    integer_x = all(float(v).is_integer() for v in xs)
+    tx = _set_ticks(ax.xaxis, *xlim, xscale, data_x, integer_x)
+    ty = _set_ticks(ax.yaxis, *ylim, yscale, floor=floor)
+    return floor, tx, ty
+
+
+def _styles(data):
+    """One colour and marker per series name across the figure's panels."""
+    names = []
+    for panel in data["panels"]:
+        for s in panel["series"]:
+            if s["name"] not in names:
+                names.append(s["name"])
+    return {n: (COLORS[i % len(COLORS)], MARKERS[i % len(MARKERS)]) for i, n in enumerate(names)}
+
+
+def _draw_series(ax, k, s, floor, color, marker):
+    pts = [p for p in s["points"] if _ok(p)]
+    if not pts:
+        return
+    xs = [_drawn(p, floor)[0] for p in pts]
+    ys = [_drawn(p, floor)[1] for p in pts]
+    lo = [max(0.0, p["x"] - p["x_min"]) if math.isfinite(p["x_min"]) else 0.0 for p in pts]
+    hi = [max(0.0, p["x_max"] - p["x"]) if math.isfinite(p["x_max"]) else 0.0 for p in pts]
+    if any(lo) or any(hi):
+        # the runs' range: thin, light and under everything else
+        bars = ax.errorbar(xs, ys, xerr=[lo, hi], fmt="none", ecolor=color, elinewidth=0.6,
+                           alpha=0.3, capsize=0, zorder=1.5)
+        for coll in bars.lines[2]:
+            coll.set_gid(f"errorbar:{k}")
+    if s["connect"] and len(pts) > 1:
+        # faint where the front's staircase is the line to read, plain in a
+        # line plot
+        ax.plot(xs, ys, "-", color=color, lw=0.7 if s["front"] else 1.2,
+                alpha=0.45 if s["front"] else 0.9, zorder=2, gid=f"connect:{k}")
+    ax.plot(xs, ys, ls="none", marker=marker, ms=5, color=color, zorder=3, gid=f"points:{k}")
+    front = sorted((_drawn(p, floor) for p in pts if p["on_front"]), key=lambda q: q[0])
+    if front:
+        ax.step([q[0] for q in front], [q[1] for q in front], where="post", color=color,
+                lw=1.0, ls="--", alpha=0.5, zorder=2.5, gid=f"frontline:{k}")
+        ax.plot([q[0] for q in front], [q[1] for q in front], ls="none", marker="o",
+                mfc="none", mec=color, ms=11, mew=1.3, zorder=4, gid=f"front:{k}")
+
+
+def _marker_boxes(ax, panel, floor, px_per_pt):
+    """Every marker and ring of a panel as a box (no label may cover one)
+    and its centre, in display pixels."""
+    boxes, centres = [], []
+    for s in panel["series"]:
+        for p in s["points"]:
+            if not _ok(p):
                 continue
-            if t2 <= t and e2 <= e and (t2 < t or e2 < e):
-                dominated = True
-                break
-        if not dominated:
-            front.append(i)
-    return sorted(front, key=lambda i: points[i][0])
+            px, py = ax.transData.transform(_drawn(p, floor))
+            r = (11 if p["on_front"] else 6) / 2 * px_per_pt
+            boxes.append((px - r, py - r, px + r, py + r))
+            centres.append((px, py))
+    return boxes, centres
 
 
-def error_vs_time(path, title, points, xlabel="time (s, median)", ylabel="error",
-                  zero_note="0: the reference itself", front_series=None, front_among=None):
-    """points: [(label, time, error, series, (tmin, tmax))]; an error of 0
-    (the reference, or an identical image) is drawn on a floor line below
-    the smallest positive error. The Pareto front is taken over every point,
-    or over the points of `front_series` only (when the series measure
-    different things), or over the indices `front_among` (when the points
-    come from different scenes). Returns the front's indices into points."""
-    pairs = [(p[1], p[2]) for p in points]
-    candidates = [i for i, p in enumerate(points) if front_series in (None, p[3]) and
-                  (front_among is None or i in front_among)]
-    front = {candidates[i] for i in pareto_front([pairs[i] for i in candidates])}
-    positive = [e for _, e in pairs if e > 0 and math.isfinite(e)]
-    floor = (min(positive) / 10.0) if positive else 1e-6
-    fig, ax = plt.subplots(figsize=(7.2, 4.6), dpi=100)
-    series = []
-    for p in points:
-        if p[3] not in series:
-            series.append(p[3])
-    markers = ["o", "s", "^", "D", "v", "P", "X", "*"]
-    for k, name in enumerate(series):
-        xs, ys, xerr_lo, xerr_hi = [], [], [], []
-        for p in points:
-            if p[3] != name or not math.isfinite(p[1]) or not math.isfinite(p[2]):
+def _line_segments(ax, panel, floor):
+    """The segments of the series' lines and the fronts' staircases, in
+    display pixels: labels keep off them where they can."""
+    segs = []
+    for s in panel["series"]:
+        pts = [_drawn(p, floor) for p in s["points"] if _ok(p)]
+        chains = [pts] if s["connect"] else []
+        front = sorted((_drawn(p, floor) for p in s["points"] if _ok(p) and p["on_front"]),
+                       key=lambda q: q[0])
+        stairs = []
+        for a, b in zip(front, front[1:]):
+            stairs += [a, (b[0], a[1])]
+        chains.append(stairs + front[-1:])
+        for chain in chains:
+            disp = [tuple(ax.transData.transform(q)) for q in chain]
+            segs += list(zip(disp, disp[1:]))
+    return segs
+
+
+def _label_items(fig, ax, panel, floor, texts):
+    """(w, h, px, py) of each label text of a panel, its point in pixels."""
+    renderer = fig.canvas.get_renderer()
+    items = []
+    for s, text in texts:
+        probe = ax.text(0, 0, text, fontsize=FONT)
+        b = probe.get_window_extent(renderer)
+        probe.remove()
+        px, py = ax.transData.transform(_drawn(s, floor))
+        items.append((b.width, b.height, px, py))
+    return items
+
+
+def _labels(fig, ax, panel, floor, numbering):
+    """Places the labels of a panel's points; where they do not all fit,
+    numbers instead (the key beside the legend names them). Returns the
+    key's lines."""
+    px_per_pt = fig.dpi / 72.0
+    todo = [p for s in panel["series"] for p in s["points"] if _ok(p) and p["annotate"]]
+    if not todo:
+        return []
+    fig.canvas.draw()
+    b = ax.get_window_extent(fig.canvas.get_renderer())
+    area = (b.x0 + 2, b.y0 + 2, b.x1 - 2, b.y1 - 2)
+    obstacles, centres = _marker_boxes(ax, panel, floor, px_per_pt)
+    lines = _line_segments(ax, panel, floor)
+    for attempt in ("labels", "numbers"):
+        if attempt == "labels":
+            texts = [(p, p["label"]) for p in todo]
+        else:
+            texts = [(p, str(numbering[0] + i + 1)) for i, p in enumerate(todo)]
+        spots = plot_layout.place(_label_items(fig, ax, panel, floor, texts), area, obstacles,
+                                  px_per_pt, lines, centres)
+        if attempt == "numbers" or all(spots):
+            break
+    key = []
+    for (p, text), spot in zip(texts, spots):
+        if attempt == "numbers":
+            key.append(f"{text}  {p['label']}" + ("" if spot else " (unmarked: no room)"))
+        if spot is None:
+            continue
+        _, ha, va, off, leader = spot
+        ax.annotate(text, _drawn(p, floor), xytext=off, textcoords="offset points",
+                    ha=ha, va=va, fontsize=FONT, zorder=5, gid="label", annotation_clip=False,
+                    arrowprops=dict(arrowstyle="-", lw=0.5, color="#777", shrinkA=0,
+                                    shrinkB=2) if leader else None)
+    if attempt == "numbers":
+        numbering[0] += len(texts)
+    return key
+
+
+def _legend_entries(data, floors, styles):
+    handles, names, seen = [], [], set()
+    any_front = False
+    for i, panel in enumerate(data["panels"]):
+        for s in panel["series"]:
+            if s["name"] in seen:
                 continue
-            xs.append(p[1])
-            ys.append(p[2] if p[2] > 0 else floor)
-            lo, hi = p[4] if len(p) > 4 and p[4] else (p[1], p[1])
-            xerr_lo.append(max(0.0, p[1] - lo))
-            xerr_hi.append(max(0.0, hi - p[1]))
-        if not xs:
-            continue
-        ax.errorbar(xs, ys, xerr=[xerr_lo, xerr_hi], fmt=markers[k % len(markers)] + "-",
-                    ms=5, lw=0.8, capsize=2, label=name or None, alpha=0.85)
-    for i, p in enumerate(points):
-        if not (math.isfinite(p[1]) and math.isfinite(p[2])):
-            continue
-        y = p[2] if p[2] > 0 else floor
-        ax.annotate(p[0], (p[1], y), textcoords="offset points", xytext=(4, 4), fontsize=7)
-    fx = [points[i][1] for i in sorted(front, key=lambda i: points[i][1])]
-    fy = [max(points[i][2], floor) for i in sorted(front, key=lambda i: points[i][1])]
-    if fx:
-        ax.step(fx, fy, where="post", color="#c2410c", lw=1.2, alpha=0.7)
-        ax.plot(fx, fy, "o", mfc="none", mec="#c2410c", ms=11, mew=1.5, label="Pareto front")
-    if any(e == 0 for _, e in pairs):
-        ax.axhline(floor, color="#888", lw=0.6, ls=":")
-        ax.text(0.01, floor, " " + zero_note, transform=ax.get_yaxis_transform(), fontsize=7,
-                va="bottom", color="#555")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    _finish(fig, ax, path, title, xlabel, ylabel)
-    return sorted(front)
+            seen.add(s["name"])
+            color, marker = styles[s["name"]]
+            handles.append(Line2D([], [], color=color, marker=marker, ms=5,
+                                  lw=0.7 if s["connect"] else 0))
+            names.append(s["name"])
+            any_front |= any(p["on_front"] for p in s["points"])
+        for h in panel["hlines"]:
+            if h["label"] not in seen:
+                seen.add(h["label"])
+                handles.append(Line2D([], [], color="#888", lw=0.8, ls="--"))
+                names.append(h["label"])
+        note = panel.get("zero_note") or ("0" if floors[i] else None)
+        if floors[i]:
+            note += " (drawn on the dotted line)"
+        if note and note not in seen:
+            seen.add(note)
+            handles.append(Line2D([], [], color="#888", lw=0.6, ls=":" if floors[i] else "none"))
+            names.append(note)
+    if any_front:
+        handles.append(Line2D([], [], ls="none", marker="o", mfc="none", mec="#444", ms=9,
+                              mew=1.2))
+        names.append("Pareto front of the series (ringed)")
+    return handles, ["\n".join(textwrap.wrap(n, 34)) for n in names]
 
 
-def lines(path, title, xs, series, xlabel, ylabel, logx=True, logy=True, hlines=()):
-    """series: [(name, [y per x])]; hlines: [(y, label)]."""
-    fig, ax = plt.subplots(figsize=(7.2, 4.4), dpi=100)
-    markers = ["o", "s", "^", "D", "v", "P", "X", "*"]
-    for k, (name, ys) in enumerate(series):
-        pts = [(x, y) for x, y in zip(xs, ys) if y is not None and math.isfinite(y) and y > 0]
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], markers[k % len(markers)] + "-",
-                    ms=5, lw=1, label=name)
-    for y, label in hlines:
-        ax.axhline(y, color="#888", lw=0.8, ls="--")
-        ax.text(0.01, y, " " + label, transform=ax.get_yaxis_transform(), fontsize=7,
-                va="bottom", color="#555")
-    if logx:
-        ax.set_xscale("log")
-    if logy:
-        ax.set_yscale("log")
-    _finish(fig, ax, path, title, xlabel, ylabel)
+def render(data):
+    """A matplotlib figure of a dropref-plot/1 dict."""
+    n = len(data["panels"])
+    width = PANEL_W * n + SIDE_W
+    fig, axes = plt.subplots(1, n, figsize=(width, PANEL_H), dpi=100, squeeze=False)
+    axes = axes[0]
+    fig.suptitle(data["title"], fontsize=10)
+    styles = _styles(data)
+    floors, ticks = [], []
+    for i, (ax, panel) in enumerate(zip(axes, data["panels"])):
+        ax.set_gid(f"panel:{i}")
+        floor, tx, ty = _panel_axes(ax, panel)
+        floors.append(floor)
+        ticks.append((tx, ty))
+        ax.set_xlabel(panel["x_metric"], fontsize=8)
+        ax.set_ylabel(panel["y_metric"], fontsize=8)
+        ax.tick_params(labelsize=FONT)
+        if panel["title"]:
+            ax.set_title(panel["title"], fontsize=9)
+        ax.grid(True, which="major", lw=0.3, alpha=0.5)
+        if floor is not None:
+            ax.axhline(floor, color="#888", lw=0.6, ls=":", gid="floor", zorder=1)
+        for j, h in enumerate(panel["hlines"]):
+            ax.axhline(h["y"], color="#888", lw=0.8, ls="--", gid=f"hline:{j}", zorder=1)
+        for k, s in enumerate(panel["series"]):
+            _draw_series(ax, k, s, floor, *styles[s["name"]])
+    handles, names = _legend_entries(data, floors, styles)
+    side = SIDE_W / width
+    fig.tight_layout(rect=(0, 0, 1 - side, 1))
+    legend = fig.legend(handles, names, loc="upper left", fontsize=FONT,
+                        bbox_to_anchor=(1 - side + 0.01, 0.92), frameon=True)
+    for ax, (tx, ty) in zip(axes, ticks):
+        _thin_ticks(fig, ax.xaxis, tx)
+        _thin_ticks(fig, ax.yaxis, ty)
+    numbering, key = [0], []
+    for ax, panel, floor in zip(axes, data["panels"], floors):
+        key += _labels(fig, ax, panel, floor, numbering)
+    if key:
+        fig.canvas.draw()
+        lb = legend.get_window_extent(fig.canvas.get_renderer())
+        x, y = fig.transFigure.inverted().transform((lb.x0, lb.y0 - 8))
+        fig.text(x, y, "\n".join(key), fontsize=FONT, va="top", ha="left", gid="key")
+    return fig

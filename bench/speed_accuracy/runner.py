@@ -13,7 +13,6 @@ import os
 import shlex
 import statistics
 import subprocess
-import sys
 import time
 
 
@@ -168,34 +167,31 @@ class Timing:
                 fmt.format(self.max * scale) + "]")
 
 
-def repeated(dropref, jobs, repeats, label=""):
+def repeated(dropref, jobs, repeats, label="", loads=None):
     """Runs every job `repeats` times, interleaved. A job is a dict with
     key, scene, out, args (and optional preview, written on the last round
-    only). Returns {key: [summary per round]}; the EXR of the last round is
-    left at job['out']."""
+    only). Each run is one timing: `loads` (a progress.LoadLog) records the
+    load around it, the summary keeps it as load_before / load_after.
+    Returns {key: [summary per round]}; the EXR of the last round is left
+    at job['out']."""
     results = {job["key"]: [] for job in jobs}
+    total, done = repeats * len(jobs), 0
     for r in range(repeats):
         for i, job in enumerate(jobs):
-            dropref.progress(f"{label} round {r + 1}/{repeats}: {job['key']}")
+            done += 1
+            dropref.progress(f"{label} round {r + 1}/{repeats}: {job['key']} "
+                             f"(run {done} of {total})")
             preview = job.get("preview") if r == repeats - 1 else None
-            results[job["key"]].append(
-                dropref.render(job["scene"], job["out"], job.get("args", ()), preview))
+
+            def run():
+                return dropref.render(job["scene"], job["out"], job.get("args", ()), preview)
+            summary = loads.around(f"{label}: {job['key']}", run) if loads else run()
+            if loads:
+                summary["load_before"], summary["load_after"] = loads.samples[-1][2:]
+            results[job["key"]].append(summary)
     return results
 
 
 def timing(runs, field):
     return Timing([run.get(field) for run in runs])
 
-
-def progress_printer(enabled):
-    """One line, rewritten in place, on a terminal; nothing otherwise."""
-    if not enabled:
-        return lambda text: None
-    width = [0]
-
-    def show(text):
-        line = text[:110]
-        sys.stderr.write("\r" + line + " " * max(0, width[0] - len(line)))
-        sys.stderr.flush()
-        width[0] = len(line)
-    return show
