@@ -47,3 +47,4 @@ if mpi_dep.found()
 endif
 subdir('fuzz')
 subdir('page')
+subdir('report')

@@ -8,9 +8,10 @@ src/validate/page_assets.html), then keeps a screenshot.
   check_page.py make-validate DROPREF SUITE.json DIR SCREENSHOT.png
       runs `dropref validate SUITE.json --html DIR` (exit 0 or 1: the suite
       may hold failing cases on purpose), then checks DIR/index.html
-  check_page.py make-report REPORT_SCRIPT BUILD DIR SCREENSHOT.png
+  check_page.py make-report REPORT_SCRIPT BUILD DIR SCREENSHOT.png [CHECK_PLOTS]
       runs `bench/report --tiny -o DIR --build BUILD`, then checks
-      DIR/index.html
+      DIR/index.html and, with CHECK_PLOTS (tests/report/check_plots.py),
+      every plot of DIR against its data
   check_page.py check PAGE.html SCREENSHOT.png MIN_IMAGES MIN_FLIPS
 
 Exit 77 (a skip, with the reason) when Chromium is not installed, or, for
@@ -156,7 +157,7 @@ def main(argv):
     mode = argv[1]
     if mode == "check" and len(argv) == 6:
         return check(argv[2], argv[3], int(argv[4]), int(argv[5]))
-    if mode in ("make-validate", "make-report") and len(argv) == 6:
+    if mode in ("make-validate", "make-report") and len(argv) in (6, 7):
         if not find_chromium():
             return check("", "", 0, 0)  # says why it skips
         out, screenshot = argv[4], argv[5]
@@ -187,7 +188,16 @@ def main(argv):
             print(f"FAIL: bench/report --tiny exited {r.returncode}")
             return 1
         # every section with a plot or a comparison: at least 20 images, 8 flips
-        return check(os.path.join(out, "index.html"), screenshot, 20, 8)
+        code = check(os.path.join(out, "index.html"), screenshot, 20, 8)
+        if len(argv) == 7:
+            # the 15 plots of a report whose GL sections ran
+            r = subprocess.run([sys.executable, argv[6], "report", out, "15"],
+                               capture_output=True, text=True)
+            print(r.stdout + r.stderr[-2000:])
+            if r.returncode != 0:
+                print("FAIL: the report's plots do not keep to their data")
+                code = code or 1
+        return code
     print(__doc__)
     return 2
 
