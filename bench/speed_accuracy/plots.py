@@ -249,10 +249,52 @@ def _label_items(fig, ax, panel, floor, texts):
     return items
 
 
+def _coincident(ax, points, floor, within_px=4.0):
+    """The points in groups whose markers sit on one another (centres
+    within a few pixels), in the points' order."""
+    groups = []
+    for p in points:
+        d = ax.transData.transform(_drawn(p, floor))
+        for centre, members in groups:
+            if math.hypot(centre[0] - d[0], centre[1] - d[1]) <= within_px:
+                members.append(p)
+                break
+        else:
+            groups.append((d, [p]))
+    return [members for _, members in groups]
+
+
+def _key(fig, legend, entries):
+    """The key of numbered labels under the legend, wrapped to the legend
+    column and cut (saying how many are left out: the data file has them
+    all) where the figure ends."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    lb = legend.get_window_extent(renderer)
+    lines = []
+    for number, label in entries:
+        wrapped = textwrap.wrap(label, 36) or [""]
+        lines.append([(f"{number}  " if number else "") + wrapped[0]] +
+                     ["     " + w for w in wrapped[1:]])
+    line_px = FONT * 1.25 * fig.dpi / 72.0
+    room = int((lb.y0 - 8 - 6) / line_px)
+    out, used = [], 0
+    for k, entry in enumerate(lines):
+        rest = len(lines) - k - 1
+        if used + len(entry) + (1 if rest else 0) > room:
+            out.append(f"… {len(lines) - k} more in the plot's data file")
+            break
+        out += entry
+        used += len(entry)
+    x, y = fig.transFigure.inverted().transform((lb.x0, lb.y0 - 8))
+    fig.text(x, y, "\n".join(out), fontsize=FONT, va="top", ha="left", gid="key",
+             linespacing=1.1)
+
+
 def _labels(fig, ax, panel, floor, numbering):
     """Places the labels of a panel's points; where they do not all fit,
     numbers instead (the key beside the legend names them). Returns the
-    key's lines."""
+    key's entries (number, label)."""
     px_per_pt = fig.dpi / 72.0
     todo = [p for s in panel["series"] for p in s["points"] if _ok(p) and p["annotate"]]
     if not todo:
@@ -262,19 +304,25 @@ def _labels(fig, ax, panel, floor, numbering):
     area = (b.x0 + 2, b.y0 + 2, b.x1 - 2, b.y1 - 2)
     obstacles, centres = _marker_boxes(ax, panel, floor, px_per_pt)
     lines = _line_segments(ax, panel, floor)
-    for attempt in ("labels", "numbers"):
-        if attempt == "labels":
-            texts = [(p, p["label"]) for p in todo]
-        else:
-            texts = [(p, str(numbering[0] + i + 1)) for i, p in enumerate(todo)]
+    texts = [(p, p["label"]) for p in todo]
+    spots = plot_layout.place(_label_items(fig, ax, panel, floor, texts), area, obstacles,
+                              px_per_pt, lines, centres)
+    key = []
+    if not all(spots):
+        # numbers, one per spot: points drawn on one another share a tag "3–5"
+        texts, n = [], numbering[0]
+        for group in _coincident(ax, todo, floor):
+            tag = str(n + 1) if len(group) == 1 else f"{n + 1}–{n + len(group)}"
+            texts.append((group[0], tag))
+            key += [(str(n + 1 + i), p["label"]) for i, p in enumerate(group)]
+            n += len(group)
+        numbering[0] = n
         spots = plot_layout.place(_label_items(fig, ax, panel, floor, texts), area, obstacles,
                                   px_per_pt, lines, centres)
-        if attempt == "numbers" or all(spots):
-            break
-    key = []
+        unmarked = {t for (_, t), spot in zip(texts, spots) if spot is None}
+        if unmarked:
+            key.append(("", "unmarked for want of room: " + ", ".join(sorted(unmarked))))
     for (p, text), spot in zip(texts, spots):
-        if attempt == "numbers":
-            key.append(f"{text}  {p['label']}" + ("" if spot else " (unmarked: no room)"))
         if spot is None:
             continue
         _, ha, va, off, leader = spot
@@ -282,8 +330,6 @@ def _labels(fig, ax, panel, floor, numbering):
                     ha=ha, va=va, fontsize=FONT, zorder=5, gid="label", annotation_clip=False,
                     arrowprops=dict(arrowstyle="-", lw=0.5, color="#777", shrinkA=0,
                                     shrinkB=2) if leader else None)
-    if attempt == "numbers":
-        numbering[0] += len(texts)
     return key
 
 
@@ -297,7 +343,7 @@ def _legend_entries(data, floors, styles):
             seen.add(s["name"])
             color, marker = styles[s["name"]]
             handles.append(Line2D([], [], color=color, marker=marker, ms=5,
-                                  lw=0.7 if s["connect"] else 0))
+                                  lw=0 if not s["connect"] else 0.7 if s["front"] else 1.2))
             names.append(s["name"])
             any_front |= any(p["on_front"] for p in s["points"])
         for h in panel["hlines"]:
@@ -357,8 +403,5 @@ def render(data):
     for ax, panel, floor in zip(axes, data["panels"], floors):
         key += _labels(fig, ax, panel, floor, numbering)
     if key:
-        fig.canvas.draw()
-        lb = legend.get_window_extent(fig.canvas.get_renderer())
-        x, y = fig.transFigure.inverted().transform((lb.x0, lb.y0 - 8))
-        fig.text(x, y, "\n".join(key), fontsize=FONT, va="top", ha="left", gid="key")
+        _key(fig, legend, key)
     return fig

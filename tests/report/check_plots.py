@@ -95,6 +95,15 @@ def hard_cases(plots):
         s.point(n, t, e, (t - 0.05, t + 0.05), row=i)
     cases.append(("culling", f))
 
+    # more labels than room: numbered, with the key beside the legend
+    f = plots.Figure("twenty long labels on one spot")
+    s = f.panel("render s (median)", "beauty RMSE").series("model", connect=False)
+    for i in range(20):
+        s.point(f"a long label number {i}", 0.15 * (1 + 1e-4 * i), 0.1, row=i)
+    s.point("far right", 15.0, 0.001, row=20)
+    s.point("far left", 0.0015, 1.0, row=21)
+    cases.append(("crowded", f))
+
     rng = random.Random(20240611)
     words = ["K=1", "spp 64", "fresnel", "gl-impostor", "borrow + compact", "Δp=0.125", "exact",
              "light_refraction", "10^5", "all off"]
