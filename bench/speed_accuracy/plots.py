@@ -103,8 +103,9 @@ def _axis_values(panel):
 def _set_ticks(axis, lo, hi, scale, data_ticks=None, integer=False, floor=None):
     """The ticks and their labels; on a log axis with zeros, the floor
     line's tick reads "0" and no other tick sits within 2× above it."""
-    if data_ticks:
-        ticks = sorted(t for t in set(data_ticks) if lo <= t <= hi)
+    ticks = sorted(t for t in set(data_ticks or ()) if lo <= t <= hi)
+    if len(ticks) >= 2:
+        pass  # the data's own values (thread counts, Δp, N)
     elif scale == "log":
         ticks = plot_layout.log_ticks(lo, hi)
     else:

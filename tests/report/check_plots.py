@@ -60,6 +60,11 @@ def hard_cases(plots):
     m.point(2, 2, 0.0800, annotate=False)
     cases.append(("narrow-range", f))
 
+    f = plots.Figure("one thread count: one point")
+    panel = f.panel("threads", "render s (median)", x_ticks="data")
+    panel.series("measured", front=False).point(1, 1, 0.3, annotate=False)
+    cases.append(("one-point", f))
+
     f = plots.Figure("eleven long labels in a cluster, zeros, wide bars")
     s = f.panel("render s (median)", "beauty RMSE vs all on",
                 zero_note="0: all effects on (the reference)").series("model", connect=False)
