@@ -124,21 +124,26 @@ def _set_ticks(axis, lo, hi, scale, data_ticks=None, integer=False, floor=None):
     return texts
 
 
-def _thin_ticks(fig, axis, texts):
-    """Drops every other tick label (the ticks stay) until no two labels
-    of the axis touch."""
+def _thin_ticks(fig, axes_texts):
+    """Drops every other tick label (the ticks stay) of each axis whose
+    labels touch, until none do. axes_texts: [(axis, its tick texts)]."""
     renderer = fig.canvas.get_renderer()
     for _ in range(4):
-        fig.canvas.draw()
-        labels = sorted(((t.get_loc(), t.label1) for t in axis.get_major_ticks()
-                         if t.label1.get_text()), key=lambda x: x[0])
-        boxes = [plot_layout.box_of(lab, renderer) for _, lab in labels]
-        if not any(plot_layout.overlap(a, b, 2.0) for a, b in zip(boxes, boxes[1:])):
+        fig.canvas.draw()  # one layout for every axis of the figure
+        crowded = 0
+        for axis, texts in axes_texts:
+            labels = sorted(((t.get_loc(), t.label1) for t in axis.get_major_ticks()
+                             if t.label1.get_text()), key=lambda x: x[0])
+            boxes = [plot_layout.box_of(lab, renderer) for _, lab in labels]
+            if not any(plot_layout.overlap(a, b, 2.0) for a, b in zip(boxes, boxes[1:])):
+                continue
+            crowded += 1
+            keep = {loc for k, (loc, _) in enumerate(labels) if k % 2 == 0}
+            for v in list(texts):
+                if v not in keep:
+                    texts[v] = ""
+        if not crowded:
             return
-        keep = {loc for k, (loc, _) in enumerate(labels) if k % 2 == 0}
-        for v in list(texts):
-            if v not in keep:
-                texts[v] = ""
 
 
 def _panel_axes(ax, panel):
@@ -397,9 +402,8 @@ def render(data):
     fig.tight_layout(rect=(0, 0, 1 - side, 1))
     legend = fig.legend(handles, names, loc="upper left", fontsize=FONT,
                         bbox_to_anchor=(1 - side + 0.01, 0.92), frameon=True)
-    for ax, (tx, ty) in zip(axes, ticks):
-        _thin_ticks(fig, ax.xaxis, tx)
-        _thin_ticks(fig, ax.yaxis, ty)
+    _thin_ticks(fig, [(axis, texts) for ax, (tx, ty) in zip(axes, ticks)
+                      for axis, texts in ((ax.xaxis, tx), (ax.yaxis, ty))])
     numbering, key = [0], []
     for ax, panel, floor in zip(axes, data["panels"], floors):
         key += _labels(fig, ax, panel, floor, numbering)
