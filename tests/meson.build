@@ -49,3 +49,4 @@ if mpi_dep.found()
 endif
 subdir('fuzz')
 subdir('page')
+subdir('report')
