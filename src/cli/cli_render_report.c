@@ -130,6 +130,11 @@ void cli_render_print_summary(const char *out_path, const dr_stats *s, FILE *out
                 num(s, "render.spp"), num(s, "render.rounds"),
                 num(s, "render.rounds") == 1.0 ? "" : "s", num(s, "render.relative_noise"), v,
                 num(s, "physical.connections"), num(s, "physical.connection_paths"));
+    if (dr_stats_number(s, "render.splat_seconds", &v))
+        fprintf(out, "  camera connections: %.0f solved, %.0f paths splatted, %.3f s over the "
+                     "threads (%.3g connections/s)\n",
+                num(s, "physical.camera_connections"), num(s, "physical.camera_paths"), v,
+                v > 0.0 ? num(s, "physical.camera_connections") / v : 0.0);
     if (dr_stats_number(s, "mpi.ranks", &v))
         fprintf(out, "  MPI: %.0f ranks, %.0f tiles of %.0f rows: tiles %.3f s, gather %.3f s "
                      "(%.1f MiB)\n",

@@ -13,6 +13,9 @@
  *  - the paths the connection covers (opaque point ← one droplet within
  *    reach, k < K internal reflections ← the light) are not counted again
  *    when the continuation finds them;
+ *  - the paths the camera connections also sample (eye ← one droplet,
+ *    k < K ← the light's disc, camera_connection.c) take pixel sampling's
+ *    MIS weight when they escape into the disc;
  *  - Russian roulette with the survival probability min(1, max throughput)
  *    keeps the estimator unbiased.
  */
@@ -36,6 +39,8 @@ typedef struct path_state {
     uint32_t visit_droplet; /* the droplet of the last visit */
     int visit_refracted; /* that visit went inside */
     int visit_internal;  /* its internal reflections */
+    dr_vec3 primary_dir;   /* the camera ray's direction */
+    dr_vec3 first_normal;  /* the outer normal where it met the first droplet */
 } path_state;
 
 static double dot(dr_vec3 a, dr_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -150,6 +155,12 @@ static void escape(const phys_ctx *c, const path_state *s, dr_vec3 dir, phys_sam
              * through it with k < K) ← the light: the connection counts
              * this path. */
             w_sun = 0.0;
+        } else if (s->droplets == 1 && s->opaque == 0 && c->camera) {
+            /* Eye ← one droplet ← the light's disc: the camera connections
+             * sample these paths too (orders below K). */
+            int order = s->visit_refracted ? s->visit_internal : -1;
+            w_sun = phys_camera_pixel_weight(c, s->visit_droplet, order, s->first_normal,
+                                             s->primary_dir, dir);
         }
         value = rgb_add(value, rgb_scale(c->sun.radiance, w_sun));
     }
@@ -282,6 +293,10 @@ void phys_trace_sample(const phys_ctx *c, double px, double py, phys_rng *rng,
         const dr_droplet *drop = &c->scene->droplets[id];
         s.droplets++;
         s.visits_since++;
+        if (s.droplets == 1) {
+            s.primary_dir = ray.dir;
+            s.first_normal = h.droplet.normal;
+        }
         s.visit_droplet = id;
         s.visit_refracted = 0;
         s.visit_internal = 0;

@@ -18,6 +18,7 @@ enum {
     OPT_MAX_SPP,
     OPT_POLARIZATION,
     OPT_NO_CONNECTIONS,
+    OPT_NO_CAMERA_CONNECTIONS,
     OPT_CONNECTION_ORDERS,
     OPT_MAX_DEPTH,
     OPT_ROULETTE_DEPTH,
@@ -37,10 +38,15 @@ static const dr_backend_option options[OPT_COUNT] = {
                           "unpolarized: average s and p at every interface; sp: carry\n"
                           "them separately through each droplet"},
     [OPT_NO_CONNECTIONS] = {"no_connections", DR_OPTION_FLAG, NULL, 0, 1, "0",
-                            "plain path tracing, no exact sun connections"},
+                            "plain path tracing, no exact sun connections (neither onto\n"
+                            "opaque points nor into the camera)"},
+    [OPT_NO_CAMERA_CONNECTIONS] = {"no_camera_connections", DR_OPTION_FLAG, NULL, 0, 1, "0",
+                                   "no camera connections: the sun seen in or through one\n"
+                                   "droplet is left to pixel sampling (found by chance)"},
     [OPT_CONNECTION_ORDERS] = {"connection_orders", DR_OPTION_INT, NULL, 1,
                                DR_PHYSICAL_MAX_ORDERS, "2",
-                               "connections solve internal reflections 0 .. K-1"},
+                               "connections (onto opaque points and into the camera)\n"
+                               "solve internal reflections 0 .. K-1"},
     [OPT_MAX_DEPTH] = {"max_depth", DR_OPTION_INT, NULL, 1, 1 << 16, "256",
                        "path vertices at most"},
     [OPT_ROULETTE_DEPTH] = {"roulette_depth", DR_OPTION_INT, NULL, 1, 1 << 16, "4",
@@ -87,12 +93,14 @@ static dr_status physical_init(void *ctx, const cpu_setup *setup, cpu_rounds *ro
     c->chi = s->liquid.absorption;
     c->polarized = (int)v->v[OPT_POLARIZATION] == DR_POLARIZATION_SP;
     c->connections = v->v[OPT_NO_CONNECTIONS] == 0.0;
+    c->camera = c->connections && v->v[OPT_NO_CAMERA_CONNECTIONS] == 0.0;
     c->orders = (int)v->v[OPT_CONNECTION_ORDERS];
     c->max_depth = (int)v->v[OPT_MAX_DEPTH];
     c->roulette_depth = (int)v->v[OPT_ROULETTE_DEPTH];
     for (int k = 0; k < c->orders; k++)
         dr_exit_angle_range(c->n, k, &c->exit_lo[k], &c->exit_hi[k]);
     phys_sun_init(&c->sun, &s->light);
+    phys_camera_init(c);
     rounds->target_noise = v->v[OPT_TARGET_NOISE];
     rounds->max_spp = (uint32_t)v->v[OPT_MAX_SPP];
     return DR_OK;
@@ -124,6 +132,12 @@ static dr_status physical_finish(const void *ctx, const cpu_outcome *o, dr_image
         snprintf(buf, sizeof buf, "off");
     if (st == DR_OK)
         st = dr_image_set_attribute(r, "dropref:sun_connections", buf, err);
+    if (c->camera)
+        snprintf(buf, sizeof buf, "exact, orders -1..%d", c->orders - 1);
+    else
+        snprintf(buf, sizeof buf, "off");
+    if (st == DR_OK)
+        st = dr_image_set_attribute(r, "dropref:camera_connections", buf, err);
     snprintf(buf, sizeof buf, "%.17g", c->scene->light.angular_radius_degrees);
     if (st == DR_OK)
         st = dr_image_set_attribute(r, "dropref:light_angular_radius_degrees", buf, err);
@@ -144,9 +158,13 @@ static const cpu_backend physical_cpu = {
     .context_size = sizeof(phys_ctx),
     .env_use = CPU_ENV_LIGHT,
     .counter_count = PHYS_COUNTERS,
-    .counter_names = {"render.rays", "physical.connections", "physical.connection_paths"},
+    .counter_names = {"render.rays", "physical.connections", "physical.connection_paths",
+                      "physical.camera_connections", "physical.camera_paths"},
     .init = physical_init,
     .sample = physical_sample,
+    .splat_items = phys_camera_items,
+    .splat_rows = phys_camera_rows,
+    .splat_sample = phys_camera_sample,
     .finish = physical_finish,
 };
 

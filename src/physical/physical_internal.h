@@ -4,6 +4,7 @@
 
 #include <stdint.h>
 
+#include "cpu_shell.h"
 #include "dropref/dr_physical.h"
 #include "dropref/dr_trace.h"
 #include "render_env.h"
@@ -32,10 +33,17 @@ typedef struct phys_ctx {
     dr_rgb chi;                 /* its absorption */
     int polarized;
     int connections;            /* exact sun connections on */
+    int camera;                 /* camera connections on (camera_connection.c) */
     int orders;                 /* internal-reflection orders they solve */
     int max_depth, roulette_depth;
     double max_radius;          /* the scene's largest droplet radius */
     double exit_lo[DR_PHYSICAL_MAX_ORDERS], exit_hi[DR_PHYSICAL_MAX_ORDERS]; /* per order */
+    /* The camera as the camera connections see it: */
+    int ortho;
+    dr_vec3 eye, back;          /* the eye; −(view direction) */
+    double pixel_area;          /* A: a pixel's area on the image plane at unit
+                                   distance (orthographic: in world units) */
+    uint64_t camera_seed;       /* the key of their samples' random streams */
 } phys_ctx;
 
 /* **Connection reach** (docs/model.md §13): an opaque point is connected to
@@ -46,7 +54,14 @@ typedef struct phys_ctx {
 
 /* Per-thread counters (the CPU shell sums them over the image): the
  * indices of its counters array. */
-enum { PHYS_SEGMENTS = 0, PHYS_CONNECTIONS = 1, PHYS_CONNECTION_PATHS = 2, PHYS_COUNTERS = 3 };
+enum {
+    PHYS_SEGMENTS = 0,
+    PHYS_CONNECTIONS = 1,
+    PHYS_CONNECTION_PATHS = 2,
+    PHYS_CAMERA_CONNECTIONS = 3, /* (droplet, sun sample, row) solved */
+    PHYS_CAMERA_PATHS = 4,       /* paths splatted */
+    PHYS_COUNTERS = 5
+};
 typedef uint64_t phys_counters;
 
 /* A counter-based random stream: a pure function of (seed, pixel, sample). */
@@ -97,5 +112,24 @@ dr_rgb phys_connect_all(const phys_ctx *c, dr_vec3 x, dr_vec3 normal, dr_vec3 li
 
 /* 1 when droplet `droplet` is within the connection reach of x. */
 int phys_within_reach(const phys_ctx *c, dr_vec3 x, uint32_t droplet);
+
+/* Camera connections (docs/model.md §13 "Camera connections",
+ * camera_connection.c): the splat pass of the CPU shell over the droplets.
+ * Every sample of the light's disc through droplet `item` straight into
+ * the camera, orders −1 … K − 1, weighed against pixel sampling by the
+ * power heuristic. */
+void phys_camera_init(phys_ctx *c);
+size_t phys_camera_items(const void *ctx);
+int phys_camera_rows(const void *ctx, size_t item, uint32_t *first, uint32_t *last);
+int phys_camera_sample(const void *ctx, size_t item, uint32_t index, uint32_t row,
+                       cpu_splat *out, uint64_t *counters);
+
+/* The weight of pixel sampling for a camera path that the connections
+ * also sample: the primary ray along view_dir met droplet `droplet` first
+ * at the outer normal hit_normal, went through it with `order` internal
+ * reflections (−1: reflected) and left toward to_sun, inside the disc. 1
+ * where the connection cannot find the path. */
+double phys_camera_pixel_weight(const phys_ctx *c, uint32_t droplet, int order,
+                                dr_vec3 hit_normal, dr_vec3 view_dir, dr_vec3 to_sun);
 
 #endif

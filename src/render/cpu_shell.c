@@ -1,6 +1,7 @@
 /* cpu_shell.c — the render of every CPU backend (cpu_shell.h): set-up, the
- * pixel loop over rows and threads, the rounds toward a noise target, the
- * metadata and the statistics. */
+ * pixel loop over rows and threads (with the splat pass, cpu_splat.c, of
+ * each row before its pixels are finished), the rounds toward a noise
+ * target, the metadata and the statistics. */
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +24,11 @@ typedef struct pixel_sums {
     uint32_t covered;
 } pixel_sums;
 
+/* One pixel's splat sums over the rounds so far (cpu_splat_row's sum, var). */
+typedef struct splat_sums {
+    dr_rgb sum, var;
+} splat_sums;
+
 typedef struct shell_job {
     const render_plan *plan;
     const cpu_backend *b;
@@ -37,11 +43,24 @@ typedef struct shell_job {
     int centre_from_sample;  /* one sample at the centre, whose hits the backend fills */
     atomic_ullong counters[CPU_MAX_COUNTERS];
     atomic_ullong aux_rays;
+    /* The splat pass (cpu_shell.h), when the backend has items: */
+    int splat;
+    cpu_splat_index splat_ix;
+    splat_sums *splat_acc;   /* rounds: every pixel's splat sums; NULL in one pass */
+    atomic_int splat_failed; /* a row found no memory for its splats */
+    atomic_ullong splat_ns;  /* the pass's time, summed over the threads */
 } shell_job;
 
-static void finish_pixel(const shell_job *job, size_t p, const pixel_sums *a, uint32_t spp)
+/* Stores pixel p; sp: its splat sums (NULL without a splat pass). */
+static void finish_pixel(const shell_job *job, size_t p, const pixel_sums *a, uint32_t spp,
+                         const splat_sums *sp)
 {
-    result_finish_pixel(&job->planes, p, spp, job->layers, a->layer, a->sum, a->sq, a->covered);
+    if (sp)
+        result_finish_pixel_splat(&job->planes, p, spp, job->layers, a->layer, a->sum, a->sq,
+                                  a->covered, sp->sum, sp->var);
+    else
+        result_finish_pixel(&job->planes, p, spp, job->layers, a->layer, a->sum, a->sq,
+                            a->covered);
 }
 
 static void shell_row(void *user, uint32_t j)
@@ -52,6 +71,16 @@ static void shell_row(void *user, uint32_t j)
     uint64_t counters[CPU_MAX_COUNTERS] = {0};
     uint64_t aux_rays = 0;
     cpu_view_hits hits;
+    cpu_splat_row sr;
+    if (job->splat) {
+        if (!cpu_splat_row_alloc(&sr, width, job->layers)) {
+            atomic_store(&job->splat_failed, 1);
+            return;
+        }
+        double t = cpu_splat_row_run(job->b, job->ctx, &job->splat_ix, j, job->k0, job->k1, &sr,
+                                     counters);
+        atomic_fetch_add(&job->splat_ns, (unsigned long long)(t * 1e9));
+    }
     for (uint32_t i = 0; i < width; i++) {
         size_t p = (size_t)j * width + i;
         pixel_sums local;
@@ -73,8 +102,21 @@ static void shell_row(void *user, uint32_t j)
             a->sq = rgb_add(a->sq, rgb_mul(b, b));
             a->covered += (uint32_t)s.covered;
         }
+        splat_sums here = {{0, 0, 0}, {0, 0, 0}};
+        if (job->splat) {
+            /* After the pixel's own samples: one order for its sums. */
+            for (int q = 0; q < job->layers; q++)
+                a->layer[q] = rgb_add(a->layer[q], sr.layer[(size_t)i * job->layers + q]);
+            here.sum = sr.sum[i];
+            here.var = sr.var[i];
+            if (job->splat_acc) {
+                splat_sums *g = &job->splat_acc[p];
+                g->sum = rgb_add(g->sum, here.sum);
+                g->var = rgb_add(g->var, here.var);
+            }
+        }
         if (!job->acc)
-            finish_pixel(job, p, a, job->k1);
+            finish_pixel(job, p, a, job->k1, job->splat ? &here : NULL);
         if (!job->first_round)
             continue;
         dr_ray centre = render_primary_ray(plan, i + 0.5, j + 0.5);
@@ -84,6 +126,8 @@ static void shell_row(void *user, uint32_t j)
         }
         cpu_store_aux(plan, &centre, &hits, p, &job->planes);
     }
+    if (job->splat)
+        cpu_splat_row_free(&sr);
     for (int c = 0; c < job->b->counter_count; c++)
         atomic_fetch_add(&job->counters[c], counters[c]);
     atomic_fetch_add(&job->aux_rays, aux_rays);
@@ -91,8 +135,9 @@ static void shell_row(void *user, uint32_t j)
 
 /* **Relative noise** (docs/model.md §13) of the sums: the root-mean-square
  * standard error of the pixel means over the image (all pixels, R, G, B)
- * divided by the mean of the pixel means. */
-static double sums_relative_noise(const pixel_sums *acc, size_t pixels, uint32_t spp)
+ * divided by the mean of the pixel means; sp: the splat sums, or NULL. */
+static double sums_relative_noise(const pixel_sums *acc, const splat_sums *sp, size_t pixels,
+                                  uint32_t spp)
 {
     double var = 0.0, mean = 0.0;
     for (size_t p = 0; p < pixels; p++) {
@@ -103,6 +148,14 @@ static double sums_relative_noise(const pixel_sums *acc, size_t pixels, uint32_t
             double v = spp > 1 ? (q[ch] - spp * m * m) / (spp - 1.0) : 0.0;
             var += v > 0.0 ? v / spp : 0.0;
             mean += m;
+        }
+        if (sp) {
+            const double ss[3] = {sp[p].sum.r, sp[p].sum.g, sp[p].sum.b};
+            const double sv[3] = {sp[p].var.r, sp[p].var.g, sp[p].var.b};
+            for (int ch = 0; ch < 3; ch++) {
+                mean += ss[ch] / spp;
+                var += sv[ch] / ((double)spp * spp);
+            }
         }
     }
     if (!(mean > 0.0))
@@ -178,6 +231,8 @@ static dr_status run_pixels(shell_job *job, const cpu_rounds *rounds, cpu_outcom
         double t0 = base_clock_seconds();
         st = render_rows_run(plan, s->camera.height, shell_row, job,
                              plan->progress ? report : NULL, &sp, err);
+        if (st == DR_OK && atomic_load(&job->splat_failed))
+            st = dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for a row's splats", s->name);
         if (st != DR_OK)
             return st;
         last_round = base_clock_seconds() - t0;
@@ -185,15 +240,16 @@ static dr_status run_pixels(shell_job *job, const cpu_rounds *rounds, cpu_outcom
         o->rounds++;
         if (!rounds_mode)
             break;
-        noise = sums_relative_noise(job->acc, pixels, done);
+        noise = sums_relative_noise(job->acc, job->splat_acc, pixels, done);
         if (noise <= rounds->target_noise || done >= rounds->max_spp)
             break;
     }
     o->seconds = base_clock_seconds() - start;
+    o->splat_seconds = 1e-9 * (double)atomic_load(&job->splat_ns);
     o->spp = done;
     if (rounds_mode) {
         for (size_t p = 0; p < pixels; p++)
-            finish_pixel(job, p, &job->acc[p], done);
+            finish_pixel(job, p, &job->acc[p], done, job->splat ? &job->splat_acc[p] : NULL);
         o->relative_noise = noise;
         if (plan->progress) {
             sp.state.spp = done;
@@ -231,6 +287,8 @@ static dr_status shell_stats(const shell_job *job, const cpu_outcome *o, const d
             v += (double)rays;
         st = dr_stats_set_number(stats, job->b->counter_names[c], v, err);
     }
+    if (st == DR_OK && job->splat)
+        st = dr_stats_set_number(stats, "render.splat_seconds", o->splat_seconds, err);
     if (st == DR_OK)
         st = dr_stats_set_number(stats, "render.rounds", o->rounds, err);
     if (st == DR_OK)
@@ -302,14 +360,23 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ima
             first = rounds.max_spp;
         render_sampler_init(&p.sampler, first, plan->sampler.seed);
     }
+    job.splat = st == DR_OK && b->splat_items && b->splat_items(ctx) > 0;
+    if (job.splat)
+        st = cpu_splat_index_build(b, ctx, s->camera.height, s->name, &job.splat_ix, err);
     /* Held to the scene's memory budget with the result: the per-pixel sums
      * of the rounds. */
     size_t host_planes = rounds_mode ? (sizeof(pixel_sums) + sizeof(float) - 1) / sizeof(float) : 0;
+    if (rounds_mode && job.splat)
+        host_planes += (sizeof(splat_sums) + sizeof(float) - 1) / sizeof(float);
     if (st == DR_OK)
         st = render_result_create(&p, host_planes, &r, &job.planes, err);
     if (st == DR_OK && rounds_mode && !(job.acc = calloc(pixels, sizeof *job.acc)))
         st = dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the sums of %zu pixels", s->name,
                           pixels);
+    if (st == DR_OK && rounds_mode && job.splat &&
+        !(job.splat_acc = calloc(pixels, sizeof *job.splat_acc)))
+        st = dr_error_set(err, DR_ERR_NOMEM, "%s: no memory for the splat sums of %zu pixels",
+                          s->name, pixels);
     cpu_outcome outcome;
     memset(&outcome, 0, sizeof outcome);
     if (st == DR_OK) {
@@ -323,6 +390,8 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ima
         for (int c = 0; c < CPU_MAX_COUNTERS; c++)
             atomic_init(&job.counters[c], 0);
         atomic_init(&job.aux_rays, 0);
+        atomic_init(&job.splat_failed, 0);
+        atomic_init(&job.splat_ns, 0);
         st = run_pixels(&job, &rounds, &outcome, err);
     }
     if (st == DR_OK) {
@@ -342,6 +411,8 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ima
     if (st == DR_OK && stats)
         st = shell_stats(&job, &outcome, tracer, stats, err);
     free(job.acc);
+    free(job.splat_acc);
+    cpu_splat_index_release(&job.splat_ix);
     if (ctx_ready && b->release)
         b->release(ctx);
     free(ctx);

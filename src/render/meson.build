@@ -19,6 +19,7 @@ render_lib = static_library('dropref_render',
   'result_finite.c',
   'render_tracer.c',
   'cpu_shell.c',
+  'cpu_splat.c',
   'view_hits.c',
   include_directories : [inc, render_api_inc, base_inc, io_inc],
   dependencies : [optics_dep, scene_dep, io_dep, stats_dep, trace_dep, threads_dep])

@@ -193,3 +193,29 @@ void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp, int la
     pl->beauty[3][p] = (float)(covered * inv);
 }
 
+
+void result_finish_pixel_splat(const result_planes *pl, size_t p, uint32_t spp, int layers,
+                               const dr_rgb *layer_sum, dr_rgb beauty_sum, dr_rgb beauty_sq,
+                               uint32_t covered, dr_rgb splat_sum, dr_rgb splat_var)
+{
+    double inv = 1.0 / spp;
+    for (int t = 0; t < layers; t++) {
+        pl->layer[t][0][p] = (float)(layer_sum[t].r * inv);
+        pl->layer[t][1][p] = (float)(layer_sum[t].g * inv);
+        pl->layer[t][2][p] = (float)(layer_sum[t].b * inv);
+    }
+    const double sum[3] = {beauty_sum.r, beauty_sum.g, beauty_sum.b};
+    const double sq[3] = {beauty_sq.r, beauty_sq.g, beauty_sq.b};
+    const double ssum[3] = {splat_sum.r, splat_sum.g, splat_sum.b};
+    const double svar[3] = {splat_var.r, splat_var.g, splat_var.b};
+    for (int ch = 0; ch < 3; ch++) {
+        double m = sum[ch] * inv;
+        pl->beauty[ch][p] = (float)((sum[ch] + ssum[ch]) * inv);
+        if (pl->variance[ch]) {
+            double var = spp > 1 ? (sq[ch] - spp * m * m) / (spp - 1.0) : 0.0;
+            var = (var > 0.0 ? var * inv : 0.0) + svar[ch] * inv * inv;
+            pl->variance[ch][p] = (float)var;
+        }
+    }
+    pl->beauty[3][p] = (float)(covered * inv);
+}

@@ -5,7 +5,9 @@
  * single-process image bit for bit in every channel; the pixels outside a
  * source's tiles stay zero; every handed tile is reported done exactly
  * once; a failing source, a tile outside the image and a source given to
- * the GL backend are refused with their messages. The MPI test
+ * the GL backend are refused with their messages. The physical backend's
+ * splats (its camera connections) are part of what must match: its
+ * reference must have splatted some. The MPI test
  * (tests/mpi/) checks the same over real processes. */
 #include <stdint.h>
 #include <stdio.h>
@@ -96,7 +98,7 @@ static void cut_tiles(fake_source *f, uint32_t height, int keep)
 
 static dr_image *render_with(const dr_scene *scene, const char *backend, int threads,
                                      const char *options, fake_source *f, dr_status *status,
-                                     dr_error *err)
+                                     dr_error *err, dr_stats *stats)
 {
     dr_tile_source src = {fake_next, fake_done, fake_poll, f};
     dr_render_desc desc = {0};
@@ -105,6 +107,7 @@ static dr_image *render_with(const dr_scene *scene, const char *backend, int thr
     desc.threads = threads;
     desc.options = options;
     desc.tiles = f ? &src : NULL;
+    desc.stats = stats;
     dr_image *r = NULL;
     *status = dr_render(&desc, &r, err);
     return r;
@@ -113,7 +116,7 @@ static dr_image *render_with(const dr_scene *scene, const char *backend, int thr
 static dr_image *render(const dr_scene *scene, const char *backend, int threads,
                                 fake_source *f, dr_status *status, dr_error *err)
 {
-    return render_with(scene, backend, threads, NULL, f, status, err);
+    return render_with(scene, backend, threads, NULL, f, status, err, NULL);
 }
 
 /* Channels whose floats differ in their bits (memcmp); *compared = the
@@ -147,11 +150,25 @@ static void check_scene(const char *path, const char *backend)
     const char *bname = backend;
     uint32_t width = dr_scene_get(scene)->camera.width, height = dr_scene_get(scene)->camera.height;
     dr_status st;
-    dr_image *ref = render(scene, backend, 2, NULL, &st, &err);
-    if (!th_check(st == DR_OK, "%s %s reference: %s", bname, path, err.message)) {
+    dr_stats *stats = NULL;
+    if (!th_check(dr_stats_create(&stats, &err) == DR_OK, "%s", err.message)) {
         dr_scene_destroy(scene);
         return;
     }
+    dr_image *ref = render_with(scene, backend, 2, NULL, NULL, &st, &err, stats);
+    if (!th_check(st == DR_OK, "%s %s reference: %s", bname, path, err.message)) {
+        dr_stats_destroy(stats);
+        dr_scene_destroy(scene);
+        return;
+    }
+    /* A backend's splat pass (cpu_shell.h) adds into other pixels than the
+     * samples': the comparison below must see it at work. */
+    double splats;
+    if (dr_stats_number(stats, "physical.camera_paths", &splats)) {
+        printf("%s %s: %.0f camera paths splatted\n", bname, path, splats);
+        th_check(splats > 0, "%s %s: no splat to put to the test", bname, path);
+    }
+    dr_stats_destroy(stats);
     char name[64] = "";
     size_t compared = 0;
     for (int threads = 1; threads <= 3; threads++) {
@@ -266,7 +283,7 @@ static void check_failures(const char *path)
     /* Rounds to a target noise need every row in one process. */
     cut_tiles(&f, height, -1);
     dr_status st;
-    dr_image *r = render_with(scene, "physical", 2, "target_noise=0.1", &f, &st, &err);
+    dr_image *r = render_with(scene, "physical", 2, "target_noise=0.1", &f, &st, &err, NULL);
     th_check(st == DR_ERR_UNSUPPORTED && r == NULL && strstr(err.message, "target_noise"),
              "physical target noise with tiles: status %d, message '%s'", (int)st, err.message);
     printf("%-28s %s\n", "target noise with tiles", err.message);

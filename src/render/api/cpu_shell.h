@@ -14,6 +14,22 @@
  * Every sample is a pure function of (scene, pixel, sample index, seed) and
  * each pixel's sums run over its samples in index order, so the bits are
  * the same for any thread count and tile size.
+ *
+ * A backend may also have a splat pass (cpu_backend.splat_*): a pass over
+ * items other than pixels — the physical backend's droplets — whose
+ * samples add radiance to the pixels they land in (docs/model.md §13
+ * "Camera connections"). An item's samples take the pixel samples'
+ * indices: a round of pixel samples k0 … k1 − 1 takes samples k0 … k1 − 1
+ * of every item too, and a pixel's mean is (Σ its samples + Σ the splats
+ * that land in it) / spp — a splat's value is one sample's estimate of the
+ * pixel, as a pixel sample's is. The shell runs the splat pass row by row,
+ * before the row's pixels are finished: the items whose splats may land in
+ * the row, in index order, each sample in index order, keeping what lands
+ * in the row. So every pixel's sums have one order, whatever the threads,
+ * tiles or processes; an item whose splats span several rows is sampled
+ * once per row (its samples are pure functions of (item, index, seed), so
+ * each row sees the same ones). The variance layer adds the splats'
+ * variance of the mean, estimated per item from its samples in each round.
  */
 #ifndef DROPREF_RENDER_CPU_SHELL_H
 #define DROPREF_RENDER_CPU_SHELL_H
@@ -26,7 +42,7 @@
 #include "render_plan.h"
 #include "render_result.h"
 
-enum { CPU_MAX_COUNTERS = 4 };
+enum { CPU_MAX_COUNTERS = 8 };
 
 /* What one view ray meets: the nearest opaque surface and the droplet
  * layers in front of it, in depth order (docs/model.md §9). */
@@ -90,8 +106,20 @@ typedef struct cpu_outcome {
     int rounds;
     double relative_noise; /* docs/model.md §13, of the final image (0 at one sample) */
     double seconds;        /* the sampling loop */
+    double splat_seconds;  /* the splat pass inside it, summed over the threads */
     uint64_t counters[CPU_MAX_COUNTERS];
 } cpu_outcome;
+
+/* One splat: radiance into the pixel holding the continuous image point
+ * (px, py), in radiance layer `layer`. */
+typedef struct cpu_splat {
+    double px, py;
+    int layer;
+    dr_rgb value;
+} cpu_splat;
+
+/* The most splats one sample of one item may give. */
+enum { CPU_MAX_SPLATS = 128 };
 
 typedef struct cpu_backend {
     size_t context_size;
@@ -112,6 +140,17 @@ typedef struct cpu_backend {
      * counters: this thread's, to add to. */
     void (*sample)(const void *ctx, const cpu_sample_point *point, cpu_sample *out,
                    cpu_view_hits *centre, uint64_t *counters);
+    /* The splat pass (the comment at the top); splat_items NULL: none.
+     * splat_items: how many items (after init). splat_rows: 0 when item's
+     * splats land in no row (culled), else the rows [*first, *last] they may
+     * land in (a bound; what lands elsewhere is dropped). splat_sample:
+     * sample `index` of `item`, as it lands in row `row` (what lands in other
+     * rows may be left out): writes at most CPU_MAX_SPLATS splats, returns
+     * their count. */
+    size_t (*splat_items)(const void *ctx);
+    int (*splat_rows)(const void *ctx, size_t item, uint32_t *first, uint32_t *last);
+    int (*splat_sample)(const void *ctx, size_t item, uint32_t index, uint32_t row,
+                        cpu_splat *out, uint64_t *counters);
     /* After the pixels: the backend's own metadata and statistics (stats
      * may be NULL). May be NULL. */
     dr_status (*finish)(const void *ctx, const cpu_outcome *outcome, dr_image *result,

@@ -75,4 +75,12 @@ void result_finish_pixel(const result_planes *pl, size_t p, uint32_t spp, int la
                          const dr_rgb *layer_sum, dr_rgb beauty_sum, dr_rgb beauty_sq,
                          uint32_t covered);
 
+/* The same with a splat pass's share (cpu_shell.h): layer_sum holds the
+ * splats too; the beauty mean is (beauty_sum + splat_sum) / spp and the
+ * variance of the mean the pixel samples' (from beauty_sum, beauty_sq)
+ * plus splat_var / spp² (cpu_splat_row.var summed over the rounds). */
+void result_finish_pixel_splat(const result_planes *pl, size_t p, uint32_t spp, int layers,
+                               const dr_rgb *layer_sum, dr_rgb beauty_sum, dr_rgb beauty_sq,
+                               uint32_t covered, dr_rgb splat_sum, dr_rgb splat_var);
+
 #endif
