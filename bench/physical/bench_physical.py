@@ -10,8 +10,13 @@ Writes REPORT.md, results.json and heatmaps/ into the output folder:
    physical-only effects (polarisation, shadows, caustics) as their share
    of the image;
 2. speed: the peers-like scene (640 x 480, n = 1.33, absorption, sun + sky)
-   with 1, 10^3, 10^4, 10^5 droplets: rays/s, time to a relative noise, peak
-   memory;
+   with 1, 10^3, 10^4, 10^5 droplets at 16 spp, without camera connections
+   (pixel sampling alone finds the glints) and with them: relative noise,
+   rays/s, time to a relative noise, peak memory, camera connections per
+   second; and, with them, each layer's share of the image and of its noise
+   (two seeds), so what is left to chance (light through two or more
+   droplets, refracted onto the ground from beyond the connection reach)
+   shows;
 3. a single-droplet caustic under the real sun at equal time with and without
    exact sun connections: the noise ratio (two seeds each);
 4. optionally Cycles on the 10^5 scene at 64 spp (two 32-spp seeds): its
@@ -77,6 +82,9 @@ def summary(stats_path):
         out["noise"] = float("inf") if noise is None else float(noise)
         out["connections"] = int(ph.get("connections", 0))
         out["connection_paths"] = int(ph.get("connection_paths", 0))
+        out["camera_connections"] = int(ph.get("camera_connections", 0))
+        out["camera_paths"] = int(ph.get("camera_paths", 0))
+        out["splat_s"] = r.get("splat_seconds")
     return out
 
 
@@ -241,22 +249,44 @@ def model_vs_physics(b):
     b.results["model_vs_physics"] = rows
 
 
+CLASS_LAYERS = ["environment", "reflected", "transmitted", "internal_1", "internal_2plus", "multi_droplet",
+                "opaque_direct", "opaque_indirect"]
+
+
 def speed(b):
     a = b.a
     counts = [1, 1000] if a.quick else [1, 1000, 10000, 100000]
     w, h = (320, 240) if a.quick else (640, 480)
-    target = 0.1 if a.quick else 0.05
-    rows = []
+    spp = 8 if a.quick else 16
+    rows, layers = [], []
     for n in counts:
         scene = os.path.join(b.work, "peers_%d.json" % n)
         scenes.write_peers(scene, n, w, h)
-        exr = os.path.join(b.work, "peers_%d.exr" % n)
-        s = b.render(scene, exr, "--backend", "physical", "--spp", 8, "--target-noise", target,
-                     "--max-spp", 32 if a.quick else 16)
-        s.update({"droplets": n, "width": w, "height": h, "target": target,
-                  "extrapolated_s_to_1pct": s["seconds"] * (s["noise"] / 0.01) ** 2 if s.get("noise") else None})
-        rows.append(s)
+        for camera in ("off", "on"):
+            exr = os.path.join(b.work, "peers_%d_%s.exr" % (n, camera))
+            extra = ["--no-camera-connections"] if camera == "off" else []
+            s = b.render(scene, exr, "--backend", "physical", "--spp", spp, "--seed", 1, *extra)
+            s.update({"droplets": n, "width": w, "height": h, "camera_connections_on": camera == "on",
+                      "extrapolated_s_to_1pct": s["seconds"] * (s["noise"] / 0.01) ** 2 if s.get("noise") else None})
+            if s.get("splat_s"):
+                s["camera_connections_per_cpu_s"] = s["camera_connections"] / s["splat_s"]
+            rows.append(s)
+            if camera == "off":
+                continue
+            # Where the image and its noise are, layer by layer: two seeds.
+            exr2 = os.path.join(b.work, "peers_%d_on_seed2.exr" % n)
+            b.render(scene, exr2, "--backend", "physical", "--spp", spp, "--seed", 2)
+            c = b.compare(exr, exr2)
+            mean = b.mean(exr)
+            row = {"droplets": n, "mean": mean, "beauty_two_seed_noise":
+                   c["layers"]["beauty"]["all"]["rmse"] / math.sqrt(2.0) / max(mean, 1e-30)}
+            for layer in CLASS_LAYERS:
+                st = c["layers"].get(layer, {}).get("all", {})
+                row[layer] = {"share": b.mean(exr, "%s.R,%s.G,%s.B" % (layer, layer, layer)) / max(mean, 1e-30),
+                              "noise": (st.get("rmse") or 0.0) / math.sqrt(2.0) / max(mean, 1e-30)}
+            layers.append(row)
     b.results["speed"] = rows
+    b.results["speed_layers"] = layers
 
 
 def caustic(b):
@@ -329,7 +359,15 @@ def cycles(b):
                            "ours_seconds_per_spp": ours["seconds"] / max(1, ours["spp"]),
                            "ours_spp": ours["spp"], "ours_seconds": ours["seconds"], "ours_build_s": ours.get("build_s"),
                            "ours_wall": ours["wall"], "ours_noise_variance": ours["noise"], "ours_noise_two_seed": n2,
-                           "ours_mean": b.mean(os.path.join(b.work, "peers_cycles_ours.exr"))}
+                           "ours_mean": b.mean(os.path.join(b.work, "peers_cycles_ours.exr")),
+                           "ours_load": max(ours["load"], ours2["load"])}
+    c = b.results["cycles"]
+    # Time to Cycles' 64-spp noise, noise ∝ 1/√t from what was measured
+    # (the first round may already be below it).
+    c["ours_seconds_to_cycles_rms"] = ours["seconds"] * (n2 / noise64) ** 2
+    c["ours_seconds_to_cycles_robust"] = ours["seconds"] * (r2 / robust64) ** 2
+    c["time_ratio_rms"] = c["ours_seconds_to_cycles_rms"] / max(1e-9, c["cycles_seconds_64spp"])
+    c["time_ratio_robust"] = c["ours_seconds_to_cycles_robust"] / max(1e-9, c["cycles_seconds_64spp"])
 
 
 def sampling_seconds(log):
@@ -392,15 +430,34 @@ def write_report(b):
         L += ["", "Heatmaps (|model − physical| of beauty): " +
               ", ".join("[%s](%s)" % (row["scene"], row["heatmap"]) for row in r["model_vs_physics"]), ""]
     if "speed" in r:
-        L += ["## Speed (peers-like scene)", "",
-              "| droplets | size | spp reached | relative noise | render s | BVH s | rays/s | peak MiB | s to 1 % (extrapolated, noise ∝ 1/√t) | load |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+        L += ["## Speed and noise (peers-like scene)", "",
+              "Relative noise at a fixed spp, without camera connections (`--no-camera-connections`: the glints "
+              "left to pixel sampling, as before them) and with them (docs/model.md §13 \"Camera connections\"). "
+              "Camera connections per second: per CPU second of the splat pass, summed over the threads (`render.splat_seconds`, thread CPU clocks: not slowed by the load).", "",
+              "| droplets | size | camera connections | spp | relative noise | render s | splat CPU s | camera connections (paths) | connections / CPU s | BVH s | rays/s | peak MiB | s to 1 % (extrapolated, noise ∝ 1/√t) | load |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for s in r["speed"]:
-            L.append("| %d | %dx%d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                s["droplets"], s["width"], s["height"], s.get("spp"), fmt(s.get("noise")), fmt(s.get("seconds")),
-                fmt(s.get("build_s")), fmt(s.get("rays_per_s")), fmt(s.get("peak_mib"), "%.0f"),
-                fmt(s.get("extrapolated_s_to_1pct"), "%.0f"), fmt(s.get("load"), "%.1f")))
+            on = s.get("camera_connections_on", True)
+            L.append("| %d | %dx%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                s["droplets"], s["width"], s["height"], "on" if on else "off", s.get("spp"), fmt(s.get("noise")),
+                fmt(s.get("seconds")), fmt(s.get("splat_s")),
+                "%d (%d)" % (s.get("camera_connections", 0), s.get("camera_paths", 0)) if on else "—",
+                fmt(s.get("camera_connections_per_cpu_s")), fmt(s.get("build_s")), fmt(s.get("rays_per_s")),
+                fmt(s.get("peak_mib"), "%.0f"), fmt(s.get("extrapolated_s_to_1pct"), "%.0f"),
+                fmt(s.get("load"), "%.1f")))
         L.append("")
+    if r.get("speed_layers"):
+        L += ["With camera connections, each path class's share of the image's mean and its noise (two seeds: "
+              "RMS of the difference / √2, over the image's mean). What stays with pixel sampling: "
+              "`multi_droplet` (light through two or more droplets, a glint seen in another droplet), "
+              "`internal_2plus` beyond the connected orders, and in `opaque_indirect` the light refracted onto "
+              "the ground by droplets beyond the connection reach.", "",
+              "| droplets | beauty noise (two seeds) | " + " | ".join(CLASS_LAYERS) + " |",
+              "|---|---|" + "---|" * len(CLASS_LAYERS)]
+        for row in r["speed_layers"]:
+            L.append("| %d | %s | %s |" % (row["droplets"], fmt(row["beauty_two_seed_noise"]), " | ".join(
+                "%s (%s)" % (fmt(row[k]["share"]), fmt(row[k]["noise"])) for k in CLASS_LAYERS)))
+        L += ["", "(each cell: share of the mean (noise))", ""]
     if "caustic" in r:
         c = r["caustic"]
         L += ["## A single-droplet caustic, equal time", "",
@@ -430,6 +487,13 @@ def write_report(b):
                   c["ours_spp_for_cycles_robust_noise"],
                   fmt(c["ours_spp_for_cycles_robust_noise"] * c["ours_seconds_per_spp"], "%.1f"),
                   fmt(c["ours_seconds_per_spp"], "%.2f")), ""]
+        if c.get("time_ratio_rms") is not None:
+            L += ["Time to Cycles' 64-spp noise (ours extrapolated from the render above by noise ∝ 1/√t, "
+                  "two-seed noise): by RMS %s s, **%s of Cycles' time**; by the robust mean |a − b| %s s, "
+                  "**%s of Cycles' time** (load average during dropref's renders %s)." % (
+                      fmt(c["ours_seconds_to_cycles_rms"], "%.2f"), fmt(c["time_ratio_rms"]),
+                      fmt(c["ours_seconds_to_cycles_robust"], "%.2f"), fmt(c["time_ratio_robust"]),
+                      fmt(c.get("ours_load"), "%.1f")), ""]
         if c.get("cycles_volume"):
             v = c["cycles_volume"]
             L += ["With the droplets' absorption as a Volume Absorption shader (the scene exactly), one 32-spp "

@@ -10,7 +10,10 @@
  * unidirectional path tracer with next-event estimation and multiple
  * importance sampling estimates each pixel, and exact sun connections
  * through one droplet (the external connection of docs/model.md §13) carry
- * the sunlight a droplet refracts onto an opaque point. The liquid's
+ * the sunlight a droplet refracts onto an opaque point; camera connections
+ * carry the sunlight a droplet reflects or refracts straight into the
+ * camera (the glints), splatted into the pixel where it lands and weighed
+ * against pixel sampling by MIS. The liquid's
  * diffuse, roughness and specular_weight are the method's shading and play
  * no part; the effect switches do not apply.
  *
@@ -18,8 +21,9 @@
  * the pixel mean); one layer per path class (DR_PATH_CLASS_TABLE below,
  * <class>.R/G/B), which sum to beauty; and the model's depth.Z, normal.*,
  * id.id, layers.count from the pixel-centre ray. Every sample is a pure
- * function of (pixel, sample index, seed): the bits are the same for any
- * thread count.
+ * function of (pixel, sample index, seed), every camera connection of
+ * (droplet, sample index, seed), summed in a fixed order: the bits are the
+ * same for any thread count, tiles and MPI ranks.
  */
 #ifndef DROPREF_DR_PHYSICAL_H
 #define DROPREF_DR_PHYSICAL_H

@@ -6,4 +6,8 @@
 /* Seconds on CLOCK_MONOTONIC (an arbitrary origin: differences only). */
 double base_clock_seconds(void);
 
+/* The calling thread's CPU seconds (CLOCK_THREAD_CPUTIME_ID; differences
+ * only): what a piece of work cost, whatever else the machine runs. */
+double base_clock_thread_seconds(void);
+
 #endif

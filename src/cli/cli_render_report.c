@@ -131,8 +131,8 @@ void cli_render_print_summary(const char *out_path, const dr_stats *s, FILE *out
                 num(s, "render.rounds") == 1.0 ? "" : "s", num(s, "render.relative_noise"), v,
                 num(s, "physical.connections"), num(s, "physical.connection_paths"));
     if (dr_stats_number(s, "render.splat_seconds", &v))
-        fprintf(out, "  camera connections: %.0f solved, %.0f paths splatted, %.3f s over the "
-                     "threads (%.3g connections/s)\n",
+        fprintf(out, "  camera connections: %.0f solved, %.0f paths splatted, %.3f CPU s over the "
+                     "threads (%.3g connections per CPU s)\n",
                 num(s, "physical.camera_connections"), num(s, "physical.camera_paths"), v,
                 v > 0.0 ? num(s, "physical.camera_connections") / v : 0.0);
     if (dr_stats_number(s, "mpi.ranks", &v))

@@ -9,6 +9,7 @@
 
 #include "base_clock.h"
 #include "cpu_shell_internal.h"
+#include "image_budget.h"
 #include "render_rgb.h"
 #include "render_rows.h"
 #include "render_tracer.h"
@@ -362,7 +363,8 @@ dr_status cpu_shell_render(const render_plan *plan, const cpu_backend *b, dr_ima
     }
     job.splat = st == DR_OK && b->splat_items && b->splat_items(ctx) > 0;
     if (job.splat)
-        st = cpu_splat_index_build(b, ctx, s->camera.height, s->name, &job.splat_ix, err);
+        st = cpu_splat_index_build(b, ctx, s->camera.height, render_memory_left(s), s->name,
+                                   &job.splat_ix, err);
     /* Held to the scene's memory budget with the result: the per-pixel sums
      * of the rounds. */
     size_t host_planes = rounds_mode ? (sizeof(pixel_sums) + sizeof(float) - 1) / sizeof(float) : 0;

@@ -21,10 +21,12 @@ typedef struct cpu_splat_index {
 } cpu_splat_index;
 
 /* Asks the backend where each item's splats may land. Fails with
- * DR_ERR_NOMEM (or DR_ERR_INVALID for more than 2³² items), naming the
- * scene. */
+ * DR_ERR_NOMEM when the index would take more than max_bytes (what the
+ * scene left of its memory budget) or memory runs out, DR_ERR_INVALID for
+ * more than 2³² items; the message names the scene. */
 dr_status cpu_splat_index_build(const cpu_backend *b, const void *ctx, uint32_t height,
-                                const char *scene_name, cpu_splat_index *ix, dr_error *err);
+                                size_t max_bytes, const char *scene_name, cpu_splat_index *ix,
+                                dr_error *err);
 void cpu_splat_index_release(cpu_splat_index *ix);
 
 /* What the splats of one round bring to the pixels of one row, and the
@@ -50,7 +52,7 @@ void cpu_splat_row_free(cpu_splat_row *r);
 
 /* Row j's splats of the samples [k0, k1): zeroes layer, sum and var, then
  * runs the row's items in index order and their samples in index order.
- * Returns the seconds it took. */
+ * Returns the CPU seconds it took (the calling thread's). */
 double cpu_splat_row_run(const cpu_backend *b, const void *ctx, const cpu_splat_index *ix,
                          uint32_t j, uint32_t k0, uint32_t k1, cpu_splat_row *r,
                          uint64_t *counters);

@@ -11,7 +11,8 @@
 #include "render_rgb.h"
 
 dr_status cpu_splat_index_build(const cpu_backend *b, const void *ctx, uint32_t height,
-                                const char *scene_name, cpu_splat_index *ix, dr_error *err)
+                                size_t max_bytes, const char *scene_name, cpu_splat_index *ix,
+                                dr_error *err)
 {
     memset(ix, 0, sizeof *ix);
     size_t items = b->splat_items(ctx);
@@ -34,6 +35,14 @@ dr_status cpu_splat_index_build(const cpu_backend *b, const void *ctx, uint32_t 
     for (uint32_t j = 0; j < height; j++)
         ix->start[j + 1] += ix->start[j];
     size_t total = ix->start[height];
+    size_t bytes = total * sizeof *ix->items + ((size_t)height + 1) * sizeof *ix->start;
+    if (bytes > max_bytes) {
+        cpu_splat_index_release(ix);
+        return dr_error_set(err, DR_ERR_NOMEM,
+                            "%s: the splat pass's row index needs %zu bytes (%zu row entries), "
+                            "%zu left of the scene's memory budget (max_memory_bytes)",
+                            scene_name, bytes, total, max_bytes);
+    }
     ix->items = malloc((total ? total : 1) * sizeof *ix->items);
     size_t *fill = malloc((size_t)height * sizeof *fill);
     if (!ix->items || !fill) {
@@ -111,7 +120,7 @@ double cpu_splat_row_run(const cpu_backend *b, const void *ctx, const cpu_splat_
                          uint32_t j, uint32_t k0, uint32_t k1, cpu_splat_row *r,
                          uint64_t *counters)
 {
-    double t0 = base_clock_seconds();
+    double t0 = base_clock_thread_seconds();
     uint32_t width = r->width;
     int layers = r->layers;
     memset(r->layer, 0, (size_t)width * (size_t)layers * sizeof *r->layer);
@@ -173,5 +182,5 @@ double cpu_splat_row_run(const cpu_backend *b, const void *ctx, const cpu_splat_
             r->mark[i] = 0;
         }
     }
-    return base_clock_seconds() - t0;
+    return base_clock_thread_seconds() - t0;
 }

@@ -106,7 +106,7 @@ typedef struct cpu_outcome {
     int rounds;
     double relative_noise; /* docs/model.md §13, of the final image (0 at one sample) */
     double seconds;        /* the sampling loop */
-    double splat_seconds;  /* the splat pass inside it, summed over the threads */
+    double splat_seconds;  /* the splat pass inside it: CPU seconds summed over the threads */
     uint64_t counters[CPU_MAX_COUNTERS];
 } cpu_outcome;
 
