@@ -96,7 +96,8 @@ class Bench:
         os.makedirs(self.work, exist_ok=True)
         os.makedirs(os.path.join(self.out, "heatmaps"), exist_ok=True)
         self.log = os.path.join(self.out, "commands.log")
-        open(self.log, "w").close()
+        # A run of some sections (--only) adds to the log of the others.
+        open(self.log, "a" if a.only else "w").close()
         self.results = {"quick": a.quick}
         self.report = []
 
@@ -251,6 +252,10 @@ def model_vs_physics(b):
 
 CLASS_LAYERS = ["environment", "reflected", "transmitted", "internal_1", "internal_2plus", "multi_droplet",
                 "opaque_direct", "opaque_indirect"]
+# The classes whose sunlight the camera connections carry (orders -1 .. K-1,
+# K = connection_orders, default 2) and those left to pixel sampling.
+CONNECTED = ["reflected", "transmitted", "internal_1"]
+LEFT_TO_CHANCE = ["internal_2plus", "multi_droplet", "opaque_indirect"]
 
 
 def speed(b):
@@ -263,27 +268,33 @@ def speed(b):
         scene = os.path.join(b.work, "peers_%d.json" % n)
         scenes.write_peers(scene, n, w, h)
         for camera in ("off", "on"):
-            exr = os.path.join(b.work, "peers_%d_%s.exr" % (n, camera))
             extra = ["--no-camera-connections"] if camera == "off" else []
-            s = b.render(scene, exr, "--backend", "physical", "--spp", spp, "--seed", 1, *extra)
+            exr = [os.path.join(b.work, "peers_%d_%s_%d.exr" % (n, camera, seed)) for seed in (1, 2)]
+            s = b.render(scene, exr[0], "--backend", "physical", "--spp", spp, "--seed", 1, *extra)
+            b.render(scene, exr[1], "--backend", "physical", "--spp", spp, "--seed", 2, *extra)
             s.update({"droplets": n, "width": w, "height": h, "camera_connections_on": camera == "on",
                       "extrapolated_s_to_1pct": s["seconds"] * (s["noise"] / 0.01) ** 2 if s.get("noise") else None})
             if s.get("splat_s"):
                 s["camera_connections_per_cpu_s"] = s["camera_connections"] / s["splat_s"]
-            rows.append(s)
-            if camera == "off":
-                continue
-            # Where the image and its noise are, layer by layer: two seeds.
-            exr2 = os.path.join(b.work, "peers_%d_on_seed2.exr" % n)
-            b.render(scene, exr2, "--backend", "physical", "--spp", spp, "--seed", 2)
-            c = b.compare(exr, exr2)
-            mean = b.mean(exr)
-            row = {"droplets": n, "mean": mean, "beauty_two_seed_noise":
-                   c["layers"]["beauty"]["all"]["rmse"] / math.sqrt(2.0) / max(mean, 1e-30)}
+            # Where the image and its noise are, layer by layer: two seeds
+            # (RMS of the difference / sqrt 2, over the image's mean).
+            c = b.compare(exr[0], exr[1])
+            mean = b.mean(exr[0])
+            norm = math.sqrt(2.0) * max(mean, 1e-30)
+            s["two_seed_noise"] = c["layers"]["beauty"]["all"]["rmse"] / norm
+            for gname, group in (("connected", CONNECTED), ("left_to_chance", LEFT_TO_CHANCE)):
+                g = [os.path.join(b.work, "g%d.exr" % k) for k in (1, 2)]
+                for k in (0, 1):
+                    b.group(exr[k], group, g[k])
+                gc = b.compare(g[0], g[1])
+                s[gname + "_noise"] = beauty_stat(gc, "all", "rmse") / norm
+                s[gname + "_share"] = b.mean(g[0]) / max(mean, 1e-30)
+            row = {"droplets": n, "camera": camera, "mean": mean}
             for layer in CLASS_LAYERS:
                 st = c["layers"].get(layer, {}).get("all", {})
-                row[layer] = {"share": b.mean(exr, "%s.R,%s.G,%s.B" % (layer, layer, layer)) / max(mean, 1e-30),
-                              "noise": (st.get("rmse") or 0.0) / math.sqrt(2.0) / max(mean, 1e-30)}
+                row[layer] = {"share": b.mean(exr[0], "%s.R,%s.G,%s.B" % (layer, layer, layer)) / max(mean, 1e-30),
+                              "noise": (st.get("rmse") or 0.0) / norm}
+            rows.append(s)
             layers.append(row)
     b.results["speed"] = rows
     b.results["speed_layers"] = layers
@@ -431,33 +442,37 @@ def write_report(b):
               ", ".join("[%s](%s)" % (row["scene"], row["heatmap"]) for row in r["model_vs_physics"]), ""]
     if "speed" in r:
         L += ["## Speed and noise (peers-like scene)", "",
-              "Relative noise at a fixed spp, without camera connections (`--no-camera-connections`: the glints "
-              "left to pixel sampling, as before them) and with them (docs/model.md §13 \"Camera connections\"). "
-              "Camera connections per second: per CPU second of the splat pass, summed over the threads (`render.splat_seconds`, thread CPU clocks: not slowed by the load).", "",
-              "| droplets | size | camera connections | spp | relative noise | render s | splat CPU s | camera connections (paths) | connections / CPU s | BVH s | rays/s | peak MiB | s to 1 % (extrapolated, noise ∝ 1/√t) | load |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "At a fixed spp, without camera connections (`--no-camera-connections`: the glints left to pixel "
+              "sampling, as before them) and with them (docs/model.md §13 \"Camera connections\"). Relative "
+              "noise: from the variance layer (seed 1) and from two seeds; then the two-seed noise of the path "
+              "classes the camera connections carry (%s) and of those left to pixel sampling (%s), each over the "
+              "whole image's mean, with their share of it. Camera connections per second: per CPU second of the "
+              "splat pass, summed over the threads (`render.splat_seconds`, thread CPU clocks: not slowed by the "
+              "load)." % (" + ".join(CONNECTED), " + ".join(LEFT_TO_CHANCE)), "",
+              "| droplets | size | camera connections | spp | relative noise (variance / two seeds) | connected classes: share, noise | left to chance: share, noise | render s | splat CPU s | camera connections (paths) | connections / CPU s | BVH s | rays/s | peak MiB | load |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for s in r["speed"]:
             on = s.get("camera_connections_on", True)
-            L.append("| %d | %dx%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            L.append("| %d | %dx%d | %s | %s | %s / %s | %s, %s | %s, %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 s["droplets"], s["width"], s["height"], "on" if on else "off", s.get("spp"), fmt(s.get("noise")),
+                fmt(s.get("two_seed_noise")), fmt(s.get("connected_share")), fmt(s.get("connected_noise")),
+                fmt(s.get("left_to_chance_share")), fmt(s.get("left_to_chance_noise")),
                 fmt(s.get("seconds")), fmt(s.get("splat_s")),
                 "%d (%d)" % (s.get("camera_connections", 0), s.get("camera_paths", 0)) if on else "—",
                 fmt(s.get("camera_connections_per_cpu_s")), fmt(s.get("build_s")), fmt(s.get("rays_per_s")),
-                fmt(s.get("peak_mib"), "%.0f"), fmt(s.get("extrapolated_s_to_1pct"), "%.0f"),
-                fmt(s.get("load"), "%.1f")))
+                fmt(s.get("peak_mib"), "%.0f"), fmt(s.get("load"), "%.1f")))
         L.append("")
     if r.get("speed_layers"):
-        L += ["With camera connections, each path class's share of the image's mean and its noise (two seeds: "
-              "RMS of the difference / √2, over the image's mean). What stays with pixel sampling: "
-              "`multi_droplet` (light through two or more droplets, a glint seen in another droplet), "
-              "`internal_2plus` beyond the connected orders, and in `opaque_indirect` the light refracted onto "
-              "the ground by droplets beyond the connection reach.", "",
-              "| droplets | beauty noise (two seeds) | " + " | ".join(CLASS_LAYERS) + " |",
+        L += ["Each path class's share of the image's mean and, in brackets, its two-seed noise over the image's "
+              "mean. `multi_droplet` is light through two or more droplets (a glint seen through or in another "
+              "droplet), `internal_2plus` the orders beyond the connected ones, `opaque_indirect` holds the light "
+              "refracted onto the ground by droplets beyond the connection reach: all found by pixel sampling.", "",
+              "| droplets | camera connections | " + " | ".join(CLASS_LAYERS) + " |",
               "|---|---|" + "---|" * len(CLASS_LAYERS)]
         for row in r["speed_layers"]:
-            L.append("| %d | %s | %s |" % (row["droplets"], fmt(row["beauty_two_seed_noise"]), " | ".join(
+            L.append("| %d | %s | %s |" % (row["droplets"], row.get("camera", "on"), " | ".join(
                 "%s (%s)" % (fmt(row[k]["share"]), fmt(row[k]["noise"])) for k in CLASS_LAYERS)))
-        L += ["", "(each cell: share of the mean (noise))", ""]
+        L.append("")
     if "caustic" in r:
         c = r["caustic"]
         L += ["## A single-droplet caustic, equal time", "",
